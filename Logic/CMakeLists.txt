@@ -1,0 +1,3 @@
+# Layers, lowest first (ARCHITECTURE §3): each depends only on those above it in this list.
+add_subdirectory(Core)
+add_subdirectory(IO)

@@ -1,0 +1,27 @@
+#pragma once
+
+#include "Core/Geometry/RigidTransform.h"
+
+namespace emtrust {
+
+// One hand-eye station: the transducer held still and seen by both trackers at once.
+// X = ShaftToShaftBody and Y = EmTrackerToEmBody close the loop
+//   ShaftBodyToTracker · X == EmBodyToTracker · Y · ShaftToEmTracker.
+struct HandEyeStation {
+  Rigid3 shaftBodyToTracker = Rigid3::Identity();  // optical
+  Rigid3 emBodyToTracker = Rigid3::Identity();     // optical
+  Rigid3 shaftToEmTracker = Rigid3::Identity();    // electromagnetic
+};
+
+// Stated RMS noise of one tracker's pose (3D position error and orientation angle).
+struct TrackerNoise {
+  double position_mm = 0.0;
+  double rotation_deg = 0.0;
+};
+
+// The paper's manufacturer figures: optical (ARTtrack2, per body) and EM (Ascension 3D Guidance,
+// static, mid-range transmitter).
+constexpr TrackerNoise kPaperOpticalNoise{0.4, 0.12};
+constexpr TrackerNoise kPaperEmNoise{1.4, 0.5};
+
+}  // namespace emtrust

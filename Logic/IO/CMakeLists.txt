@@ -1,0 +1,1 @@
+# Logic/IO: PLUS configuration XML and PLUS sequence files.

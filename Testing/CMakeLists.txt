@@ -1,0 +1,26 @@
+# Tests per layer, the shared test support, and the benchmarks.
+
+# Where the real PLUS recordings live: EMTRUST_PLUS_DATA at run time, else this default
+# (the workplace's shared folder beside the clone).
+set(EMTRUST_DEFAULT_PLUS_DATA "${PROJECT_SOURCE_DIR}/../shared/data/plus")
+
+add_subdirectory(Support)
+
+# emtrust_add_test(NAME SOURCES ... DEPENDS ...): one GoogleTest program, its tests
+# registered with CTest one by one.
+function(emtrust_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} emtrust_testsupport GTest::gtest_main
+                                        emtrust_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+if(EMTRUST_BUILD_TESTING)
+  add_subdirectory(Core)
+  add_subdirectory(IO)
+  add_subdirectory(Cli)
+endif()
+if(EMTRUST_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif()

@@ -1,0 +1,5 @@
+emtrust_add_test(emtrust_geometry_test
+  SOURCES
+    RigidTransformTest.cc
+    TransformNameTest.cc
+  DEPENDS emtrust_geometry)

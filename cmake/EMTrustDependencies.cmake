@@ -1,0 +1,20 @@
+# Every third-party package EMTrust uses comes from Debian (scripts/install-deps.sh).
+# Layers find what they need here once, so that the versions and wrappers are in one place.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres 2.0 REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# ITK: only the image IO modules the sequence files need, so the include path stays small.
+find_package(ITK REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOMeta ITKIONRRD)
+
+# OpenCV: the vision layer, and the baselines the benchmarks measure against.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+
+if(EMTRUST_BUILD_TESTING OR EMTRUST_BUILD_BENCHMARKS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(EMTRUST_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
