@@ -11,3 +11,4 @@ emtrust_add_library(emtrust_tracking
     Tracking/Distrust.cc
     Tracking/TransformStatus.cc
   DEPENDS emtrust_geometry)
+add_subdirectory(Calibration)

@@ -1,1 +1,3 @@
-# Logic/IO: PLUS configuration XML and PLUS sequence files.
+# Logic/IO: PLUS sequence files and PLUS configuration XML.
+add_subdirectory(Sequence)
+add_subdirectory(Config)

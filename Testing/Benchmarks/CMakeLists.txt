@@ -1,0 +1,6 @@
+# Google Benchmark programs. Report figures as ratios to a baseline measured in the same run.
+function(emtrust_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} benchmark::benchmark emtrust_warnings)
+endfunction()

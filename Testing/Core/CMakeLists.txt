@@ -3,3 +3,5 @@ emtrust_add_test(emtrust_geometry_test
     RigidTransformTest.cc
     TransformNameTest.cc
   DEPENDS emtrust_geometry)
+
+add_subdirectory(Calibration)

@@ -1,0 +1,2 @@
+add_subdirectory(Sequence)
+add_subdirectory(Config)

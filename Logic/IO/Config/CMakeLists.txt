@@ -1,0 +1,1 @@
+# emtrust_plusconfig: PLUS configuration XML (device sets, CoordinateDefinitions, EMTrust element).

@@ -1,0 +1,1 @@
+# emtrust_sequence: PLUS sequence files (.igs.mha, .igs.nrrd).
