@@ -9,6 +9,9 @@ emtrust_add_library(emtrust_geometry
 emtrust_add_library(emtrust_tracking
   SOURCES
     Tracking/Distrust.cc
+    Tracking/DistrustMonitor.cc
+    Tracking/PoseTrack.cc
+    Tracking/RedundancyCorrection.cc
     Tracking/TransformStatus.cc
   DEPENDS emtrust_geometry)
 add_subdirectory(Calibration)

@@ -1,11 +1,10 @@
-#include "Core/Geometry/RigidTransform.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "Core/Geometry/InputError.h"
+#include "Core/Geometry/RigidTransform.h"
 #include "Support/PoseMatchers.h"
 #include "Support/RandomPoses.h"
 

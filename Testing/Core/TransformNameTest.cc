@@ -1,8 +1,7 @@
-#include "Core/Geometry/TransformName.h"
-
 #include <gtest/gtest.h>
 
 #include "Core/Geometry/InputError.h"
+#include "Core/Geometry/TransformName.h"
 
 namespace emtrust {
 namespace {

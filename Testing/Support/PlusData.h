@@ -18,8 +18,8 @@ std::string PlusDataMissingMessage(const std::string& fileName);
 
 // Skips the current test, with a message saying where to get the data, when `fileName` is not
 // in the PLUS data folder; otherwise declares `const std::string variable` with its path.
-#define EMTRUST_REQUIRE_PLUS_DATA(variable, fileName)                                  \
-  const std::string variable = ::emtrust::testing::FindPlusDataFile(fileName);         \
-  if (variable.empty()) {                                                              \
-    GTEST_SKIP() << ::emtrust::testing::PlusDataMissingMessage(fileName);              \
+#define EMTRUST_REQUIRE_PLUS_DATA(variable, fileName)                          \
+  const std::string variable = ::emtrust::testing::FindPlusDataFile(fileName); \
+  if (variable.empty()) {                                                      \
+    GTEST_SKIP() << ::emtrust::testing::PlusDataMissingMessage(fileName);      \
   }

@@ -40,8 +40,10 @@ Rigid3 RandomNoise(Random& random, double translationRms_mm, double rotationRms_
   const Eigen::Vector3d rotationVector(rotation(random), rotation(random), rotation(random));
   Rigid3 noise = Rigid3::Identity();
   const double angle = rotationVector.norm();
-  if (angle > 0.0) noise.linear() = Eigen::AngleAxisd(angle, rotationVector / angle).toRotationMatrix();
-  noise.translation() = Eigen::Vector3d(translation(random), translation(random), translation(random));
+  if (angle > 0.0)
+    noise.linear() = Eigen::AngleAxisd(angle, rotationVector / angle).toRotationMatrix();
+  noise.translation() =
+      Eigen::Vector3d(translation(random), translation(random), translation(random));
   return noise;
 }
 

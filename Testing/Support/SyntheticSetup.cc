@@ -24,16 +24,16 @@ SyntheticSetup SyntheticSetup::Make(Random& random) {
 
 Rigid3 SyntheticSetup::RandomShaftToEmTracker(Random& random, double maxRotation_rad) const {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const Eigen::Vector3d position = volume.min_mm + (volume.max_mm - volume.min_mm).cwiseProduct(
-                                                       Eigen::Vector3d(unit(random), unit(random),
-                                                                       unit(random)));
+  const Eigen::Vector3d position =
+      volume.min_mm + (volume.max_mm - volume.min_mm)
+                          .cwiseProduct(Eigen::Vector3d(unit(random), unit(random), unit(random)));
   // Reference orientation: the sensor's z axis along the transmitter's −x axis.
   const Eigen::Matrix3d reference =
       Eigen::AngleAxisd(-kPi / 2.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
   Rigid3 pose = Rigid3::Identity();
-  pose.linear() = maxRotation_rad >= kPi ? RandomRotation(random)
-                                         : Eigen::Matrix3d(RandomRotationUpTo(random, maxRotation_rad) *
-                                                           reference);
+  pose.linear() = maxRotation_rad >= kPi
+                      ? RandomRotation(random)
+                      : Eigen::Matrix3d(RandomRotationUpTo(random, maxRotation_rad) * reference);
   pose.translation() = position;
   return pose;
 }

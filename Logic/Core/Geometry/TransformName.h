@@ -23,9 +23,7 @@ struct TransformName {
 
   std::string ToString() const { return from + "To" + to; }
   TransformName Inverse() const { return {to, from}; }
-  bool operator==(const TransformName& other) const {
-    return from == other.from && to == other.to;
-  }
+  bool operator==(const TransformName& other) const { return from == other.from && to == other.to; }
   bool operator!=(const TransformName& other) const { return !(*this == other); }
 };
 

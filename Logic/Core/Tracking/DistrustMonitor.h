@@ -1,0 +1,65 @@
+#pragma once
+
+#include "Core/Tracking/Distrust.h"
+#include "Core/Tracking/PoseTrack.h"
+#include "Core/Tracking/RedundancyCorrection.h"
+
+namespace emtrust {
+
+// Trust in one EM sample (ARCHITECTURE §1; CORRECTED is set by the vision-based correction).
+enum class TrustState { kOk, kDistorted, kCorrected, kUnknown };
+const char* ToString(TrustState state);  // "OK", "DISTORTED", "CORRECTED", "UNKNOWN"
+
+// What the monitor needs from a calibration file.
+struct DistrustSettings {
+  Rigid3 shaftToShaftBody = Rigid3::Identity();   // hand-eye X
+  Rigid3 emTrackerToEmBody = Rigid3::Identity();  // hand-eye Y
+  double threshold = 0.0;                         // δ_thresh, in δ's units (mm + weight · deg)
+  double rotationWeight_mmPerDeg = kDefaultRotationWeight_mmPerDeg;
+  double maxPoseGap_s = 0.1;  // how far from the EM sample an optical pose may be
+  RedundancyMethod redundancyMethod = RedundancyMethod::kPaper;
+  double opticalTimeOffset_s = 0.0;  // PLUS LocalTimeOffsetSec of the optical tracker
+};
+
+// The result for one EM sample. A fixed-size value: filling it allocates nothing.
+struct SampleResult {
+  double time_s = 0.0;
+  TrustState state = TrustState::kUnknown;
+  char reason[128] = "";                                 // why UNKNOWN (or empty)
+  Distrust distrust;                                     // valid unless UNKNOWN
+  Rigid3 shaftToTracker = Rigid3::Identity();            // EM chain
+  Rigid3 shaftCalibratedToTracker = Rigid3::Identity();  // optical chain (ShaftBody · X)
+  bool hasTip = false;
+  Rigid3 tipToTracker = Rigid3::Identity();        // EM chain, raw
+  Rigid3 tipRedundToTracker = Rigid3::Identity();  // redundancy-corrected
+};
+
+// Online error detection (Feuerstein et al. 2008, "Online Error Detection"): keeps the recent
+// optical poses of the shaft body and the transmitter body, and for every EM sample of the shaft
+// sensor looks them up at the sample's time, computes δ (eq. 1–2), compares it with the
+// threshold, and corrects the tip sensor by redundancy (eq. 3–4).
+class DistrustMonitor {
+ public:
+  explicit DistrustMonitor(const DistrustSettings& settings, std::size_t historyLength = 512);
+
+  // Optical samples, in time order (device time; the optical offset is applied here).
+  bool AddShaftBodyToTracker(double time_s, const Rigid3& pose, TransformStatus status);
+  bool AddEmBodyToTracker(double time_s, const Rigid3& pose, TransformStatus status);
+
+  // One EM sample (time already on the common base). `tipToEmTracker` may be null.
+  void Evaluate(double time_s, const Rigid3& shaftToEmTracker, TransformStatus shaftStatus,
+                const Rigid3* tipToEmTracker, TransformStatus tipStatus,
+                SampleResult* result) const;
+
+  const DistrustSettings& settings() const { return settings_; }
+
+ private:
+  bool LookUp(const PoseTrack& track, const char* name, double time_s, Rigid3* pose,
+              SampleResult* result) const;
+
+  DistrustSettings settings_;
+  PoseTrack shaftBodyToTracker_;
+  PoseTrack emBodyToTracker_;
+};
+
+}  // namespace emtrust
