@@ -2,6 +2,7 @@
 emtrust_add_library(emtrust_geometry
   SOURCES
     Geometry/InputError.cc
+    Geometry/MatrixText.cc
     Geometry/RigidTransform.cc
     Geometry/TransformName.cc
   DEPENDS Eigen3::Eigen)

@@ -1,1 +1,8 @@
-# emtrust_plusconfig: PLUS configuration XML (device sets, CoordinateDefinitions, EMTrust element).
+# emtrust_plusconfig: PLUS configuration XML (device sets, CoordinateDefinitions, EMTrust element)
+# and EMTrust's calibration files, which are PLUS configuration files too.
+emtrust_add_library(emtrust_plusconfig
+  SOURCES
+    CalibrationFile.cc
+    PlusConfiguration.cc
+  DEPENDS emtrust_tracking
+  PRIVATE_DEPENDS tinyxml2::tinyxml2)

@@ -1,0 +1,6 @@
+emtrust_add_test(emtrust_plusconfig_test
+  SOURCES
+    CalibrationFileTest.cc
+    MatrixTextTest.cc
+    PlusConfigurationTest.cc
+  DEPENDS emtrust_plusconfig emtrust_synthetic)

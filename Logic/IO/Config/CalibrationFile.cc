@@ -1,0 +1,123 @@
+#include "IO/Config/CalibrationFile.h"
+
+#include <cmath>
+#include <ctime>
+
+#include "Core/Geometry/InputError.h"
+
+namespace emtrust {
+namespace {
+
+constexpr const char* kElement = "EMTrust";
+
+// The rigid `from`→`to` transform, from either direction in the file.
+std::optional<Rigid3> ReadRigid(const PlusConfiguration& configuration, const std::string& from,
+                                const std::string& to, std::optional<double>* error) {
+  bool inverted = false;
+  std::optional<CoordinateDefinition> definition = configuration.FindCoordinateDefinition(from, to);
+  if (!definition) {
+    definition = configuration.FindCoordinateDefinition(to, from);
+    inverted = true;
+  }
+  if (!definition) return std::nullopt;
+  *error = definition->error;
+  const Rigid3 rigid =
+      MakeRigid(definition->matrix, configuration.sourceName() + ": CoordinateDefinitions: " +
+                                        definition->from + "To" + definition->to);
+  return inverted ? rigid.inverse() : rigid;
+}
+
+void WriteRigid(const std::string& from, const std::string& to, const std::optional<Rigid3>& rigid,
+                const std::optional<double>& error, PlusConfiguration* configuration) {
+  if (!rigid) return;
+  CoordinateDefinition definition;
+  definition.from = from;
+  definition.to = to;
+  definition.matrix = rigid->matrix();
+  definition.error = error;
+  definition.date = PlusDateNow();
+  configuration->SetCoordinateDefinition(definition);
+}
+
+double PositiveOr(const PlusConfiguration& configuration, const char* attribute, double fallback,
+                  bool allowZero) {
+  const std::optional<double> value = configuration.NumberAttribute(kElement, attribute);
+  if (!value) return fallback;
+  if (*value < 0.0 || (!allowZero && *value == 0.0)) {
+    throw InputError(configuration.sourceName(), std::string("<EMTrust ") + attribute + ">",
+                     allowZero ? "a number ≥ 0" : "a number > 0", std::to_string(*value));
+  }
+  return *value;
+}
+
+}  // namespace
+
+EMTrustCalibration ReadCalibration(const PlusConfiguration& configuration) {
+  EMTrustCalibration calibration;
+  calibration.shaftToShaftBody =
+      ReadRigid(configuration, "Shaft", "ShaftBody", &calibration.shaftToShaftBodyError_mm);
+  calibration.emTrackerToEmBody =
+      ReadRigid(configuration, "EmTracker", "EmBody", &calibration.emTrackerToEmBodyError_mm);
+  if (configuration.NumberAttribute(kElement, "DistrustThreshold")) {
+    calibration.distrustThreshold =
+        PositiveOr(configuration, "DistrustThreshold", 0.0, /*allowZero=*/true);
+  }
+  calibration.rotationWeight_mmPerDeg = PositiveOr(configuration, "RotationWeightMmPerDeg",
+                                                   calibration.rotationWeight_mmPerDeg, true);
+  calibration.maxPoseGap_s =
+      PositiveOr(configuration, "MaxPoseGapSec", calibration.maxPoseGap_s, false);
+  if (const auto method = configuration.Attribute(kElement, "RedundancyMethod")) {
+    if (!ParseRedundancyMethod(method->c_str(), &calibration.redundancyMethod)) {
+      throw InputError(configuration.sourceName(), "<EMTrust RedundancyMethod>", "Paper or Rigid",
+                       *method);
+    }
+  }
+  return calibration;
+}
+
+void WriteCalibration(const EMTrustCalibration& calibration, PlusConfiguration* configuration) {
+  WriteRigid("Shaft", "ShaftBody", calibration.shaftToShaftBody,
+             calibration.shaftToShaftBodyError_mm, configuration);
+  WriteRigid("EmTracker", "EmBody", calibration.emTrackerToEmBody,
+             calibration.emTrackerToEmBodyError_mm, configuration);
+  if (calibration.distrustThreshold) {
+    configuration->SetNumberAttribute(kElement, "DistrustThreshold",
+                                      *calibration.distrustThreshold);
+  }
+  configuration->SetNumberAttribute(kElement, "RotationWeightMmPerDeg",
+                                    calibration.rotationWeight_mmPerDeg);
+  configuration->SetAttribute(kElement, "RedundancyMethod", ToString(calibration.redundancyMethod));
+  configuration->SetNumberAttribute(kElement, "MaxPoseGapSec", calibration.maxPoseGap_s);
+}
+
+DistrustSettings MakeDistrustSettings(const EMTrustCalibration& calibration,
+                                      const std::string& source) {
+  const char* missing = !calibration.shaftToShaftBody ? "Transform From=\"Shaft\" To=\"ShaftBody\""
+                        : !calibration.emTrackerToEmBody
+                            ? "Transform From=\"EmTracker\" To=\"EmBody\""
+                        : !calibration.distrustThreshold ? "EMTrust DistrustThreshold"
+                                                         : nullptr;
+  if (missing != nullptr) {
+    throw InputError(source, missing,
+                     "a hand-eye calibration (run emtrust calibrate handeye first)", "none");
+  }
+  DistrustSettings settings;
+  settings.shaftToShaftBody = *calibration.shaftToShaftBody;
+  settings.emTrackerToEmBody = *calibration.emTrackerToEmBody;
+  settings.threshold = *calibration.distrustThreshold;
+  settings.rotationWeight_mmPerDeg = calibration.rotationWeight_mmPerDeg;
+  settings.redundancyMethod = calibration.redundancyMethod;
+  settings.maxPoseGap_s = calibration.maxPoseGap_s;
+  return settings;
+}
+
+std::string PlusDateNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y.%m.%d %H:%M:%S", &local);
+  return text;
+}
+
+}  // namespace emtrust

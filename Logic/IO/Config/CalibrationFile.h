@@ -1,0 +1,45 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "Core/Tracking/DistrustMonitor.h"
+#include "IO/Config/PlusConfiguration.h"
+
+namespace emtrust {
+
+// EMTrust's calibration, as it is stored in a PLUS configuration file (ARCHITECTURE §4):
+//   <CoordinateDefinitions>
+//     <Transform From="Shaft" To="ShaftBody" Matrix="…" Error="…" Date="…"/>
+//     <Transform From="EmTracker" To="EmBody" Matrix="…" Error="…" Date="…"/>
+//   </CoordinateDefinitions>
+//   <EMTrust DistrustThreshold="…" RotationWeightMmPerDeg="3" RedundancyMethod="Paper"
+//            MaxPoseGapSec="0.1"/>
+// Either direction of a transform is accepted on reading (PLUS's transform repository does so).
+struct EMTrustCalibration {
+  std::optional<Rigid3> shaftToShaftBody;   // hand-eye X
+  std::optional<Rigid3> emTrackerToEmBody;  // hand-eye Y
+  std::optional<double> shaftToShaftBodyError_mm;
+  std::optional<double> emTrackerToEmBodyError_mm;
+  std::optional<double> distrustThreshold;
+  double rotationWeight_mmPerDeg = kDefaultRotationWeight_mmPerDeg;
+  RedundancyMethod redundancyMethod = RedundancyMethod::kPaper;
+  double maxPoseGap_s = 0.1;
+};
+
+// Reads what is present; throws InputError naming the file, element and attribute for a
+// transform that is not rigid or a parameter that is not valid.
+EMTrustCalibration ReadCalibration(const PlusConfiguration& configuration);
+
+// Writes what is set into `configuration`, keeping everything else in it.
+void WriteCalibration(const EMTrustCalibration& calibration, PlusConfiguration* configuration);
+
+// The distrust monitor's settings; throws InputError naming `source` when X, Y or the threshold
+// is missing (a file from `emtrust calibrate handeye` has all three).
+DistrustSettings MakeDistrustSettings(const EMTrustCalibration& calibration,
+                                      const std::string& source);
+
+// Local time as PLUS writes calibration dates: "YYYY.MM.DD HH:MM:SS".
+std::string PlusDateNow();
+
+}  // namespace emtrust

@@ -1,0 +1,94 @@
+#include <gtest/gtest.h>
+
+#include "Core/Geometry/InputError.h"
+#include "IO/Config/CalibrationFile.h"
+#include "Support/PoseMatchers.h"
+#include "Support/RandomPoses.h"
+
+namespace emtrust {
+namespace {
+
+using testing::PosesNear;
+
+TEST(CalibrationFileTest, RoundTripsExactly) {
+  testing::Random random(50);
+  EMTrustCalibration calibration;
+  calibration.shaftToShaftBody = testing::RandomPose(random, 100.0);
+  calibration.emTrackerToEmBody = testing::RandomPose(random, 100.0);
+  calibration.shaftToShaftBodyError_mm = 0.31;
+  calibration.distrustThreshold = 6.25;
+  calibration.rotationWeight_mmPerDeg = 2.0;
+  calibration.redundancyMethod = RedundancyMethod::kRigid;
+  calibration.maxPoseGap_s = 0.05;
+  PlusConfiguration configuration;
+  WriteCalibration(calibration, &configuration);
+
+  const EMTrustCalibration back =
+      ReadCalibration(PlusConfiguration::Parse(configuration.ToString(), "calib.xml"));
+  ASSERT_TRUE(back.shaftToShaftBody && back.emTrackerToEmBody);
+  EXPECT_TRUE(PosesNear(*back.shaftToShaftBody, *calibration.shaftToShaftBody, 1e-12, 1e-12));
+  EXPECT_TRUE(PosesNear(*back.emTrackerToEmBody, *calibration.emTrackerToEmBody, 1e-12, 1e-12));
+  EXPECT_EQ(back.shaftToShaftBodyError_mm, 0.31);
+  EXPECT_EQ(back.distrustThreshold, 6.25);
+  EXPECT_EQ(back.rotationWeight_mmPerDeg, 2.0);
+  EXPECT_EQ(back.redundancyMethod, RedundancyMethod::kRigid);
+  EXPECT_EQ(back.maxPoseGap_s, 0.05);
+  EXPECT_NE(configuration.ToString().find("<Transform From=\"Shaft\" To=\"ShaftBody\" Matrix=\""),
+            std::string::npos);
+}
+
+TEST(CalibrationFileTest, AcceptsTheInverseDirection) {
+  const std::string text =
+      "<PlusConfiguration><CoordinateDefinitions>"
+      "<Transform From=\"ShaftBody\" To=\"Shaft\" Matrix=\"1 0 0 5 0 1 0 0 0 0 1 0 0 0 0 1\"/>"
+      "</CoordinateDefinitions></PlusConfiguration>";
+  const EMTrustCalibration calibration = ReadCalibration(PlusConfiguration::Parse(text, "c.xml"));
+  ASSERT_TRUE(calibration.shaftToShaftBody);
+  EXPECT_EQ(calibration.shaftToShaftBody->translation().x(), -5.0);
+  EXPECT_FALSE(calibration.emTrackerToEmBody);
+}
+
+TEST(CalibrationFileTest, RejectsNonRigidTransformsAndBadParameters) {
+  const std::string scaled =
+      "<PlusConfiguration><CoordinateDefinitions>"
+      "<Transform From=\"Shaft\" To=\"ShaftBody\" Matrix=\"2 0 0 5 0 1 0 0 0 0 1 0 0 0 0 1\"/>"
+      "</CoordinateDefinitions></PlusConfiguration>";
+  try {
+    ReadCalibration(PlusConfiguration::Parse(scaled, "c.xml"));
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("c.xml: CoordinateDefinitions: ShaftToShaftBody"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_THROW(
+      ReadCalibration(PlusConfiguration::Parse(
+          "<PlusConfiguration><EMTrust RedundancyMethod=\"Best\"/></PlusConfiguration>", "c.xml")),
+      InputError);
+  EXPECT_THROW(
+      ReadCalibration(PlusConfiguration::Parse(
+          "<PlusConfiguration><EMTrust MaxPoseGapSec=\"0\"/></PlusConfiguration>", "c.xml")),
+      InputError);
+  EXPECT_THROW(
+      ReadCalibration(PlusConfiguration::Parse(
+          "<PlusConfiguration><EMTrust DistrustThreshold=\"-1\"/></PlusConfiguration>", "c.xml")),
+      InputError);
+}
+
+TEST(CalibrationFileTest, DistrustSettingsNeedTheHandEyeResult) {
+  EMTrustCalibration calibration;
+  calibration.shaftToShaftBody = Rigid3::Identity();
+  try {
+    MakeDistrustSettings(calibration, "c.xml");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("c.xml: Transform From=\"EmTracker\" To=\"EmBody\""),
+              std::string::npos);
+  }
+  calibration.emTrackerToEmBody = Rigid3::Identity();
+  calibration.distrustThreshold = 3.0;
+  EXPECT_EQ(MakeDistrustSettings(calibration, "c.xml").threshold, 3.0);
+}
+
+}  // namespace
+}  // namespace emtrust
