@@ -1,1 +1,6 @@
 # emtrust_calibration: hand-eye co-calibration of the optical and EM trackers.
+emtrust_add_library(emtrust_calibration
+  SOURCES
+    DualQuaternion.cc
+    HandEyeClosedForm.cc
+  DEPENDS emtrust_geometry emtrust_tracking)

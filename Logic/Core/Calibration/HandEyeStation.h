@@ -13,6 +13,11 @@ struct HandEyeStation {
   Rigid3 shaftToEmTracker = Rigid3::Identity();    // electromagnetic
 };
 
+// P = EmBodyToTracker⁻¹ · ShaftBodyToTracker, the optical side of P · X == Y · ShaftToEmTracker.
+inline Rigid3 ShaftBodyToEmBody(const HandEyeStation& station) {
+  return station.emBodyToTracker.inverse() * station.shaftBodyToTracker;
+}
+
 // Stated RMS noise of one tracker's pose (3D position error and orientation angle).
 struct TrackerNoise {
   double position_mm = 0.0;
