@@ -12,6 +12,8 @@ target_compile_definitions(emtrust_testsupport
 emtrust_add_library(emtrust_synthetic
   SOURCES
     RandomPoses.cc
+    SyntheticDistortion.cc
+    SyntheticRecording.cc
     SyntheticSetup.cc
-  DEPENDS emtrust_geometry)
+  DEPENDS emtrust_geometry emtrust_tracking)
 target_include_directories(emtrust_synthetic PUBLIC "${PROJECT_SOURCE_DIR}/Testing")
