@@ -9,6 +9,7 @@ emtrust_add_library(emtrust_geometry
 
 emtrust_add_library(emtrust_tracking
   SOURCES
+    Tracking/DetectionStatistics.cc
     Tracking/Distrust.cc
     Tracking/DistrustMonitor.cc
     Tracking/PoseTrack.cc
