@@ -6,6 +6,7 @@ emtrust_add_test(emtrust_geometry_test
 
 emtrust_add_test(emtrust_tracking_test
   SOURCES
+    DetectionStatisticsTest.cc
     DistrustMonitorTest.cc
     DistrustTest.cc
     PoseTrackTest.cc
