@@ -4,3 +4,9 @@ function(emtrust_add_benchmark name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} benchmark::benchmark emtrust_warnings)
 endfunction()
+
+emtrust_add_benchmark(emtrust_tracking_benchmark
+  SOURCES
+    TrackingBenchmark.cc
+    ../Support/AllocationCounter.cc
+  DEPENDS emtrust_tracking emtrust_synthetic)

@@ -14,3 +14,9 @@ emtrust_add_test(emtrust_tracking_test
   DEPENDS emtrust_tracking emtrust_synthetic)
 
 add_subdirectory(Calibration)
+
+emtrust_add_test(emtrust_tracking_allocation_test
+  SOURCES
+    DistrustMonitorAllocationTest.cc
+    ../Support/AllocationCounter.cc
+  DEPENDS emtrust_tracking emtrust_synthetic)

@@ -42,13 +42,13 @@ TEST(PoseTrackTest, NeverExtrapolatesBeyondTheGap) {
   track.Add(0.0, PoseAt(0.0), TransformStatus::kOk);
   track.Add(0.1, PoseAt(0.1), TransformStatus::kOk);
   EXPECT_EQ(track.At(0.13, 0.05).status, AlignStatus::kOk);  // holds the last within the gap
-  EXPECT_TRUE(PosesNear(track.At(0.13, 0.05).pose, PoseAt(0.1), 0.0, 0.0));
+  EXPECT_TRUE(PosesNear(track.At(0.13, 0.05).pose, PoseAt(0.1), 1e-12, 1e-12));
   EXPECT_EQ(track.At(0.16, 0.05).status, AlignStatus::kStale);
   EXPECT_NEAR(track.At(0.16, 0.05).gap_s, 0.06, 1e-12);
   EXPECT_EQ(track.At(-0.2, 0.05).status, AlignStatus::kStale);
   // Between two samples 0.1 s apart with a 0.05 s limit: only near either end.
   EXPECT_EQ(track.At(0.05, 0.04).status, AlignStatus::kStale);
-  EXPECT_TRUE(PosesNear(track.At(0.02, 0.04).pose, PoseAt(0.0), 0.0, 0.0));
+  EXPECT_TRUE(PosesNear(track.At(0.02, 0.04).pose, PoseAt(0.0), 1e-12, 1e-12));
 }
 
 TEST(PoseTrackTest, ReportsTheNearestInvalidSample) {
@@ -60,7 +60,7 @@ TEST(PoseTrackTest, ReportsTheNearestInvalidSample) {
   EXPECT_EQ(aligned.status, AlignStatus::kInvalid);
   EXPECT_EQ(aligned.sampleStatus, TransformStatus::kOutOfView);
   EXPECT_EQ(track.At(0.19, 0.2).status, AlignStatus::kOk);  // the valid sample is nearer
-  EXPECT_TRUE(PosesNear(track.At(0.19, 0.2).pose, PoseAt(0.2), 0.0, 0.0));
+  EXPECT_TRUE(PosesNear(track.At(0.19, 0.2).pose, PoseAt(0.2), 1e-12, 1e-12));
 }
 
 TEST(PoseTrackTest, RejectsOutOfOrderAndNonFiniteTimestampsKeepingTheHistory) {

@@ -19,11 +19,23 @@ const char* ToString(AlignStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// The ring's size is a power of two so that wrapping is a mask, not a division: lookups touch
+// a few ring slots per EM sample.
+std::size_t RingSize(std::size_t capacity) {
+  std::size_t size = 2;
+  while (size < capacity) size *= 2;
+  return size;
+}
+
+}  // namespace
+
 PoseTrack::PoseTrack(std::size_t capacity, double timeOffset_s)
-    : ring_(capacity < 2 ? 2 : capacity), timeOffset_s_(timeOffset_s) {}
+    : ring_(RingSize(capacity)), mask_(ring_.size() - 1), timeOffset_s_(timeOffset_s) {}
 
 const PoseTrack::Sample& PoseTrack::Nth(std::size_t index) const {
-  return ring_[(begin_ + index) % ring_.size()];
+  return ring_[(begin_ + index) & mask_];
 }
 
 double PoseTrack::newestTime_s() const {
@@ -37,17 +49,24 @@ bool PoseTrack::Add(double deviceTime_s, const Rigid3& pose, TransformStatus sta
     return false;
   }
   if (count_ == ring_.size()) {
-    begin_ = (begin_ + 1) % ring_.size();
+    begin_ = (begin_ + 1) & mask_;
     --count_;
   }
-  ring_[(begin_ + count_) % ring_.size()] = Sample{time_s, pose, status};
+  ring_[(begin_ + count_) & mask_] =
+      Sample{time_s, Eigen::Quaterniond(pose.linear()), pose.translation(), status};
   ++count_;
   return true;
 }
 
 std::size_t PoseTrack::FirstAfter(double time_s) const {
-  std::size_t low = 0;
+  // EM samples are looked up close to the newest optical sample: a few steps back from the end
+  // usually find it; older queries fall back to bisection.
   std::size_t high = count_;
+  for (int step = 0; step < 4 && high > 0; ++step) {
+    if (Nth(high - 1).time_s <= time_s) return high;
+    --high;
+  }
+  std::size_t low = 0;
   while (low < high) {
     const std::size_t middle = (low + high) / 2;
     if (Nth(middle).time_s <= time_s) {
@@ -79,12 +98,17 @@ AlignedPose PoseTrack::At(double time_s, double maxGap_s) const {
   if (earlier != nullptr && later != nullptr && IsValid(earlier->status) &&
       IsValid(later->status) && later->time_s - earlier->time_s <= maxGap_s) {
     const double fraction = (time_s - earlier->time_s) / (later->time_s - earlier->time_s);
-    result.pose = Interpolate(earlier->pose, later->pose, fraction);
+    // Eigen's slerp takes the shorter arc (it flips one quaternion when their dot is negative).
+    result.pose.linear() =
+        earlier->rotation.slerp(fraction, later->rotation).normalized().toRotationMatrix();
+    result.pose.translation() =
+        (1.0 - fraction) * earlier->translation + fraction * later->translation;
     result.status = AlignStatus::kOk;
     return result;
   }
   if (result.gap_s <= maxGap_s) {
-    result.pose = nearest->pose;
+    result.pose.linear() = nearest->rotation.toRotationMatrix();
+    result.pose.translation() = nearest->translation;
     result.status = AlignStatus::kOk;
     return result;
   }

@@ -30,6 +30,7 @@ struct AlignedPose {
 // a fixed ring allocated once, so adding and looking up allocate nothing.
 class PoseTrack {
  public:
+  // Keeps at least `capacity` samples (rounded up to a power of two).
   // `timeOffset_s` is the device's PLUS LocalTimeOffsetSec: it is added to every timestamp
   // given to Add(), as PLUS does, so that lookups use the common time base.
   explicit PoseTrack(std::size_t capacity = 512, double timeOffset_s = 0.0);
@@ -49,15 +50,19 @@ class PoseTrack {
   void Clear() { count_ = 0; }
 
  private:
+  // Rotations are kept as quaternions, converted once on Add, so that a lookup's SLERP does
+  // not convert two matrices per call.
   struct Sample {
     double time_s;
-    Rigid3 pose;
+    Eigen::Quaterniond rotation;
+    Eigen::Vector3d translation;
     TransformStatus status;
   };
   const Sample& Nth(std::size_t index) const;   // 0 = oldest kept
   std::size_t FirstAfter(double time_s) const;  // index of the first sample later than time_s
 
   std::vector<Sample> ring_;
+  std::size_t mask_;
   std::size_t begin_ = 0;
   std::size_t count_ = 0;
   double timeOffset_s_;

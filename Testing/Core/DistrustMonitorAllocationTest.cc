@@ -1,0 +1,40 @@
+// The per-EM-sample path (optical samples in, distrust and correction out) must allocate
+// nothing once the monitor is built: it runs at the tracker's rate for hours.
+#include <gtest/gtest.h>
+
+#include "Core/Tracking/DistrustMonitor.h"
+#include "Support/AllocationCounter.h"
+#include "Support/SyntheticSetup.h"
+
+namespace emtrust {
+namespace {
+
+TEST(DistrustMonitorAllocationTest, AddingAndEvaluatingSamplesAllocatesNothing) {
+  testing::Random random(60);
+  const testing::SyntheticSetup setup = testing::SyntheticSetup::Make(random);
+  DistrustSettings settings;
+  settings.shaftToShaftBody = setup.shaftToShaftBody;
+  settings.emTrackerToEmBody = setup.emTrackerToEmBody;
+  settings.threshold = 5.0;
+  DistrustMonitor monitor(settings, 64);
+  const HandEyeStation station =
+      setup.NoisyStation(random, setup.RandomShaftToEmTracker(random, 1.0));
+  const Rigid3 tip = station.shaftToEmTracker * setup.tipToShaft;
+  SampleResult result;
+
+  const std::size_t before = testing::AllocationCount();
+  for (int i = 0; i < 1000; ++i) {  // more samples than the ring holds: wraps around
+    const double time_s = i / 60.0;
+    monitor.AddShaftBodyToTracker(time_s, station.shaftBodyToTracker, TransformStatus::kOk);
+    monitor.AddEmBodyToTracker(time_s, station.emBodyToTracker, TransformStatus::kOk);
+    monitor.Evaluate(time_s - 0.005, station.shaftToEmTracker, TransformStatus::kOk, &tip,
+                     TransformStatus::kOk, &result);
+    monitor.Evaluate(time_s + 1.0, station.shaftToEmTracker, TransformStatus::kOk, &tip,
+                     TransformStatus::kOk, &result);  // stale: the reason text is formatted too
+  }
+  EXPECT_EQ(testing::AllocationCount() - before, 0u);
+  EXPECT_EQ(result.state, TrustState::kUnknown);
+}
+
+}  // namespace
+}  // namespace emtrust
