@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds, then runs the whole offline chain on seeded
+# synthetic recordings — hand-eye co-calibration, distrust detection on a freehand recording with
+# static and dynamic field distortion, redundancy-based tip correction — and prints a summary.
+# Files stay in $EMTRUST_DEMO_DIR (default ./demo-output).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${EMTRUST_BUILD_DIR:-$root/build}
+out=${EMTRUST_DEMO_DIR:-$root/demo-output}
+
+"$root/scripts/build.sh"
+mkdir -p "$out"
+emtrust="$build/Module/Cli/emtrust"
+
+echo "== 1. Synthetic recordings (seed ${EMTRUST_SEED:-1}): 20 hand-eye stations, 60 s freehand at 40 Hz"
+"$build/Testing/Support/emtrust_synthesize" --seed "${EMTRUST_SEED:-1}" --output-dir "$out"
+
+echo "== 2. Hand-eye co-calibration of the optical and EM trackers"
+"$emtrust" calibrate handeye "$out/handeye.igs.mha" --output "$out/calibration.xml" --json \
+  > "$out/calibration.json"
+cat "$out/calibration.json"
+
+echo "== 3. Distrust of every EM sample, redundancy-corrected tip (paper's eq. 3-4)"
+"$emtrust" detect "$out/freehand.igs.mha" --calibration "$out/calibration.xml" \
+  --output "$out/detection.csv" --json > "$out/detection.json"
+cat "$out/detection.json"
+
+echo "== Results are in $out (calibration.xml, detection.csv, freehand.igs.mha, ...)"
