@@ -2,5 +2,10 @@
 emtrust_add_library(emtrust_calibration
   SOURCES
     DualQuaternion.cc
+    HandEyeCalibration.cc
     HandEyeClosedForm.cc
-  DEPENDS emtrust_geometry emtrust_tracking)
+    HandEyeLoopNoise.cc
+    HandEyeRefinement.cc
+    HandEyeStation.cc
+  DEPENDS emtrust_geometry emtrust_tracking
+  PRIVATE_DEPENDS Ceres::ceres)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "Core/Geometry/RigidTransform.h"
 
 namespace emtrust {
@@ -17,6 +19,12 @@ struct HandEyeStation {
 inline Rigid3 ShaftBodyToEmBody(const HandEyeStation& station) {
   return station.emBodyToTracker.inverse() * station.shaftBodyToTracker;
 }
+
+// The stations with every pose checked and orthonormalised (CheckRigid, Orthonormalized).
+// Throws InputError naming the station (1-based) and the pose when one is not close to rigid,
+// NaN and Inf included: a corrupt pose is an error to fix, never a station to skip silently.
+std::vector<HandEyeStation> CheckedStations(const std::vector<HandEyeStation>& stations,
+                                            const RigidTolerance& tolerance = {});
 
 // Stated RMS noise of one tracker's pose (3D position error and orientation angle).
 struct TrackerNoise {

@@ -1,0 +1,123 @@
+#include "Core/Calibration/HandEyeRefinement.h"
+
+#include <ceres/autodiff_cost_function.h>
+#include <ceres/manifold.h>
+#include <ceres/problem.h>
+#include <ceres/rotation.h>
+#include <ceres/solver.h>
+
+namespace emtrust {
+namespace {
+
+// Residual of one station: W · (t_δ; θ_δ) for the loop T_δ = B⁻¹ · Y⁻¹ · P · X of eq. 1,
+// with B = ShaftToEmTracker, P = ShaftBodyToEmBody, t_δ its translation (mm) and θ_δ its
+// rotation vector (rad). W is the station's whitening (HandEyeLoopNoise.h): with Wᵀ W = Σ⁻¹
+// for the first-order covariance Σ of (t_δ; θ_δ) under the trackers' noise, ½ Σᵢ ‖rᵢ‖² is the
+// negative log-likelihood, so its minimiser is the maximum-likelihood X and Y. In words: mm are
+// divided by the loop's translational σ (≈ 1.7 mm with the paper's figures: EM 1.4 mm, two
+// optical bodies of 0.4 mm and their rotation noise over the lever arms) and radians by its
+// rotational σ (≈ 0.53°: EM 0.5°, two optical bodies of 0.12°), lever-arm correlations included.
+struct LoopCostFunctor {
+  template <typename T>
+  bool operator()(const T* xRotation, const T* xTranslation, const T* yRotation,
+                  const T* yTranslation, T* residual) const {
+    using Vector3 = Eigen::Matrix<T, 3, 1>;
+    const Eigen::Map<const Eigen::Quaternion<T>> rX(xRotation), rY(yRotation);
+    const Eigen::Map<const Vector3> tX(xTranslation), tY(yTranslation);
+    const Eigen::Quaternion<T> rP = pRotation.cast<T>(), rBInverse = bInverseRotation.cast<T>();
+    const Eigen::Quaternion<T> yInverse = rY.conjugate();
+    const Eigen::Quaternion<T> rDelta = rBInverse * yInverse * rP * rX;
+    const Vector3 shaftInEmBody = rP * tX + pTranslation.cast<T>() - tY;
+    Eigen::Matrix<T, 6, 1> loop;
+    loop.template head<3>() =
+        rBInverse * (yInverse * shaftInEmBody) + bInverseTranslation.cast<T>();
+    const T wxyz[4] = {rDelta.w(), rDelta.x(), rDelta.y(), rDelta.z()};
+    ceres::QuaternionToAngleAxis(wxyz, loop.data() + 3);
+    Eigen::Map<Eigen::Matrix<T, 6, 1>> whitened(residual);
+    whitened = whitening.cast<T>() * loop;
+    return true;
+  }
+
+  Eigen::Quaterniond pRotation;
+  Eigen::Vector3d pTranslation;
+  Eigen::Quaterniond bInverseRotation;
+  Eigen::Vector3d bInverseTranslation;
+  Matrix6d whitening;
+};
+
+ceres::CostFunction* MakeLoopCost(const HandEyeStation& station, const Matrix6d& whitening) {
+  const Rigid3 p = ShaftBodyToEmBody(station);
+  const Rigid3 bInverse = station.shaftToEmTracker.inverse();
+  return new ceres::AutoDiffCostFunction<LoopCostFunctor, 6, 4, 3, 4, 3>(new LoopCostFunctor{
+      Eigen::Quaterniond(p.linear()), p.translation(), Eigen::Quaterniond(bInverse.linear()),
+      bInverse.translation(), whitening});
+}
+
+// A rigid transform as Ceres parameter blocks: an Eigen quaternion (x, y, z, w) and a vector.
+struct PoseParameters {
+  explicit PoseParameters(const Rigid3& pose)
+      : rotation(Eigen::Quaterniond(pose.linear())), translation(pose.translation()) {}
+  Rigid3 ToRigid() const { return MakeRigid(rotation, translation); }
+  Eigen::Quaterniond rotation;
+  Eigen::Vector3d translation;
+};
+
+}  // namespace
+
+std::vector<Matrix6d> LoopWhitenings(const std::vector<HandEyeStation>& stations,
+                                     const Rigid3& shaftToShaftBody,
+                                     const Rigid3& emTrackerToEmBody, const StationNoise& noise) {
+  std::vector<Matrix6d> whitenings;
+  whitenings.reserve(stations.size());
+  for (const HandEyeStation& station : stations) {
+    whitenings.push_back(
+        Whitening(LoopCovariance(station, shaftToShaftBody, emTrackerToEmBody, noise)));
+  }
+  return whitenings;
+}
+
+double LoopCost(const std::vector<HandEyeStation>& stations, const Rigid3& shaftToShaftBody,
+                const Rigid3& emTrackerToEmBody, const std::vector<Matrix6d>& whitenings) {
+  double cost = 0.0;
+  for (std::size_t i = 0; i < stations.size(); ++i) {
+    cost += 0.5 * (whitenings[i] * LoopResidual(stations[i], shaftToShaftBody, emTrackerToEmBody))
+                      .squaredNorm();
+  }
+  return cost;
+}
+
+HandEyeRefinement RefineHandEye(const std::vector<HandEyeStation>& stations,
+                                const Rigid3& shaftToShaftBody, const Rigid3& emTrackerToEmBody,
+                                const HandEyeRefinementOptions& options) {
+  const std::vector<Matrix6d> whitenings =
+      LoopWhitenings(stations, shaftToShaftBody, emTrackerToEmBody, options.noise);
+  PoseParameters x(shaftToShaftBody), y(emTrackerToEmBody);
+  ceres::Problem problem;
+  for (std::size_t i = 0; i < stations.size(); ++i) {
+    problem.AddResidualBlock(MakeLoopCost(stations[i], whitenings[i]), nullptr,
+                             x.rotation.coeffs().data(), x.translation.data(),
+                             y.rotation.coeffs().data(), y.translation.data());
+  }
+  problem.SetManifold(x.rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
+  problem.SetManifold(y.rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
+
+  ceres::Solver::Options solverOptions;
+  solverOptions.linear_solver_type = ceres::DENSE_QR;
+  solverOptions.max_num_iterations = options.maxIterations;
+  solverOptions.function_tolerance = 1e-12;
+  solverOptions.parameter_tolerance = 1e-12;
+  solverOptions.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solverOptions, &problem, &summary);
+
+  HandEyeRefinement result;
+  result.shaftToShaftBody = x.ToRigid();
+  result.emTrackerToEmBody = y.ToRigid();
+  result.initialCost = summary.initial_cost;
+  result.finalCost = summary.final_cost;
+  result.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  result.converged = summary.termination_type == ceres::CONVERGENCE;
+  return result;
+}
+
+}  // namespace emtrust
