@@ -10,3 +10,11 @@ emtrust_add_benchmark(emtrust_tracking_benchmark
     TrackingBenchmark.cc
     ../Support/AllocationCounter.cc
   DEPENDS emtrust_tracking emtrust_synthetic)
+
+# Hand-eye calibration against OpenCV; shares the accuracy study with the accuracy test.
+emtrust_add_benchmark(emtrust_handeye_benchmark
+  SOURCES
+    HandEyeBenchmark.cc
+    ../Core/Calibration/HandEyeAccuracy.cc
+  DEPENDS emtrust_calibration emtrust_synthetic ${OpenCV_LIBS})
+target_include_directories(emtrust_handeye_benchmark SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -11,7 +11,6 @@
 #include "Core/Calibration/HandEyeCalibration.h"
 #include "Core/Calibration/HandEyeClosedForm.h"
 #include "Core/Calibration/HandEyeLoopNoise.h"
-#include "Support/PoseMatchers.h"
 #include "Support/SyntheticSetup.h"
 
 namespace emtrust::testing {
@@ -58,8 +57,12 @@ double Percentile(std::vector<double> values, double fraction) {
   return values[std::max<std::size_t>(rank, 1) - 1];
 }
 
-bool IsOpenCv(HandEyeMethod method) {
-  return method != HandEyeMethod::kEmTrust && method != HandEyeMethod::kEmTrustClosedForm;
+double TranslationError_mm(const Rigid3& estimate, const Rigid3& truth) {
+  return (estimate.translation() - truth.translation()).norm();
+}
+
+double RotationError_deg(const Rigid3& estimate, const Rigid3& truth) {
+  return DegFromRad(RotationAngle(Eigen::Matrix3d(estimate.linear().transpose() * truth.linear())));
 }
 
 std::vector<HandEyeStation> StudyStations(const AccuracyStudy& study, int trial, bool noiseFree,
@@ -119,6 +122,10 @@ Eigen::Matrix<double, 12, 12> FisherInformation(const std::vector<HandEyeStation
 }
 
 }  // namespace
+
+bool IsOpenCv(HandEyeMethod method) {
+  return method != HandEyeMethod::kEmTrust && method != HandEyeMethod::kEmTrustClosedForm;
+}
 
 const std::vector<HandEyeMethod>& AllHandEyeMethods() {
   static const std::vector<HandEyeMethod> methods{
@@ -229,8 +236,8 @@ std::vector<MethodAccuracy> RunAccuracyStudy(const AccuracyStudy& study,
     const auto stations = StudyStations(study, trial, false, &setup);
     for (std::size_t m = 0; m < methods.size(); ++m) {
       const Rigid3 x = EstimateShaftToShaftBody(methods[m], stations);
-      const double t = TranslationDistance_mm(x, setup.shaftToShaftBody);
-      const double r = DegFromRad(RotationDistance_rad(x, setup.shaftToShaftBody));
+      const double t = TranslationError_mm(x, setup.shaftToShaftBody);
+      const double r = RotationError_deg(x, setup.shaftToShaftBody);
       if (std::isnan(t) || std::isnan(r)) ++nanCounts[m];
       translation_mm[m].push_back(t);
       rotation_deg[m].push_back(r);

@@ -22,6 +22,7 @@ enum class HandEyeMethod {
 };
 
 const std::vector<HandEyeMethod>& AllHandEyeMethods();
+bool IsOpenCv(HandEyeMethod method);
 std::string NameOf(HandEyeMethod method);
 
 // X = ShaftToShaftBody by `method`; all NaN when the method fails (OpenCV throws or returns

@@ -51,9 +51,7 @@ const MethodAccuracy& AccuracyOf(const std::vector<MethodAccuracy>& accuracies,
 double BestOpenCvRotation_deg(const std::vector<MethodAccuracy>& accuracies) {
   double best = std::numeric_limits<double>::infinity();
   for (const MethodAccuracy& a : accuracies) {
-    if (a.method != HandEyeMethod::kEmTrust && a.method != HandEyeMethod::kEmTrustClosedForm) {
-      best = std::min(best, a.medianRotation_deg);
-    }
+    if (IsOpenCv(a.method)) best = std::min(best, a.medianRotation_deg);
   }
   return best;
 }
