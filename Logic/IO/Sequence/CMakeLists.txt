@@ -12,6 +12,7 @@ emtrust_add_library(emtrust_sequence
     NrrdHeader.cc
     PixelPayload.cc
     Sequence.cc
+    SequenceAppender.cc
     SequenceFormat.cc
     SequenceHeader.cc
     SequenceReader.cc

@@ -32,6 +32,16 @@ FilePointer OpenForReading(const std::string& path) {
   return file;
 }
 
+// The data file a header names; a failure names the header, where the name was found.
+FilePointer OpenDataFile(const std::string& headerPath, const std::string& dataPath) {
+  FilePointer file(std::fopen(dataPath.c_str(), "rb"));
+  if (!file) {
+    throw InputError(headerPath, "data file", "a readable data file " + dataPath,
+                     std::strerror(errno));
+  }
+  return file;
+}
+
 [[noreturn]] void ThrowUnterminated(std::string_view source) {
   throw InputError(source, "ElementDataFile",
                    "a last header line 'ElementDataFile = LOCAL' (or = <data file>)",
@@ -115,7 +125,7 @@ Sequence ReadSequence(const std::string& path) {
       return ReadPayload(LayoutOf(header, path), source);
     }
     const std::string dataPath = DataFilePath(path, header.dataFile);
-    const FilePointer dataFile = OpenForReading(dataPath);
+    const FilePointer dataFile = OpenDataFile(path, dataPath);
     FileSource source(dataFile.get(), {});
     return ReadPayload(LayoutOf(header, dataPath), source);
   });

@@ -15,7 +15,10 @@ struct SequenceWriteOptions {
 
 // Writes `sequence` as PLUS writes it, in the format that the extension of `path` names (.mha,
 // .nrrd), with the pixel data in the same file: the header fields in PLUS's order, then the
-// frame fields, then ElementDataFile = LOCAL (NRRD: a blank line) and the data. Numbers are
+// frame fields (sorted by name, as PLUS's std::map keeps them, the image status last), then
+// ElementDataFile = LOCAL (NRRD: a blank line) and the data. Header fields that PLUS always
+// writes are filled in when missing (MetaIO: AnatomicalOrientation = RAI, CenterOfRotation =
+// 0 0 0, UltrasoundImageOrientation = MFA; NRRD: ultrasound image orientation). Numbers are
 // written in the shortest form that reads back bit for bit. The file appears under `path` only
 // once complete (written under a temporary name, then renamed).
 // Throws std::invalid_argument when the sequence cannot be written so that ReadSequence gives it
