@@ -26,7 +26,7 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
   return s;
 }
 
-// Daniilidis 1999, eq. 31: [a − b, [a + b]×, 0, 0; a' − b', [a' + b']×, a − b, [a + b]×]
+// Daniilidis 1999: [a − b, [a + b]×, 0, 0; a' − b', [a' + b']×, a − b, [a + b]×]
 // applied to (q; q') is zero for the vector parts a, a', b, b' of A's and B's dual quaternions
 // (scalar parts of equal sign). The dual parts are divided by `scale_mm`.
 void AppendRows(const HandEyeMotion& m, double scale_mm, int row, Eigen::MatrixXd* t) {

@@ -23,10 +23,10 @@ struct StationNoise {
 };
 
 // First-order covariance of LoopResidual when each optical body and the EM sensor carry their
-// tracker's stated RMS noise (SyntheticSetup's model: the orientation perturbed about the
-// frame's own origin, the position by an isotropic error). Write r = (u; v) and let
-// σ² per axis be RMS²/3. With l_S the vector from the ShaftBody origin to the Shaft origin and
-// l_E the one from the EmBody origin to the Shaft origin, both in Shaft axes:
+// tracker's stated RMS noise, read as an isotropic orientation error about the frame's own
+// origin and an isotropic position error (as Testing's SyntheticSetup draws them). Write r = (u; v)
+// and let σ² per axis be RMS²/3. With l_S the vector from the ShaftBody origin to the Shaft origin
+// and l_E the one from the EmBody origin to the Shaft origin, both in Shaft axes:
 //   u = −l_S × ω_S + l_E × ω_E + (position errors of all three),  v = ω_S − ω_E − ω_B,
 // since a body's rotation error ω moves the shaft point by ω × (lever from the body's origin),
 // and the EM sensor's rotation is about the shaft point itself. Hence

@@ -6,17 +6,21 @@
 #include <ceres/rotation.h>
 #include <ceres/solver.h>
 
+#include "Core/Geometry/InputError.h"
+
 namespace emtrust {
 namespace {
 
 // Residual of one station: W · (t_δ; θ_δ) for the loop T_δ = B⁻¹ · Y⁻¹ · P · X of eq. 1,
 // with B = ShaftToEmTracker, P = ShaftBodyToEmBody, t_δ its translation (mm) and θ_δ its
-// rotation vector (rad). W is the station's whitening (HandEyeLoopNoise.h): with Wᵀ W = Σ⁻¹
-// for the first-order covariance Σ of (t_δ; θ_δ) under the trackers' noise, ½ Σᵢ ‖rᵢ‖² is the
-// negative log-likelihood, so its minimiser is the maximum-likelihood X and Y. In words: mm are
-// divided by the loop's translational σ (≈ 1.7 mm with the paper's figures: EM 1.4 mm, two
-// optical bodies of 0.4 mm and their rotation noise over the lever arms) and radians by its
-// rotational σ (≈ 0.53°: EM 0.5°, two optical bodies of 0.12°), lever-arm correlations included.
+// rotation vector (rad). t_δ = R_B⁻¹ R_Yᵀ (R_P x + p − y) + t_B⁻¹ is where the Shaft origin
+// lands after going round the loop, and R_δ = R_B⁻¹ R_Yᵀ R_P R_X. W is the station's whitening
+// (HandEyeLoopNoise.h): with Wᵀ W = Σ⁻¹ for the first-order covariance Σ of (t_δ; θ_δ) under the
+// trackers' noise, ½ Σᵢ ‖rᵢ‖² is the negative log-likelihood, so its minimiser is the
+// maximum-likelihood X and Y. In words: mm are divided by the loop's translational σ (≈ 1.6 mm with
+// the paper's figures: EM 1.4 mm, two optical bodies of 0.4 mm and their rotation noise over the
+// lever arms) and radians by its rotational σ (≈ 0.53°: EM 0.5°, two optical bodies of 0.12°),
+// lever-arm correlations included.
 struct LoopCostFunctor {
   template <typename T>
   bool operator()(const T* xRotation, const T* xTranslation, const T* yRotation,
@@ -27,10 +31,10 @@ struct LoopCostFunctor {
     const Eigen::Quaternion<T> rP = pRotation.cast<T>(), rBInverse = bInverseRotation.cast<T>();
     const Eigen::Quaternion<T> yInverse = rY.conjugate();
     const Eigen::Quaternion<T> rDelta = rBInverse * yInverse * rP * rX;
-    const Vector3 shaftInEmBody = rP * tX + pTranslation.cast<T>() - tY;
+    const Vector3 shaftFromEmTracker = rP * tX + pTranslation.cast<T>() - tY;  // EmBody axes
     Eigen::Matrix<T, 6, 1> loop;
     loop.template head<3>() =
-        rBInverse * (yInverse * shaftInEmBody) + bInverseTranslation.cast<T>();
+        rBInverse * (yInverse * shaftFromEmTracker) + bInverseTranslation.cast<T>();
     const T wxyz[4] = {rDelta.w(), rDelta.x(), rDelta.y(), rDelta.z()};
     ceres::QuaternionToAngleAxis(wxyz, loop.data() + 3);
     Eigen::Map<Eigen::Matrix<T, 6, 1>> whitened(residual);
@@ -89,6 +93,7 @@ double LoopCost(const std::vector<HandEyeStation>& stations, const Rigid3& shaft
 HandEyeRefinement RefineHandEye(const std::vector<HandEyeStation>& stations,
                                 const Rigid3& shaftToShaftBody, const Rigid3& emTrackerToEmBody,
                                 const HandEyeRefinementOptions& options) {
+  if (stations.empty()) throw InputError("hand-eye refinement", "stations", "at least 1", "0");
   const std::vector<Matrix6d> whitenings =
       LoopWhitenings(stations, shaftToShaftBody, emTrackerToEmBody, options.noise);
   PoseParameters x(shaftToShaftBody), y(emTrackerToEmBody);
