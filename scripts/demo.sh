@@ -25,4 +25,9 @@ echo "== 3. Distrust of every EM sample, redundancy-corrected tip (paper's eq. 3
   --output "$out/detection.csv" --json > "$out/detection.json"
 cat "$out/detection.json"
 
+echo "== 4. The same with the rigid variant of the correction, which also corrects the lever arm"
+"$emtrust" detect "$out/freehand.igs.mha" --calibration "$out/calibration.xml" \
+  --redundancy-method Rigid --output "$out/detection-rigid.csv" --json > "$out/detection-rigid.json"
+cat "$out/detection-rigid.json"
+
 echo "== Results are in $out (calibration.xml, detection.csv, freehand.igs.mha, ...)"

@@ -1,0 +1,9 @@
+# End-to-end tests of the `emtrust` tool: the real binary on real files.
+emtrust_add_test(emtrust_cli_test
+  SOURCES
+    CliTest.cc
+  DEPENDS emtrust_plusconfig emtrust_sequence emtrust_synthetic_sequence)
+target_compile_definitions(emtrust_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
+  EMTRUST_SYNTHESIZE_EXECUTABLE="$<TARGET_FILE:emtrust_synthesize>")
+add_dependencies(emtrust_cli_test emtrust emtrust_synthesize)

@@ -17,3 +17,14 @@ emtrust_add_library(emtrust_synthetic
     SyntheticSetup.cc
   DEPENDS emtrust_geometry emtrust_tracking)
 target_include_directories(emtrust_synthetic PUBLIC "${PROJECT_SOURCE_DIR}/Testing")
+
+# Synthetic recordings as PLUS sequences, and the generator the demo and CLI tests run.
+emtrust_add_library(emtrust_synthetic_sequence
+  SOURCES
+    SyntheticSequence.cc
+  DEPENDS emtrust_synthetic emtrust_sequence)
+target_include_directories(emtrust_synthetic_sequence PUBLIC "${PROJECT_SOURCE_DIR}/Testing")
+
+add_executable(emtrust_synthesize SynthesizeMain.cc)
+target_link_libraries(emtrust_synthesize PRIVATE emtrust_synthetic_sequence emtrust_plusconfig
+                                                 CLI11::CLI11 emtrust_warnings)

@@ -61,7 +61,7 @@ SyntheticDistortion MetalAt(double t, const Rigid3& shaft, std::string* label) {
     *label = "static";
     DistortionSource plate;
     plate.position_mm = Eigen::Vector3d(280.0, 0.0, -190.0);
-    plate.translationAt50mm_mm = 60.0;
+    plate.translationAt50mm_mm = 100.0;
     plate.rotationAt50mm_deg = 25.0;
     plate.rotationAxis = Eigen::Vector3d(1.0, 0.3, 0.0);
     return SyntheticDistortion({plate});
@@ -72,8 +72,8 @@ SyntheticDistortion MetalAt(double t, const Rigid3& shaft, std::string* label) {
   const double distance_mm = 20.0 + 180.0 * std::abs(2.0 * phase - 1.0);
   DistortionSource rod;
   rod.position_mm = shaft.translation() + shaft.linear() * Eigen::Vector3d(distance_mm, 0.0, 12.0);
-  rod.translationAt50mm_mm = 0.8;
-  rod.rotationAt50mm_deg = 0.3;
+  rod.translationAt50mm_mm = 1.0;
+  rod.rotationAt50mm_deg = 0.4;
   rod.rotationAxis = shaft.linear() * Eigen::Vector3d(0.0, 1.0, 0.2);
   return SyntheticDistortion({rod});
 }

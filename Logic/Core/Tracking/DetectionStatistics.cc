@@ -28,25 +28,40 @@ void ErrorStatistics::Add(double error) {
   maximum = std::max(maximum, error);
 }
 
+ErrorStatistics& ErrorStatistics::operator+=(const ErrorStatistics& other) {
+  count += other.count;
+  sum += other.sum;
+  sumOfSquares += other.sumOfSquares;
+  maximum = std::max(maximum, other.maximum);
+  return *this;
+}
+
 double ErrorStatistics::mean() const { return count == 0 ? 0.0 : sum / double(count); }
 
 double ErrorStatistics::rms() const {
   return count == 0 ? 0.0 : std::sqrt(sumOfSquares / double(count));
 }
 
-void DetectionTable::Add(const std::string& distortion, bool flagged, double trueError_mm) {
+void DetectionTable::Add(const std::string& distortion, bool flagged, double trueError_mm,
+                         double correctedError_mm) {
   auto row = std::find_if(rows_.begin(), rows_.end(),
-                          [&](const auto& entry) { return entry.first == distortion; });
+                          [&](const DetectionRow& r) { return r.distortion == distortion; });
   if (row == rows_.end()) {
-    rows_.emplace_back(distortion, DetectionCounts{});
+    rows_.push_back(DetectionRow{distortion, {}, {}, {}});
     row = rows_.end() - 1;
   }
-  row->second.Add(flagged, trueError_mm > errorLimit_mm_);
+  row->counts.Add(flagged, trueError_mm > errorLimit_mm_);
+  row->error.Add(trueError_mm);
+  row->correctedError.Add(correctedError_mm);
 }
 
-DetectionCounts DetectionTable::Overall() const {
-  DetectionCounts overall;
-  for (const auto& row : rows_) overall += row.second;
+DetectionRow DetectionTable::Overall() const {
+  DetectionRow overall{"overall", {}, {}, {}};
+  for (const DetectionRow& row : rows_) {
+    overall.counts += row.counts;
+    overall.error += row.error;
+    overall.correctedError += row.correctedError;
+  }
   return overall;
 }
 

@@ -26,8 +26,17 @@ struct ErrorStatistics {
   double sumOfSquares = 0.0;
   double maximum = 0.0;
   void Add(double error);
+  ErrorStatistics& operator+=(const ErrorStatistics& other);
   double mean() const;
   double rms() const;
+};
+
+// Detection outcomes and tip errors for one kind of distortion.
+struct DetectionRow {
+  std::string distortion;
+  DetectionCounts counts;
+  ErrorStatistics error;           // true error of the raw measurement
+  ErrorStatistics correctedError;  // true error after correction
 };
 
 // Detection outcomes per kind of distortion ("none", "static", "dynamic", ...), in order of
@@ -35,14 +44,15 @@ struct ErrorStatistics {
 class DetectionTable {
  public:
   explicit DetectionTable(double errorLimit_mm = 2.0) : errorLimit_mm_(errorLimit_mm) {}
-  void Add(const std::string& distortion, bool flagged, double trueError_mm);
+  void Add(const std::string& distortion, bool flagged, double trueError_mm,
+           double correctedError_mm);
   double errorLimit_mm() const { return errorLimit_mm_; }
-  const std::vector<std::pair<std::string, DetectionCounts>>& rows() const { return rows_; }
-  DetectionCounts Overall() const;
+  const std::vector<DetectionRow>& rows() const { return rows_; }
+  DetectionRow Overall() const;  // all rows pooled, named "overall"
 
  private:
   double errorLimit_mm_;
-  std::vector<std::pair<std::string, DetectionCounts>> rows_;
+  std::vector<DetectionRow> rows_;
 };
 
 }  // namespace emtrust

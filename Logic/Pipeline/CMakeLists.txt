@@ -1,0 +1,6 @@
+# Logic/Pipeline: the online logic behind a host-neutral interface, and its offline twin that
+# runs over recordings.
+emtrust_add_library(emtrust_pipeline
+  SOURCES
+    RecordingDetector.cc
+  DEPENDS emtrust_tracking emtrust_sequence)

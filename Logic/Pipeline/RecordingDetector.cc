@@ -1,0 +1,59 @@
+#include "Pipeline/RecordingDetector.h"
+
+namespace emtrust {
+
+RecordingDetector::RecordingDetector(const DistrustSettings& settings, std::string sourceName)
+    : settings_(settings), sourceName_(std::move(sourceName)) {}
+
+TransformStatus RecordingDetector::Pose(const SequenceFrame& frame, std::size_t index,
+                                        const char* name, Rigid3* pose,
+                                        const std::function<void(const std::string&)>& warn) {
+  const SequenceTransform* transform = FindTransform(frame, name);
+  if (transform == nullptr) return TransformStatus::kMissing;
+  if (!IsValid(transform->status)) return transform->status;
+  RigidCheck check;
+  const RigidTolerance tolerance;
+  if (TryMakeRigid(transform->matrix, tolerance, pose, &check)) return transform->status;
+  ++nonRigidTransforms_;
+  warn(sourceName_ + ": frame " + std::to_string(index) + ": " + name +
+       "Transform: expected a rigid transform, got a matrix whose " + Describe(check, tolerance) +
+       "; taken as INVALID");
+  return TransformStatus::kInvalid;
+}
+
+void RecordingDetector::Run(const Sequence& recording,
+                            const std::function<void(const FrameDetection&)>& onFrame,
+                            const std::function<void(const std::string&)>& warn,
+                            const std::function<void(std::size_t)>& progress) {
+  DistrustMonitor monitor(settings_);
+  for (std::size_t i = 0; i < recording.frameCount(); ++i) {
+    const SequenceFrame& frame = recording.frame(i);
+    const double time_s = frame.timestamp_s;
+    Rigid3 pose;
+    TransformStatus status = Pose(frame, i, names::kShaftBodyToTracker, &pose, warn);
+    if (status != TransformStatus::kMissing) monitor.AddShaftBodyToTracker(time_s, pose, status);
+    status = Pose(frame, i, names::kEmBodyToTracker, &pose, warn);
+    if (status != TransformStatus::kMissing) monitor.AddEmBodyToTracker(time_s, pose, status);
+
+    Rigid3 shaft;
+    const TransformStatus shaftStatus = Pose(frame, i, names::kShaftToEmTracker, &shaft, warn);
+    if (FindTransform(frame, names::kShaftToEmTracker) == nullptr) continue;
+    Rigid3 tip;
+    const TransformStatus tipStatus = Pose(frame, i, names::kTipToEmTracker, &tip, warn);
+
+    FrameDetection detection;
+    detection.frameIndex = i;
+    detection.frame = &frame;
+    monitor.Evaluate(time_s, shaft, shaftStatus, &tip, tipStatus, &detection.sample);
+    Rigid3 truth;
+    const SequenceTransform* truthTransform = FindTransform(frame, names::kTipTrueToTracker);
+    if (truthTransform != nullptr && IsValid(truthTransform->status) &&
+        TryMakeRigid(truthTransform->matrix, RigidTolerance(), &truth, nullptr)) {
+      detection.tipTrueToTracker = &truth;
+    }
+    onFrame(detection);
+    if (progress) progress(i + 1);
+  }
+}
+
+}  // namespace emtrust

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include "Core/Tracking/DistrustMonitor.h"
+#include "IO/Sequence/Sequence.h"
+
+namespace emtrust {
+
+// PLUS names of the transforms EMTrust reads from a recording (ARCHITECTURE §1).
+namespace names {
+inline constexpr const char* kShaftBodyToTracker = "ShaftBodyToTracker";
+inline constexpr const char* kEmBodyToTracker = "EmBodyToTracker";
+inline constexpr const char* kShaftToEmTracker = "ShaftToEmTracker";
+inline constexpr const char* kTipToEmTracker = "TipToEmTracker";
+inline constexpr const char* kTipTrueToTracker = "TipTrueToTracker";  // simulator ground truth
+}  // namespace names
+
+// The distrust result for one recorded frame with a shaft-sensor sample.
+struct FrameDetection {
+  std::size_t frameIndex = 0;
+  SampleResult sample;
+  const SequenceFrame* frame = nullptr;      // the recorded frame
+  const Rigid3* tipTrueToTracker = nullptr;  // ground truth when the recording has it
+};
+
+// Offline error detection over a PLUS recording: each frame's optical poses go into the
+// distrust monitor, then each frame's shaft-sensor sample is evaluated, exactly as the online
+// logic does it with live streams. A transform that is not rigid is treated as INVALID and
+// reported through `warn` (file, frame, name and what was wrong).
+class RecordingDetector {
+ public:
+  RecordingDetector(const DistrustSettings& settings, std::string sourceName);
+
+  void Run(const Sequence& recording, const std::function<void(const FrameDetection&)>& onFrame,
+           const std::function<void(const std::string&)>& warn,
+           const std::function<void(std::size_t)>& progress = {});
+
+  std::size_t nonRigidTransforms() const { return nonRigidTransforms_; }
+
+ private:
+  // The frame's transform `name` as a rigid pose, with its status (kMissing when absent,
+  // kInvalid when not rigid).
+  TransformStatus Pose(const SequenceFrame& frame, std::size_t index, const char* name,
+                       Rigid3* pose, const std::function<void(const std::string&)>& warn);
+
+  DistrustSettings settings_;
+  std::string sourceName_;
+  std::size_t nonRigidTransforms_ = 0;
+};
+
+}  // namespace emtrust

@@ -1,0 +1,13 @@
+#pragma once
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace emtrust::cli {
+
+// Each verb of the `emtrust` tool registers its subcommand, options and action here.
+void AddCalibrateCommand(CLI::App& app);
+void AddDetectCommand(CLI::App& app);
+
+}  // namespace emtrust::cli

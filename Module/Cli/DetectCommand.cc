@@ -1,0 +1,170 @@
+// emtrust detect RECORDING --calibration CALIB.xml --output OUT.csv|OUT.igs.mha [--json]
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+
+#include "Commands.h"
+#include "Core/Geometry/InputError.h"
+#include "Core/Tracking/DetectionStatistics.h"
+#include "CsvWriter.h"
+#include "DetectionOutput.h"
+#include "IO/Config/CalibrationFile.h"
+#include "JsonWriter.h"
+#include "Pipeline/RecordingDetector.h"
+#include "Progress.h"
+#include "RecordingInput.h"
+
+namespace emtrust::cli {
+namespace {
+
+struct DetectArguments {
+  std::string recording;
+  std::string calibration;
+  std::string output;
+  bool json = false;
+  double errorLimit_mm = 2.0;
+  std::string redundancyMethod;  // empty: the calibration file's
+};
+
+// What the summary reports: state counts, and against ground truth when the recording has it.
+struct DetectSummary {
+  long samples = 0;
+  long ok = 0;
+  long distorted = 0;
+  long unknown = 0;
+  DetectionTable table;
+
+  explicit DetectSummary(double errorLimit_mm) : table(errorLimit_mm) {}
+  void Add(const FrameDetection& detection);
+  void Print(const DistrustSettings& settings) const;
+  std::string Json(const DistrustSettings& settings) const;
+};
+
+void DetectSummary::Add(const FrameDetection& detection) {
+  const SampleResult& sample = detection.sample;
+  ++samples;
+  ++(sample.state == TrustState::kOk          ? ok
+     : sample.state == TrustState::kDistorted ? distorted
+                                              : unknown);
+  if (detection.tipTrueToTracker == nullptr || !sample.hasTip ||
+      sample.state == TrustState::kUnknown) {
+    return;
+  }
+  const Eigen::Vector3d truth = detection.tipTrueToTracker->translation();
+  const std::string* distortion = FindField(detection.frame->fields, "Distortion");
+  table.Add(distortion != nullptr ? *distortion : "all", sample.state == TrustState::kDistorted,
+            (sample.tipToTracker.translation() - truth).norm(),
+            (sample.tipRedundToTracker.translation() - truth).norm());
+}
+
+void PrintRow(const DetectionRow& row) {
+  const DetectionCounts& c = row.counts;
+  std::fprintf(stderr, "  %-10s %-9s %6.1f%% %6.1f%%   %9.2f %9.2f\n", row.distortion.c_str(),
+               "positive", 100 * c.Share(c.truePositive), 100 * c.Share(c.falsePositive),
+               row.error.rms(), row.correctedError.rms());
+  std::fprintf(stderr, "  %-10s %-9s %6.1f%% %6.1f%%   %9.2f %9.2f\n", "", "negative",
+               100 * c.Share(c.trueNegative), 100 * c.Share(c.falseNegative), row.error.maximum,
+               row.correctedError.maximum);
+}
+
+void DetectSummary::Print(const DistrustSettings& settings) const {
+  const double share = samples == 0 ? 0.0 : 100.0 * distorted / double(samples);
+  std::fprintf(stderr,
+               "emtrust detect: %ld EM samples: %ld OK, %ld DISTORTED (%.1f%%), %ld UNKNOWN; "
+               "threshold %.3f\n",
+               samples, ok, distorted, share, unknown, settings.threshold);
+  if (table.rows().empty()) return;
+  std::fprintf(stderr,
+               "emtrust detect: detection against a true tip error > %.1f mm (layout of "
+               "Feuerstein 2008, Table 1),\n"
+               "  and the tip position error in mm, RMS (first line) and maximum (second line),\n"
+               "  raw and %s-corrected:\n"
+               "  %-10s %-9s %7s %7s   %9s %9s\n",
+               table.errorLimit_mm(), ToString(settings.redundancyMethod), "distortion", "", "true",
+               "false", "raw", "corrected");
+  for (const DetectionRow& row : table.rows()) PrintRow(row);
+  PrintRow(table.Overall());
+}
+
+std::string DetectSummary::Json(const DistrustSettings& settings) const {
+  JsonObject json;
+  json.Integer("Samples", samples)
+      .Integer("Ok", ok)
+      .Integer("Distorted", distorted)
+      .Integer("Unknown", unknown)
+      .Number("DistrustThreshold", settings.threshold);
+  if (!table.rows().empty()) {
+    const DetectionRow all = table.Overall();
+    const DetectionCounts& c = all.counts;
+    json.Number("TipErrorRms_mm", all.error.rms())
+        .Number("TipRedundErrorRms_mm", all.correctedError.rms())
+        .Number("TruePositive", c.Share(c.truePositive))
+        .Number("FalsePositive", c.Share(c.falsePositive))
+        .Number("TrueNegative", c.Share(c.trueNegative))
+        .Number("FalseNegative", c.Share(c.falseNegative));
+  }
+  return json.str();
+}
+
+void RunDetect(const DetectArguments& arguments) {
+  DistrustSettings settings = MakeDistrustSettings(
+      ReadCalibration(PlusConfiguration::Load(arguments.calibration)), arguments.calibration);
+  if (!arguments.redundancyMethod.empty() &&
+      !ParseRedundancyMethod(arguments.redundancyMethod.c_str(), &settings.redundancyMethod)) {
+    throw InputError("--redundancy-method", "", "Paper or Rigid", arguments.redundancyMethod);
+  }
+  const Sequence recording = ReadRecording(arguments.recording, "detect");
+  std::unique_ptr<DetectionOutput> output = OpenDetectionOutput(arguments.output, recording);
+
+  DetectSummary summary(arguments.errorLimit_mm);
+  Progress progress("emtrust detect", recording.frameCount());
+  int warnings = 0;
+  RecordingDetector detector(settings, arguments.recording);
+  detector.Run(
+      recording,
+      [&](const FrameDetection& detection) {
+        output->Add(detection);
+        summary.Add(detection);
+      },
+      [&](const std::string& message) {
+        if (++warnings <= 5) Warn("detect", message);
+      },
+      [&](std::size_t done) { progress.Update(done); });
+  if (warnings > 5) Warn("detect", std::to_string(warnings) + " non-rigid transforms in all");
+  output->Close();
+  summary.Print(settings);
+  Warn("detect", "wrote " + arguments.output);
+  if (arguments.json) std::printf("%s\n", summary.Json(settings).c_str());
+}
+
+}  // namespace
+
+void AddDetectCommand(CLI::App& app) {
+  auto arguments = std::make_shared<DetectArguments>();
+  CLI::App* detect = app.add_subcommand(
+      "detect",
+      "Compute the distrust of every shaft-sensor sample of a recording and correct the tip "
+      "sensor by redundancy. Writes one CSV row per frame with ShaftToEmTracker, or, for an "
+      ".igs.mha/.igs.nrrd output, the recording with the results added to each frame.");
+  detect->add_option("RECORDING", arguments->recording, "PLUS sequence file (.igs.mha/.igs.nrrd)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  detect
+      ->add_option("--calibration", arguments->calibration,
+                   "Calibration file from emtrust calibrate handeye")
+      ->required()
+      ->check(CLI::ExistingFile);
+  detect->add_option("--output", arguments->output, "OUT.csv, or OUT.igs.mha / OUT.igs.nrrd")
+      ->required();
+  detect->add_flag("--json", arguments->json, "Print a JSON summary on standard output");
+  detect
+      ->add_option("--error-limit", arguments->errorLimit_mm,
+                   "True tip error in mm above which a sample counts as erroneous in the "
+                   "summary (recordings with ground truth only)")
+      ->capture_default_str();
+  detect->add_option("--redundancy-method", arguments->redundancyMethod,
+                     "Tip correction: Paper (eq. 3-4) or Rigid; default: the calibration's");
+  detect->callback([arguments] { RunDetect(*arguments); });
+}
+
+}  // namespace emtrust::cli

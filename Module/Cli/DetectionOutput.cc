@@ -1,0 +1,120 @@
+#include "DetectionOutput.h"
+
+#include <algorithm>
+
+#include "Core/Geometry/MatrixText.h"
+#include "CsvWriter.h"
+#include "IO/Sequence/SequenceWriter.h"
+
+namespace emtrust::cli {
+namespace {
+
+bool EndsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::vector<std::string> CsvHeader() {
+  std::vector<std::string> header{
+      "Timestamp", "Distrust", "DistrustTranslation_mm", "DistrustRotation_deg", "State", "Reason"};
+  for (const char* matrix : {"TipToTracker", "TipRedundToTracker"}) {
+    for (std::string& column : CsvWriter::MatrixColumns(matrix)) header.push_back(column);
+  }
+  return header;
+}
+
+class CsvOutput : public DetectionOutput {
+ public:
+  explicit CsvOutput(const std::string& path) : csv_(path, CsvHeader()) {}
+
+  void Add(const FrameDetection& detection) override {
+    const SampleResult& sample = detection.sample;
+    csv_.Number(sample.time_s);
+    if (sample.state == TrustState::kUnknown) {
+      csv_.Empty(3);
+    } else {
+      csv_.Number(sample.distrust.value)
+          .Number(sample.distrust.translation_mm)
+          .Number(sample.distrust.rotation_deg);
+    }
+    csv_.Text(ToString(sample.state)).Text(sample.reason);
+    if (sample.hasTip) {
+      csv_.Matrix(sample.tipToTracker.matrix()).Matrix(sample.tipRedundToTracker.matrix());
+    } else {
+      csv_.Empty(32);
+    }
+    csv_.EndRow();
+  }
+
+  void Close() override { csv_.Close(); }
+
+ private:
+  CsvWriter csv_;
+};
+
+// Replaces the field or transform when the recording has it already (a file that was annotated
+// before), so that running detect twice does not duplicate names.
+void SetField(SequenceFrame& frame, const char* name, std::string value) {
+  for (SequenceField& field : frame.fields) {
+    if (field.name == name) {
+      field.value = std::move(value);
+      return;
+    }
+  }
+  frame.fields.push_back({name, std::move(value)});
+}
+
+void SetTransform(SequenceFrame& frame, const char* name, const Rigid3& pose, bool valid) {
+  const TransformStatus status = valid ? TransformStatus::kOk : TransformStatus::kInvalid;
+  if (SequenceTransform* existing = FindTransform(frame, name)) {
+    *existing = SequenceTransform{name, pose.matrix(), status};
+  } else {
+    frame.transforms.push_back(SequenceTransform{name, pose.matrix(), status});
+  }
+}
+
+class SequenceOutput : public DetectionOutput {
+ public:
+  SequenceOutput(std::string path, const Sequence& recording)
+      : path_(std::move(path)), annotated_(recording) {}
+
+  void Add(const FrameDetection& detection) override {
+    const SampleResult& sample = detection.sample;
+    SequenceFrame& frame = annotated_.frame(detection.frameIndex);
+    const bool known = sample.state != TrustState::kUnknown;
+    auto number = [&](const char* name, double value) {
+      SetField(frame, name, known ? FormatNumber(value) : std::string("nan"));
+    };
+    number("Distrust", sample.distrust.value);
+    number("DistrustTranslation_mm", sample.distrust.translation_mm);
+    number("DistrustRotation_deg", sample.distrust.rotation_deg);
+    SetField(frame, "State", ToString(sample.state));
+    // An empty field value is not valid MetaIO, so a frame without a reason has no Reason field.
+    if (sample.reason[0] != '\0') {
+      SetField(frame, "Reason", sample.reason);
+    } else {
+      frame.fields.erase(std::remove_if(frame.fields.begin(), frame.fields.end(),
+                                        [](const SequenceField& f) { return f.name == "Reason"; }),
+                         frame.fields.end());
+    }
+    SetTransform(frame, "ShaftToTracker", sample.shaftToTracker, known);
+    SetTransform(frame, "TipToTracker", sample.tipToTracker, known && sample.hasTip);
+    SetTransform(frame, "TipRedundToTracker", sample.tipRedundToTracker, known && sample.hasTip);
+  }
+
+  void Close() override { WriteSequence(path_, annotated_); }
+
+ private:
+  std::string path_;
+  Sequence annotated_;
+};
+
+}  // namespace
+
+std::unique_ptr<DetectionOutput> OpenDetectionOutput(const std::string& path,
+                                                     const Sequence& recording) {
+  if (EndsWith(path, ".csv")) return std::make_unique<CsvOutput>(path);
+  return std::make_unique<SequenceOutput>(path, recording);
+}
+
+}  // namespace emtrust::cli

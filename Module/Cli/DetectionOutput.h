@@ -1,0 +1,25 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "IO/Sequence/Sequence.h"
+#include "Pipeline/RecordingDetector.h"
+
+namespace emtrust::cli {
+
+// Where `emtrust detect` puts its per-frame results.
+class DetectionOutput {
+ public:
+  virtual ~DetectionOutput() = default;
+  virtual void Add(const FrameDetection& detection) = 0;
+  virtual void Close() = 0;  // throws InputError naming the file when it cannot be written
+};
+
+// A CSV table for "*.csv", otherwise a copy of `recording` with the results as per-frame fields
+// (Distrust, DistrustTranslation_mm, DistrustRotation_deg, State, Reason) and transforms
+// (ShaftToTracker, TipToTracker, TipRedundToTracker), written in the format the name says.
+std::unique_ptr<DetectionOutput> OpenDetectionOutput(const std::string& path,
+                                                     const Sequence& recording);
+
+}  // namespace emtrust::cli

@@ -1,0 +1,54 @@
+#include "RecordingInput.h"
+
+#include <cstdio>
+
+#include "IO/Sequence/SequenceReader.h"
+#include "Pipeline/RecordingDetector.h"
+
+namespace emtrust::cli {
+
+void Warn(const char* verb, const std::string& message) {
+  std::fprintf(stderr, "emtrust %s: %s\n", verb, message.c_str());
+}
+
+Sequence ReadRecording(const std::string& path, const char* verb) {
+  Sequence recording = ReadSequence(path);
+  Warn(verb, path + ": " + std::to_string(recording.frameCount()) + " frames");
+  return recording;
+}
+
+namespace {
+
+bool RigidPose(const SequenceFrame& frame, std::size_t index, const char* name,
+               const std::string& path, Rigid3* pose) {
+  const SequenceTransform* transform = FindTransform(frame, name);
+  if (transform == nullptr || !IsValid(transform->status)) return false;
+  RigidCheck check;
+  if (TryMakeRigid(transform->matrix, RigidTolerance(), pose, &check)) return true;
+  Warn("calibrate", path + ": frame " + std::to_string(index) + ": " + name +
+                        "Transform: expected a rigid transform, got a matrix whose " +
+                        Describe(check, RigidTolerance()) + "; frame skipped");
+  return false;
+}
+
+}  // namespace
+
+std::vector<HandEyeStation> StationsOf(const Sequence& recording, const std::string& path,
+                                       int* skipped) {
+  std::vector<HandEyeStation> stations;
+  *skipped = 0;
+  for (std::size_t i = 0; i < recording.frameCount(); ++i) {
+    const SequenceFrame& frame = recording.frame(i);
+    HandEyeStation station;
+    if (RigidPose(frame, i, names::kShaftBodyToTracker, path, &station.shaftBodyToTracker) &&
+        RigidPose(frame, i, names::kEmBodyToTracker, path, &station.emBodyToTracker) &&
+        RigidPose(frame, i, names::kShaftToEmTracker, path, &station.shaftToEmTracker)) {
+      stations.push_back(station);
+    } else {
+      ++*skipped;
+    }
+  }
+  return stations;
+}
+
+}  // namespace emtrust::cli

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "Core/Calibration/HandEyeStation.h"
+#include "IO/Sequence/Sequence.h"
+
+namespace emtrust::cli {
+
+// Reads a PLUS sequence file, saying on standard error how much was read.
+Sequence ReadRecording(const std::string& path, const char* verb);
+
+// The hand-eye stations of a recording: every frame whose ShaftBodyToTracker, EmBodyToTracker
+// and ShaftToEmTracker are all present, valid and rigid. Frames that fail are counted in
+// `skipped`, and non-rigid matrices are reported once each on standard error.
+std::vector<HandEyeStation> StationsOf(const Sequence& recording, const std::string& path,
+                                       int* skipped);
+
+// Prints "emtrust <verb>: <message>" on standard error.
+void Warn(const char* verb, const std::string& message);
+
+}  // namespace emtrust::cli

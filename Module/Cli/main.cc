@@ -1,0 +1,27 @@
+// emtrust: the EMTrust command-line tool (ARCHITECTURE §4). Every verb exits non-zero with one
+// line naming the file and the problem on bad input.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "Commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "EMTrust: online detection and correction of electromagnetic tracking errors of a "
+      "laparoscopic ultrasound transducer (Feuerstein et al. 2008)",
+      "emtrust"};
+  app.require_subcommand(1);
+  emtrust::cli::AddCalibrateCommand(app);
+  emtrust::cli::AddDetectCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  } catch (const std::exception& error) {
+    // InputError for bad input; the IO layer's runtime_error for a file that cannot be written.
+    std::fprintf(stderr, "emtrust: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}
