@@ -361,7 +361,9 @@ void NrrdHeaderParser::ParseSpace() {
   for (std::size_t axis = 0; axis < 2; ++axis) {
     const Eigen::Vector3d vector = ParseSpaceVector(directions, words[first + axis], dimension);
     const double length = vector.norm();
-    if (length == 0.0) Fail(directions, "non-zero axis vectors");
+    if (!(length > 0.0 && std::isfinite(length))) {
+      Fail(directions, "non-zero axis vectors of finite length");
+    }
     geometry.spacing[axis] = length;
     geometry.direction.col(axis) = vector / length;
   }

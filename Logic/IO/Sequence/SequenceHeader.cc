@@ -92,8 +92,9 @@ bool SplitFrameFieldKey(std::string_view key, std::string_view source, std::size
   std::size_t digits = 0;
   while (digits < rest.size() && std::isdigit(static_cast<unsigned char>(rest[digits]))) ++digits;
   std::uint64_t index = 0;
+  // The name may not start with a blank: a writer could not give it back.
   if (digits == 0 || digits == rest.size() || rest[digits] != '_' || digits + 1 == rest.size() ||
-      !ParseCount(rest.substr(0, digits), &index) ||
+      rest[digits + 1] == ' ' || !ParseCount(rest.substr(0, digits), &index) ||
       index > std::numeric_limits<std::size_t>::max()) {
     ThrowAtLine(source, line, key, "a frame field name Seq_Frame<index>_<name>", Quoted(key));
   }

@@ -163,6 +163,10 @@ TEST_F(CorruptSequenceTest, FrameFieldsAreChecked) {
                     {"Seq_FrameX_Timestamp", "Seq_Frame<index>_<name>"}));
   EXPECT_TRUE(ReadFailsWith(TrackerOnly(1, "Seq_Frame0000_Timestamp = 1\nSeq_Frame0000_ = 1\n"),
                             {"Seq_Frame<index>_<name>"}));
+  // Found by the fuzzer: the writer could not give such a name back.
+  EXPECT_TRUE(
+      ReadFailsWith(TrackerOnly(1, "Seq_Frame0000_Timestamp = 1\nSeq_Frame0000_ Name = 1\n"),
+                    {"Seq_Frame<index>_<name>"}));
 }
 
 TEST_F(CorruptSequenceTest, HeaderLinesAreChecked) {

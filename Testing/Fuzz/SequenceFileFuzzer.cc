@@ -1,0 +1,70 @@
+// libFuzzer target for the sequence file reader: the input bytes are a sequence file (MetaIO or
+// NRRD, told apart by content). Rejecting them with InputError is fine; anything else that
+// escapes, a crash or a sanitizer report is a bug. What the reader accepts must also write and
+// read back the same, which keeps reader and writer agreeing on what a valid file is.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include "Core/Geometry/InputError.h"
+#include "IO/Sequence/SequenceReader.h"
+#include "IO/Sequence/SequenceWriter.h"
+
+namespace {
+
+bool SameBits(double a, double b) {
+  return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+bool SameFrames(const emtrust::Sequence& a, const emtrust::Sequence& b) {
+  if (a.frameCount() != b.frameCount() || a.pixels() != b.pixels()) return false;
+  for (std::size_t i = 0; i < a.frameCount(); ++i) {
+    const emtrust::SequenceFrame& x = a.frame(i);
+    const emtrust::SequenceFrame& y = b.frame(i);
+    if (!SameBits(x.timestamp_s, y.timestamp_s) || x.frameNumber != y.frameNumber ||
+        x.unfilteredTimestamp_s.has_value() != y.unfilteredTimestamp_s.has_value() ||
+        (x.unfilteredTimestamp_s &&
+         !SameBits(*x.unfilteredTimestamp_s, *y.unfilteredTimestamp_s)) ||
+        x.imageStatus != y.imageStatus || x.transforms.size() != y.transforms.size() ||
+        x.fields.size() != y.fields.size()) {
+      return false;
+    }
+    for (const emtrust::SequenceField& field : x.fields) {
+      const std::string* value = emtrust::FindField(y.fields, field.name);
+      if (value == nullptr || *value != field.value) return false;
+    }
+    // By name: the writer puts transforms in PLUS's order, sorted by field name.
+    for (const emtrust::SequenceTransform& transform : x.transforms) {
+      const emtrust::SequenceTransform* other = emtrust::FindTransform(y, transform.name);
+      if (other == nullptr || other->status != transform.status) return false;
+      for (int k = 0; k < 16; ++k) {
+        if (!SameBits(transform.matrix(k / 4, k % 4), other->matrix(k / 4, k % 4))) return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  // A detached data file gets the input itself, so that those paths are fuzzed too.
+  const auto loadDataFile = [&](const std::string&) { return std::string(bytes); };
+  emtrust::Sequence sequence;
+  try {
+    sequence = emtrust::ParseSequence(bytes, "fuzz input", loadDataFile);
+  } catch (const emtrust::InputError&) {
+    return 0;
+  }
+  const emtrust::SequenceFormat format = emtrust::DetectFormat(bytes);
+  for (const bool compress : {false, true}) {
+    const std::string written = emtrust::FormatSequence(sequence, format, {compress});
+    if (!SameFrames(sequence, emtrust::ParseSequence(written, "rewritten"))) std::abort();
+  }
+  return 0;
+}
