@@ -7,5 +7,7 @@ emtrust_add_library(emtrust_calibration
     HandEyeLoopNoise.cc
     HandEyeRefinement.cc
     HandEyeStation.cc
+    HandEyeStaticRefinement.cc
+    HandEyeTransmitter.cc
   DEPENDS emtrust_geometry emtrust_tracking
   PRIVATE_DEPENDS Ceres::ceres)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "Core/Calibration/HandEyeStaticRefinement.h"
 #include "Core/Geometry/InputError.h"
 
 namespace emtrust {
@@ -27,6 +28,12 @@ void SetResiduals(const std::vector<HandEyeStation>& stations, double rotationWe
   result->residualRms_deg = std::sqrt(sum_deg2 / stations.size());
 }
 
+TransmitterModel ChosenModel(TransmitterModel requested, const EmBodySpread& spread,
+                             const TrackerNoise& emBodyNoise) {
+  if (requested != TransmitterModel::kAuto) return requested;
+  return LooksStatic(spread, emBodyNoise) ? TransmitterModel::kStatic : TransmitterModel::kMoving;
+}
+
 }  // namespace
 
 HandEyeResult CalibrateHandEye(const std::vector<HandEyeStation>& stations,
@@ -40,8 +47,16 @@ HandEyeResult CalibrateHandEye(const std::vector<HandEyeStation>& stations,
   HandEyeResult result;
   result.stationsUsed = static_cast<int>(checked.size());
   result.closedForm = SolveHandEyeClosedForm(checked, options.closedForm);
-  result.refinement = RefineHandEye(checked, result.closedForm.shaftToShaftBody,
-                                    result.closedForm.emTrackerToEmBody, options.refinement);
+  result.emBodySpread = MeasureEmBodySpread(checked);
+  result.transmitterUsed =
+      ChosenModel(options.transmitter, result.emBodySpread, options.refinement.noise.emBody);
+  const Rigid3& x0 = result.closedForm.shaftToShaftBody;
+  const Rigid3& y0 = result.closedForm.emTrackerToEmBody;
+  result.refinement =
+      result.transmitterUsed == TransmitterModel::kStatic
+          ? RefineHandEyeStaticTransmitter(checked, x0, y0, result.emBodySpread.meanEmBodyToTracker,
+                                           options.refinement)
+          : RefineHandEye(checked, x0, y0, options.refinement);
   result.shaftToShaftBody = result.refinement.shaftToShaftBody;
   result.emTrackerToEmBody = result.refinement.emTrackerToEmBody;
   SetResiduals(checked, options.rotationWeight_mmPerDeg, &result);

@@ -38,6 +38,15 @@ struct StationNoise {
 Matrix6d LoopCovariance(const HandEyeStation& station, const Rigid3& shaftToShaftBody,
                         const Rigid3& emTrackerToEmBody, const StationNoise& noise);
 
+// The noise of a loop whose EmBody pose is the static estimate E (HandEyeStaticRefinement.h)
+// rather than the station's own measurement: E's error is then a parameter shared by all stations,
+// not noise of this station's loop, so LoopCovariance drops the EmBody terms (σ²_t,E, σ²_r,E and
+// the lever arm l_E), leaving the shaft body and the EM sensor.
+inline StationNoise WithStaticEmBody(StationNoise noise) {
+  noise.emBody = {0.0, 0.0};
+  return noise;
+}
+
 // W with Wᵀ W = covariance⁻¹, so that ‖W r‖² is the squared Mahalanobis size of a residual.
 Matrix6d Whitening(const Matrix6d& covariance);
 

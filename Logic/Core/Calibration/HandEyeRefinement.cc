@@ -3,24 +3,20 @@
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/manifold.h>
 #include <ceres/problem.h>
-#include <ceres/rotation.h>
-#include <ceres/solver.h>
 
+#include "Core/Calibration/HandEyeCeresLoop.h"
 #include "Core/Geometry/InputError.h"
 
 namespace emtrust {
 namespace {
 
-// Residual of one station: W · (t_δ; θ_δ) for the loop T_δ = B⁻¹ · Y⁻¹ · P · X of eq. 1,
-// with B = ShaftToEmTracker, P = ShaftBodyToEmBody, t_δ its translation (mm) and θ_δ its
-// rotation vector (rad). t_δ = R_B⁻¹ R_Yᵀ (R_P x + p − y) + t_B⁻¹ is where the Shaft origin
-// lands after going round the loop, and R_δ = R_B⁻¹ R_Yᵀ R_P R_X. W is the station's whitening
-// (HandEyeLoopNoise.h): with Wᵀ W = Σ⁻¹ for the first-order covariance Σ of (t_δ; θ_δ) under the
-// trackers' noise, ½ Σᵢ ‖rᵢ‖² is the negative log-likelihood, so its minimiser is the
-// maximum-likelihood X and Y. In words: mm are divided by the loop's translational σ (≈ 1.6 mm with
-// the paper's figures: EM 1.4 mm, two optical bodies of 0.4 mm and their rotation noise over the
-// lever arms) and radians by its rotational σ (≈ 0.53°: EM 0.5°, two optical bodies of 0.12°),
-// lever-arm correlations included.
+// Residual of one station: W · (t_δ; θ_δ) for the loop of eq. 1 (handeye_internal::Loop). W is
+// the station's whitening (HandEyeLoopNoise.h): with Wᵀ W = Σ⁻¹ for the first-order covariance
+// Σ of (t_δ; θ_δ) under the trackers' noise, ½ Σᵢ ‖rᵢ‖² is the negative log-likelihood, so its
+// minimiser is the maximum-likelihood X and Y. In words: mm are divided by the loop's
+// translational σ (≈ 1.6 mm with the paper's figures: EM 1.4 mm, two optical bodies of 0.4 mm
+// and their rotation noise over the lever arms) and radians by its rotational σ (≈ 0.53°: EM
+// 0.5°, two optical bodies of 0.12°), lever-arm correlations included.
 struct LoopCostFunctor {
   template <typename T>
   bool operator()(const T* xRotation, const T* xTranslation, const T* yRotation,
@@ -28,17 +24,10 @@ struct LoopCostFunctor {
     using Vector3 = Eigen::Matrix<T, 3, 1>;
     const Eigen::Map<const Eigen::Quaternion<T>> rX(xRotation), rY(yRotation);
     const Eigen::Map<const Vector3> tX(xTranslation), tY(yTranslation);
-    const Eigen::Quaternion<T> rP = pRotation.cast<T>(), rBInverse = bInverseRotation.cast<T>();
-    const Eigen::Quaternion<T> yInverse = rY.conjugate();
-    const Eigen::Quaternion<T> rDelta = rBInverse * yInverse * rP * rX;
-    const Vector3 shaftFromEmTracker = rP * tX + pTranslation.cast<T>() - tY;  // EmBody axes
-    Eigen::Matrix<T, 6, 1> loop;
-    loop.template head<3>() =
-        rBInverse * (yInverse * shaftFromEmTracker) + bInverseTranslation.cast<T>();
-    const T wxyz[4] = {rDelta.w(), rDelta.x(), rDelta.y(), rDelta.z()};
-    ceres::QuaternionToAngleAxis(wxyz, loop.data() + 3);
     Eigen::Map<Eigen::Matrix<T, 6, 1>> whitened(residual);
-    whitened = whitening.cast<T>() * loop;
+    whitened = whitening.cast<T>() *
+               handeye_internal::Loop<T>(pRotation.cast<T>(), pTranslation.cast<T>(), rX, tX, rY,
+                                         tY, bInverseRotation, bInverseTranslation);
     return true;
   }
 
@@ -56,15 +45,6 @@ ceres::CostFunction* MakeLoopCost(const HandEyeStation& station, const Matrix6d&
       Eigen::Quaterniond(p.linear()), p.translation(), Eigen::Quaterniond(bInverse.linear()),
       bInverse.translation(), whitening});
 }
-
-// A rigid transform as Ceres parameter blocks: an Eigen quaternion (x, y, z, w) and a vector.
-struct PoseParameters {
-  explicit PoseParameters(const Rigid3& pose)
-      : rotation(Eigen::Quaterniond(pose.linear())), translation(pose.translation()) {}
-  Rigid3 ToRigid() const { return MakeRigid(rotation, translation); }
-  Eigen::Quaterniond rotation;
-  Eigen::Vector3d translation;
-};
 
 }  // namespace
 
@@ -96,7 +76,7 @@ HandEyeRefinement RefineHandEye(const std::vector<HandEyeStation>& stations,
   if (stations.empty()) throw InputError("hand-eye refinement", "stations", "at least 1", "0");
   const std::vector<Matrix6d> whitenings =
       LoopWhitenings(stations, shaftToShaftBody, emTrackerToEmBody, options.noise);
-  PoseParameters x(shaftToShaftBody), y(emTrackerToEmBody);
+  handeye_internal::PoseParameters x(shaftToShaftBody), y(emTrackerToEmBody);
   ceres::Problem problem;
   for (std::size_t i = 0; i < stations.size(); ++i) {
     problem.AddResidualBlock(MakeLoopCost(stations[i], whitenings[i]), nullptr,
@@ -106,14 +86,8 @@ HandEyeRefinement RefineHandEye(const std::vector<HandEyeStation>& stations,
   problem.SetManifold(x.rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
   problem.SetManifold(y.rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
 
-  ceres::Solver::Options solverOptions;
-  solverOptions.linear_solver_type = ceres::DENSE_QR;
-  solverOptions.max_num_iterations = options.maxIterations;
-  solverOptions.function_tolerance = 1e-12;
-  solverOptions.parameter_tolerance = 1e-12;
-  solverOptions.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(solverOptions, &problem, &summary);
+  ceres::Solve(handeye_internal::SolverOptions(options.maxIterations), &problem, &summary);
 
   HandEyeRefinement result;
   result.shaftToShaftBody = x.ToRigid();

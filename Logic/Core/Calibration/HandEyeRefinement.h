@@ -15,7 +15,9 @@ struct HandEyeRefinementOptions {
 struct HandEyeRefinement {
   Rigid3 shaftToShaftBody = Rigid3::Identity();
   Rigid3 emTrackerToEmBody = Rigid3::Identity();
-  double initialCost = 0.0;  // LoopCost at the start
+  // E, the transmitter body's one pose: estimated by RefineHandEyeStaticTransmitter only.
+  Rigid3 emBodyToTracker = Rigid3::Identity();
+  double initialCost = 0.0;  // LoopCost (or the static model's cost) at the start
   double finalCost = 0.0;    // LoopCost at the result, never above initialCost
   int iterations = 0;
   bool converged = false;  // false when maxIterations ran out first
