@@ -3,16 +3,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "IO/Sequence/HeaderText.h"
+
 namespace emtrust {
-namespace {
-
-bool EndsWith(std::string_view text, std::string_view suffix) {
-  return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
-}
-
-}  // namespace
 
 SequenceFormat FormatFromPath(std::string_view path) {
+  using sequence_internal::EndsWith;
   if (EndsWith(path, ".mha") || EndsWith(path, ".mhd")) return SequenceFormat::kMetaImage;
   if (EndsWith(path, ".nrrd") || EndsWith(path, ".nhdr")) return SequenceFormat::kNrrd;
   throw std::invalid_argument(std::string(path) +
@@ -20,7 +16,8 @@ SequenceFormat FormatFromPath(std::string_view path) {
 }
 
 SequenceFormat DetectFormat(std::string_view firstBytes) {
-  return firstBytes.substr(0, 7) == "NRRD000" ? SequenceFormat::kNrrd : SequenceFormat::kMetaImage;
+  return sequence_internal::StartsWith(firstBytes, "NRRD000") ? SequenceFormat::kNrrd
+                                                              : SequenceFormat::kMetaImage;
 }
 
 }  // namespace emtrust
