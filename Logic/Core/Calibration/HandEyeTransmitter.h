@@ -31,11 +31,14 @@ EmBodySpread MeasureEmBodySpread(const std::vector<HandEyeStation>& stations);
 
 // The rule of kAuto. With per-axis variance σ² = RMS²/3 for the stated optical noise, n·RMS²/σ²
 // of the deviations is χ² with 3(n − 1) degrees of freedom for a static body, so the measured
-// RMS is about √((n−1)/n) of the stated one; 3× is far in that tail for any n ≥ 3 (χ²₆/6 > 9
-// has probability 10⁻¹⁰) yet leaves room for a tracker whose real noise is worse than stated.
-// A single station's deviation beyond 5× the stated RMS (χ²₃ > 75, probability 10⁻¹⁵) means a
-// bump as well, even if the RMS hides it. Both position and rotation must pass. A stated noise
-// of zero never passes: a static model cannot weigh measurements said to be exact.
+// RMS is about √((n−1)/n) of the stated one; 3× is far in that tail for any n ≥ 3 (for n = 3
+// it is χ²₆ > 81, probability 10⁻¹⁵, and rarer for larger n) yet leaves room for a tracker whose
+// real noise is worse than stated. A single station's deviation beyond 5× the stated RMS (χ²₃ > 75,
+// probability 10⁻¹⁵) means a bump as well, even if the RMS hides it. Both position and rotation
+// must pass. A bump that moves the body by d between two halves of the session puts every station
+// d/2 from the mean, so it is taken for moving once d exceeds 2 · 3 RMS (2.4 mm, 0.72° with the
+// paper's figures); smaller bumps stay within a few σ of the noise and are fitted as static. A
+// stated noise of zero never passes: a static model cannot weigh measurements said to be exact.
 constexpr double kStaticRmsFactor = 3.0;
 constexpr double kStaticMaxFactor = 5.0;
 bool LooksStatic(const EmBodySpread& spread, const TrackerNoise& opticalNoise);

@@ -6,6 +6,7 @@ emtrust_add_test(emtrust_calibration_test
     HandEyeLoopNoiseTest.cc
     HandEyeRefinementTest.cc
     HandEyeTestStations.cc
+    HandEyeTransmitterTest.cc
   DEPENDS emtrust_calibration emtrust_synthetic)
 
 # Accuracy against OpenCV's hand-eye methods: a test, since accuracy does not depend on the

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 
 #include "Core/Calibration/HandEyeCalibration.h"
@@ -49,18 +50,22 @@ TEST(HandEyeCalibrationTest, NoiseFreeStationsWithHalfTurnMotionsGiveTheTruth) {
 // Squared RMS (mm²) of a station's loop translation from the stated noise: EM 1.4², two
 // optical bodies 0.4² each, and each body's 0.12° rotation noise over its lever arm to the
 // sensor (an isotropic rotation error moves a point at distance d by ⅔ σ² d² on average).
-double LoopTranslationVariance_mm2(const SyntheticSetup& setup, const HandEyeStation& station) {
+// With a static transmitter the EmBody terms leave the loop (WithStaticEmBody).
+double LoopTranslationVariance_mm2(const SyntheticSetup& setup, const HandEyeStation& station,
+                                   bool staticTransmitter = false) {
   const double opticalRotation_rad = RadFromDeg(0.12);
   const double armShaftBody = setup.shaftToShaftBody.translation().norm();
   const double armEmBody =
-      (setup.emTrackerToEmBody * station.shaftToEmTracker).translation().norm();
-  return 1.4 * 1.4 + 2 * 0.4 * 0.4 +
+      staticTransmitter ? 0.0
+                        : (setup.emTrackerToEmBody * station.shaftToEmTracker).translation().norm();
+  return 1.4 * 1.4 + (staticTransmitter ? 1 : 2) * 0.4 * 0.4 +
          2.0 / 3.0 * opticalRotation_rad * opticalRotation_rad *
              (armShaftBody * armShaftBody + armEmBody * armEmBody);
 }
 
 // Squared RMS (deg²) of the loop rotation: EM 0.5², two optical bodies 0.12² each.
 constexpr double kLoopRotationVariance_deg2 = 0.5 * 0.5 + 2 * 0.12 * 0.12;
+constexpr double kStaticLoopRotationVariance_deg2 = 0.5 * 0.5 + 0.12 * 0.12;
 
 // Predicted RMS of X's errors from the stated noise, by the linearised station equations.
 // Translation: R_P,i x − y = R_Y b_i − p_i + n_i with n_i of per-axis variance σ²; least squares
@@ -68,53 +73,96 @@ constexpr double kLoopRotationVariance_deg2 = 0.5 * 0.5 + 2 * 0.12 * 0.12;
 // of ‖x error‖ is σ √trace((n (I − R̄ᵀR̄))⁻¹), σ² a third of the loop translation variance.
 // Rotation likewise with the R_B,i and the loop rotation variance. This ignores that the two
 // parts share X and Y (the other part's errors add a little to each), hence the factor below.
+// Static transmitter: the loops carry no EmBody noise, and the error D of the estimated E does
+// not reach X at all: P'ᵢ = D Pᵢ turns Pᵢ X = Y Bᵢ into P'ᵢ X = (D Y) Bᵢ, absorbed by Y. So X's
+// prediction is the same formula with the EmBody terms dropped from the loop variances.
 struct PredictedRms {
   double translation_mm;
   double rotation_deg;
 };
 
-PredictedRms PredictRms(const SyntheticSetup& setup, const std::vector<HandEyeStation>& stations) {
+PredictedRms PredictRms(const SyntheticSetup& setup, const std::vector<HandEyeStation>& stations,
+                        bool staticTransmitter) {
   const double n = static_cast<double>(stations.size());
   Eigen::Matrix3d meanP = Eigen::Matrix3d::Zero(), meanB = Eigen::Matrix3d::Zero();
   double translationVariance = 0.0;
   for (const HandEyeStation& s : stations) {
     meanP += ShaftBodyToEmBody(s).linear() / n;
     meanB += s.shaftToEmTracker.linear().transpose() / n;
-    translationVariance += LoopTranslationVariance_mm2(setup, s) / 3.0 / n;
+    translationVariance += LoopTranslationVariance_mm2(setup, s, staticTransmitter) / 3.0 / n;
   }
   const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d translationInfo = n * (identity - meanP.transpose() * meanP);
   const Eigen::Matrix3d rotationInfo = n * (identity - meanB * meanB.transpose());
   return {std::sqrt(translationVariance * translationInfo.inverse().trace()),
-          std::sqrt(kLoopRotationVariance_deg2 / 3.0 * rotationInfo.inverse().trace())};
+          std::sqrt(
+              (staticTransmitter ? kStaticLoopRotationVariance_deg2 : kLoopRotationVariance_deg2) /
+              3.0 * rotationInfo.inverse().trace())};
+}
+
+struct ErrorRms {
+  double translation;  // RMS over the seeds of error / predicted RMS
+  double rotation;
+  double translation_mm;  // RMS over the seeds of the X translation error
+  double predicted_mm;    // RMS over the seeds of the predicted RMS
+};
+
+// Over 30 seeds, the RMS of error / predicted RMS must be near 1 (allowed up to 1.5) and no
+// single error beyond 3.5 predicted RMS (‖error‖ / RMS of a 3D Gaussian exceeds 2.3 once in
+// 1000).
+ErrorRms ExpectWithinTheNoiseBound(double maxRotation_rad, TransmitterModel model) {
+  HandEyeOptions options;
+  options.transmitter = model;
+  const bool staticTransmitter = model == TransmitterModel::kStatic;
+  double sumTranslation = 0.0, sumRotation = 0.0, sum_mm2 = 0.0, predicted_mm2 = 0.0;
+  constexpr int kSeeds = 30;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    Random random(seed);
+    const SyntheticSetup setup = SyntheticSetup::Make(random);
+    const auto stations = setup.Stations(random, 20, maxRotation_rad, false);
+    const HandEyeResult result = CalibrateHandEye(stations, options);
+    const PredictedRms predicted = PredictRms(setup, stations, staticTransmitter);
+    const double translation_mm =
+        testing::TranslationDistance_mm(result.shaftToShaftBody, setup.shaftToShaftBody);
+    const double translation = translation_mm / predicted.translation_mm;
+    const double rotation =
+        DegFromRad(testing::RotationDistance_rad(result.shaftToShaftBody, setup.shaftToShaftBody)) /
+        predicted.rotation_deg;
+    EXPECT_LT(translation, 3.5) << "seed " << seed;
+    EXPECT_LT(rotation, 3.5) << "seed " << seed;
+    sumTranslation += translation * translation;
+    sumRotation += rotation * rotation;
+    sum_mm2 += translation_mm * translation_mm;
+    predicted_mm2 += predicted.translation_mm * predicted.translation_mm;
+  }
+  const ErrorRms rms{std::sqrt(sumTranslation / kSeeds), std::sqrt(sumRotation / kSeeds),
+                     std::sqrt(sum_mm2 / kSeeds), std::sqrt(predicted_mm2 / kSeeds)};
+  EXPECT_LT(rms.translation, 1.5) << DegFromRad(maxRotation_rad);
+  EXPECT_LT(rms.rotation, 1.5) << DegFromRad(maxRotation_rad);
+  return rms;
 }
 
 TEST(HandEyeCalibrationTest, NoisyStationsAreWithinTheNoiseBound) {
-  // Over 30 seeds, the RMS of error / predicted RMS must be near 1 (allowed up to 1.5) and no
-  // single error beyond 3.5 predicted RMS (‖error‖ / RMS of a 3D Gaussian exceeds 2.3 once in
-  // 1000).
   for (double maxRotation_rad : {RadFromDeg(60.0), kPi}) {
-    double sumTranslation = 0.0, sumRotation = 0.0;
-    constexpr int kSeeds = 30;
-    for (int seed = 1; seed <= kSeeds; ++seed) {
-      Random random(seed);
-      const SyntheticSetup setup = SyntheticSetup::Make(random);
-      const auto stations = setup.Stations(random, 20, maxRotation_rad, false);
-      const HandEyeResult result = CalibrateHandEye(stations);
-      const PredictedRms predicted = PredictRms(setup, stations);
-      const double translation =
-          testing::TranslationDistance_mm(result.shaftToShaftBody, setup.shaftToShaftBody) /
-          predicted.translation_mm;
-      const double rotation = DegFromRad(testing::RotationDistance_rad(result.shaftToShaftBody,
-                                                                       setup.shaftToShaftBody)) /
-                              predicted.rotation_deg;
-      EXPECT_LT(translation, 3.5) << "seed " << seed;
-      EXPECT_LT(rotation, 3.5) << "seed " << seed;
-      sumTranslation += translation * translation;
-      sumRotation += rotation * rotation;
+    for (TransmitterModel model : {TransmitterModel::kMoving, TransmitterModel::kStatic}) {
+      ExpectWithinTheNoiseBound(maxRotation_rad, model);
     }
-    EXPECT_LT(std::sqrt(sumTranslation / kSeeds), 1.5) << DegFromRad(maxRotation_rad);
-    EXPECT_LT(std::sqrt(sumRotation / kSeeds), 1.5) << DegFromRad(maxRotation_rad);
+  }
+}
+
+TEST(HandEyeCalibrationTest, StaticModelBeatsTheMovingModelOnAStillTransmitter) {
+  // Same stations, both models. The predictions (PredictRms) of the two differ by the EmBody
+  // terms of the loop variance; the static model must gain at least half the predicted gain in
+  // RMS translation error, and never lose.
+  for (double maxRotation_rad : {RadFromDeg(60.0), kPi}) {
+    const ErrorRms moving = ExpectWithinTheNoiseBound(maxRotation_rad, TransmitterModel::kMoving);
+    const ErrorRms still = ExpectWithinTheNoiseBound(maxRotation_rad, TransmitterModel::kStatic);
+    std::cout << DegFromRad(maxRotation_rad) << "°: X translation RMS moving "
+              << moving.translation_mm << " mm, static " << still.translation_mm << " mm, ratio "
+              << still.translation_mm / moving.translation_mm << ", predicted "
+              << still.predicted_mm / moving.predicted_mm << "\n";
+    const double predictedGain = 1.0 - still.predicted_mm / moving.predicted_mm;
+    EXPECT_LE(still.translation_mm, (1.0 - 0.5 * predictedGain) * moving.translation_mm);
   }
 }
 

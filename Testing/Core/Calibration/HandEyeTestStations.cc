@@ -33,4 +33,19 @@ std::vector<HandEyeStation> StationsAboutOneAxis(Random& random, const Synthetic
   return stations;
 }
 
+std::vector<HandEyeStation> StationsWithMovingTransmitter(Random& random,
+                                                          const SyntheticSetup& setup, int count,
+                                                          double maxRotation_rad, double shift_mm,
+                                                          double tilt_deg, bool noiseFree) {
+  std::vector<HandEyeStation> stations;
+  for (int k = 0; k < count; ++k) {
+    SyntheticSetup moved = setup;
+    moved.emBodyToTracker =
+        setup.emBodyToTracker * RandomNoise(random, shift_mm, RadFromDeg(tilt_deg));
+    const Rigid3 pose = setup.RandomShaftToEmTracker(random, maxRotation_rad);
+    stations.push_back(noiseFree ? moved.TrueStation(pose) : moved.NoisyStation(random, pose));
+  }
+  return stations;
+}
+
 }  // namespace emtrust::testing

@@ -18,4 +18,12 @@ std::vector<HandEyeStation> StationsWithHalfTurns(Random& random, const Syntheti
 std::vector<HandEyeStation> StationsAboutOneAxis(Random& random, const SyntheticSetup& setup,
                                                  int count, bool noiseFree);
 
+// Stations whose transmitter body did not stand still: each station's true EmBodyToTracker is
+// the setup's moved by a Gaussian error of the given RMS (as if the table were bumped between
+// every two stations), noisy unless `noiseFree`.
+std::vector<HandEyeStation> StationsWithMovingTransmitter(Random& random,
+                                                          const SyntheticSetup& setup, int count,
+                                                          double maxRotation_rad, double shift_mm,
+                                                          double tilt_deg, bool noiseFree);
+
 }  // namespace emtrust::testing
