@@ -81,15 +81,16 @@ testing::AccuracyStudy StudyFor(double maxRotation_deg) {
   return study;
 }
 
-// Median X translation error (200 trials, paper noise): ours, the best OpenCV method, their
-// ratio, and the Cramér–Rao bound of the same trials. Wall time is not the point here.
+// Median X translation error (200 trials, paper noise, static transmitter): ours (kAuto, which
+// takes the static model here), the best OpenCV method, their ratio, and the static-transmitter
+// Cramér–Rao bound of the same trials. Wall time is not the point here.
 void BM_HandEyeAccuracy(benchmark::State& state) {
   const testing::AccuracyStudy study = StudyFor(static_cast<double>(state.range(0)));
   for (auto _ : state) {
     const auto accuracies = testing::RunAccuracyStudy(study, testing::AllHandEyeMethods());
-    const testing::MethodAccuracy& ours = accuracies.front();
+    const testing::MethodAccuracy& ours = accuracies.front();  // static transmitter (kAuto)
     const testing::MethodAccuracy& best = testing::BestOpenCv(accuracies);
-    const testing::MethodAccuracy bound = testing::CramerRaoBound(study);
+    const testing::MethodAccuracy bound = testing::CramerRaoBound(study, TransmitterModel::kStatic);
     state.counters["ours_median_mm"] = ours.medianTranslation_mm;
     state.counters["best_opencv_median_mm"] = best.medianTranslation_mm;
     state.counters["ratio_to_best_opencv"] = ours.medianTranslation_mm / best.medianTranslation_mm;
@@ -105,7 +106,8 @@ void PrintAccuracyTables() {
   for (double maxRotation_deg : {60.0, 180.0}) {
     const testing::AccuracyStudy study = StudyFor(maxRotation_deg);
     auto table = testing::RunAccuracyStudy(study, testing::AllHandEyeMethods());
-    table.push_back(testing::CramerRaoBound(study));
+    table.push_back(testing::CramerRaoBound(study, TransmitterModel::kMoving));
+    table.push_back(testing::CramerRaoBound(study, TransmitterModel::kStatic));
     std::cout << testing::FormatAccuracyTable(study, table) << "\n";
   }
 }

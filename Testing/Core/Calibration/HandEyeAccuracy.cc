@@ -83,63 +83,94 @@ MethodAccuracy Summarise(std::string name, const std::vector<double>& translatio
   return a;
 }
 
-// X and Y moved by δ = (δt_X, δr_X, δt_Y, δr_Y): translations added, rotations applied on the
-// right (in the frame's own axes), so that δt_X is X's translation error and ‖δr_X‖ its angle.
-void Perturbed(const Eigen::Matrix<double, 12, 1>& delta, Rigid3* x, Rigid3* y) {
-  const auto rotate = [](const Eigen::Vector3d& v) {
-    const double angle = v.norm();
-    return angle > 0.0 ? Eigen::Matrix3d(Eigen::AngleAxisd(angle, v / angle))
-                       : Eigen::Matrix3d::Identity();
-  };
-  x->translation() += delta.segment<3>(0);
-  x->linear() = x->linear() * rotate(delta.segment<3>(3));
-  y->translation() += delta.segment<3>(6);
-  y->linear() = y->linear() * rotate(delta.segment<3>(9));
+using Vector18d = Eigen::Matrix<double, 18, 1>;
+using Matrix18d = Eigen::Matrix<double, 18, 18>;
+
+// `pose` moved by δ = (δt, δr): translation added, rotation applied on the right (in the frame's
+// own axes), so that δt is the translation error and ‖δr‖ the angle, as SyntheticSetup's noise.
+Rigid3 Perturbed(const Rigid3& pose, const Vector6d& delta) {
+  const double angle = delta.tail<3>().norm();
+  Rigid3 moved = pose;
+  moved.translation() += delta.head<3>();
+  if (angle > 0.0) {
+    moved.linear() = pose.linear() * Eigen::AngleAxisd(angle, delta.tail<3>() / angle).matrix();
+  }
+  return moved;
 }
 
-Eigen::Matrix<double, 12, 12> FisherInformation(const std::vector<HandEyeStation>& stations,
-                                                const SyntheticSetup& setup) {
+// A true station's loop residual with X, Y and the transmitter body E of the setup moved by
+// δ = (δX, δY, δE); E is every station's one EmBodyToTracker (SyntheticSetup's is fixed).
+Vector6d PerturbedLoop(HandEyeStation station, const SyntheticSetup& setup,
+                       const Vector18d& delta) {
+  station.emBodyToTracker = Perturbed(setup.emBodyToTracker, delta.segment<6>(12));
+  return LoopResidual(station, Perturbed(setup.shaftToShaftBody, delta.segment<6>(0)),
+                      Perturbed(setup.emTrackerToEmBody, delta.segment<6>(6)));
+}
+
+// Fisher information of (X, Y, E) from noise-free stations at the truth: Σᵢ Jᵢᵀ Σᵢ⁻¹ Jᵢ over
+// the loop residuals (numerical Jacobians). Moving model: Σᵢ is LoopCovariance with every body's
+// noise and E is no parameter (its 6 rows and columns are left out by the caller). Static model:
+// Σᵢ without the EmBody terms, plus the n measurements E_i of E, each with Jacobian −I and
+// covariance diag(σ²_t I, σ²_r I) of the optical noise, adding n · diag(1/σ²_t, 1/σ²_r) to E.
+Matrix18d FisherInformation(const std::vector<HandEyeStation>& stations,
+                            const SyntheticSetup& setup, bool staticTransmitter) {
   constexpr double kStep = 1e-6;
-  Eigen::Matrix<double, 12, 12> information = Eigen::Matrix<double, 12, 12>::Zero();
+  const StationNoise noise = staticTransmitter ? WithStaticEmBody(StationNoise{}) : StationNoise{};
+  Matrix18d information = Matrix18d::Zero();
   for (const HandEyeStation& station : stations) {
-    Eigen::Matrix<double, 6, 12> jacobian;
-    for (int k = 0; k < 12; ++k) {
-      Eigen::Matrix<double, 12, 1> delta = Eigen::Matrix<double, 12, 1>::Zero();
-      delta(k) = kStep;
-      Rigid3 xPlus = setup.shaftToShaftBody, yPlus = setup.emTrackerToEmBody;
-      Rigid3 xMinus = xPlus, yMinus = yPlus;
-      Perturbed(delta, &xPlus, &yPlus);
-      Perturbed(-delta, &xMinus, &yMinus);
+    Eigen::Matrix<double, 6, 18> jacobian;
+    for (int k = 0; k < 18; ++k) {
+      const Vector18d delta = kStep * Vector18d::Unit(k);
       jacobian.col(k) =
-          (LoopResidual(station, xPlus, yPlus) - LoopResidual(station, xMinus, yMinus)) /
+          (PerturbedLoop(station, setup, delta) - PerturbedLoop(station, setup, -delta)) /
           (2.0 * kStep);
     }
     const Matrix6d covariance =
-        LoopCovariance(station, setup.shaftToShaftBody, setup.emTrackerToEmBody, StationNoise{});
+        LoopCovariance(station, setup.shaftToShaftBody, setup.emTrackerToEmBody, noise);
     information += jacobian.transpose() * covariance.inverse() * jacobian;
   }
+  if (staticTransmitter) {
+    const TrackerNoise emBody = StationNoise{}.emBody;
+    const double position = 3.0 / std::pow(emBody.position_mm, 2);
+    const double rotation = 3.0 / std::pow(RadFromDeg(emBody.rotation_deg), 2);
+    const double n = static_cast<double>(stations.size());
+    information.diagonal().segment<3>(12) += Eigen::Vector3d::Constant(n * position);
+    information.diagonal().segment<3>(15) += Eigen::Vector3d::Constant(n * rotation);
+  }
   return information;
+}
+
+// Covariance of X's 6 parameters by the Cramér–Rao bound, from the information of X and Y
+// (moving model) or X, Y and E (static model).
+Matrix6d CovarianceOfX(const Matrix18d& information, bool staticTransmitter) {
+  if (staticTransmitter) return information.inverse().topLeftCorner<6, 6>();
+  const Eigen::Matrix<double, 12, 12> xy = information.topLeftCorner<12, 12>();
+  return xy.inverse().topLeftCorner<6, 6>();
 }
 
 }  // namespace
 
 bool IsOpenCv(HandEyeMethod method) {
-  return method != HandEyeMethod::kEmTrust && method != HandEyeMethod::kEmTrustClosedForm;
+  return method != HandEyeMethod::kEmTrust && method != HandEyeMethod::kEmTrustStatic &&
+         method != HandEyeMethod::kEmTrustClosedForm;
 }
 
 const std::vector<HandEyeMethod>& AllHandEyeMethods() {
   static const std::vector<HandEyeMethod> methods{
-      HandEyeMethod::kEmTrust,          HandEyeMethod::kEmTrustClosedForm,
-      HandEyeMethod::kOpenCvTsai,       HandEyeMethod::kOpenCvPark,
-      HandEyeMethod::kOpenCvHoraud,     HandEyeMethod::kOpenCvAndreff,
-      HandEyeMethod::kOpenCvDaniilidis, HandEyeMethod::kOpenCvShah};
+      HandEyeMethod::kEmTrustStatic,     HandEyeMethod::kEmTrust,
+      HandEyeMethod::kEmTrustClosedForm, HandEyeMethod::kOpenCvTsai,
+      HandEyeMethod::kOpenCvPark,        HandEyeMethod::kOpenCvHoraud,
+      HandEyeMethod::kOpenCvAndreff,     HandEyeMethod::kOpenCvDaniilidis,
+      HandEyeMethod::kOpenCvShah};
   return methods;
 }
 
 std::string NameOf(HandEyeMethod method) {
   switch (method) {
     case HandEyeMethod::kEmTrust:
-      return "EMTrust refined";
+      return "EMTrust refined, moving";
+    case HandEyeMethod::kEmTrustStatic:
+      return "Ours, static transmitter";
     case HandEyeMethod::kEmTrustClosedForm:
       return "EMTrust closed form";
     case HandEyeMethod::kOpenCvTsai:
@@ -204,7 +235,12 @@ void OpenCvRobotWorldHandEye(const std::vector<HandEyeStation>& stations, Rigid3
 
 Rigid3 EstimateShaftToShaftBody(HandEyeMethod method, const std::vector<HandEyeStation>& stations) {
   switch (method) {
-    case HandEyeMethod::kEmTrust:
+    case HandEyeMethod::kEmTrust: {
+      HandEyeOptions moving;
+      moving.transmitter = TransmitterModel::kMoving;
+      return CalibrateHandEye(stations, moving).shaftToShaftBody;
+    }
+    case HandEyeMethod::kEmTrustStatic:
       return CalibrateHandEye(stations).shaftToShaftBody;
     case HandEyeMethod::kEmTrustClosedForm:
       return SolveHandEyeClosedForm(stations).shaftToShaftBody;
@@ -252,25 +288,28 @@ std::vector<MethodAccuracy> RunAccuracyStudy(const AccuracyStudy& study,
   return accuracies;
 }
 
-MethodAccuracy CramerRaoBound(const AccuracyStudy& study) {
+MethodAccuracy CramerRaoBound(const AccuracyStudy& study, TransmitterModel model) {
   constexpr int kSamplesPerTrial = 50;
+  const bool staticTransmitter = model == TransmitterModel::kStatic;
   Random sampler(study.seed);
   std::normal_distribution<double> gauss;
   std::vector<double> translation_mm, rotation_deg;
   for (int trial = 0; trial < study.trials; ++trial) {
     SyntheticSetup setup;
     const auto stations = StudyStations(study, trial, true, &setup);
-    const Eigen::Matrix<double, 12, 12> covariance = FisherInformation(stations, setup).inverse();
-    const Eigen::Matrix<double, 12, 12> factor = covariance.llt().matrixL();
+    const Matrix6d covariance =
+        CovarianceOfX(FisherInformation(stations, setup, staticTransmitter), staticTransmitter);
+    const Matrix6d factor = covariance.llt().matrixL();
     for (int s = 0; s < kSamplesPerTrial; ++s) {
-      Eigen::Matrix<double, 12, 1> z;
-      for (int k = 0; k < 12; ++k) z(k) = gauss(sampler);
-      const Eigen::Matrix<double, 12, 1> error = factor * z;
-      translation_mm.push_back(error.segment<3>(0).norm());
-      rotation_deg.push_back(DegFromRad(error.segment<3>(3).norm()));
+      Vector6d z;
+      for (int k = 0; k < 6; ++k) z(k) = gauss(sampler);
+      const Vector6d error = factor * z;
+      translation_mm.push_back(error.head<3>().norm());
+      rotation_deg.push_back(DegFromRad(error.tail<3>().norm()));
     }
   }
-  return Summarise("Cramer-Rao bound", translation_mm, rotation_deg);
+  return Summarise(staticTransmitter ? "Cramer-Rao bound, static" : "Cramer-Rao bound, moving",
+                   translation_mm, rotation_deg);
 }
 
 const MethodAccuracy& BestOpenCv(const std::vector<MethodAccuracy>& accuracies) {

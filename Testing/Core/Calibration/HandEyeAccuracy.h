@@ -5,13 +5,15 @@
 #include <vector>
 
 #include "Core/Calibration/HandEyeStation.h"
+#include "Core/Calibration/HandEyeTransmitter.h"
 
 namespace emtrust::testing {
 
 // Hand-eye methods compared on the same synthetic stations: ours, and OpenCV 4.6's as
 // baselines. Shared by the accuracy test and the benchmark.
 enum class HandEyeMethod {
-  kEmTrust,            // CalibrateHandEye (closed form + joint refinement)
+  kEmTrustStatic,      // CalibrateHandEye as a user calls it (kAuto: static on these stations)
+  kEmTrust,            // CalibrateHandEye with TransmitterModel::kMoving (per-station EmBody)
   kEmTrustClosedForm,  // SolveHandEyeClosedForm alone
   kOpenCvTsai,
   kOpenCvPark,
@@ -61,15 +63,21 @@ struct MethodAccuracy {
   int nanCount = 0;
 };
 
-// Each trial: a fresh SyntheticSetup and `study.stations` noisy stations (paper noise).
+// Each trial: a fresh SyntheticSetup and `study.stations` noisy stations (paper noise). The
+// transmitter is static as in a real session: one true EmBodyToTracker per setup, measured with
+// independent optical noise at each station. Every method gets each station's own measured poses.
 std::vector<MethodAccuracy> RunAccuracyStudy(const AccuracyStudy& study,
                                              const std::vector<HandEyeMethod>& methods);
 
 // The best any unbiased estimator can do on the study's trials (Cramér–Rao): per trial, the
-// inverse Fisher information of X and Y (12 parameters) from the stations' loop residuals with
-// their covariance (LoopCovariance at the truth), sampled 50 times with a fixed seed. The
-// method field is meaningless here and nanCount is 0.
-MethodAccuracy CramerRaoBound(const AccuracyStudy& study);
+// inverse Fisher information (at the truth, the loop residuals with LoopCovariance) sampled 50
+// times with a fixed seed. kMoving: of X and Y (12 parameters) when each station's EmBody pose is
+// its own, the bound for estimators that ignore that the transmitter stood still. kStatic: of X,
+// Y and the one EmBody pose E (18), with the loops free of EmBody noise and the n measurements
+// of E added, the bound for these static-transmitter stations. The method field is meaningless
+// here and nanCount is 0.
+MethodAccuracy CramerRaoBound(const AccuracyStudy& study,
+                              TransmitterModel model = TransmitterModel::kMoving);
 
 // Best (smallest) median X translation error among the OpenCV methods in `accuracies`.
 const MethodAccuracy& BestOpenCv(const std::vector<MethodAccuracy>& accuracies);

@@ -56,41 +56,64 @@ double BestOpenCvRotation_deg(const std::vector<MethodAccuracy>& accuracies) {
   return best;
 }
 
-// 200 trials of 20 stations with the paper's noise. The issue asked for a median X translation
-// error of at most 0.85× (±60°) and 0.95× (full range) the best OpenCV method's. No unbiased
-// estimator can do that here: the Cramér–Rao bound of these very trials (0.74 mm at ±60°, 0.33 mm
-// at full range) lies within 2–4% of OpenCV's best (SHAH, which estimates X and Y jointly from the
-// stations, as we do), and our refinement, a maximum-likelihood estimate, reaches the bound.
-// What is required instead: never NaN, X translation no worse than the best OpenCV method and
-// within 5% of the bound, X rotation within 5% of the bound (at ±60° that is 0.78× the best
-// OpenCV rotation).
-void ExpectEfficient(double maxRotation_rad, double maxRotationRatioToOpenCv) {
+struct StudyResult {
+  std::vector<MethodAccuracy> accuracies;
+  MethodAccuracy movingBound, staticBound;
+};
+
+StudyResult RunAndPrint(double maxRotation_rad) {
   AccuracyStudy study;
   study.maxRotation_rad = maxRotation_rad;
-  const std::vector<MethodAccuracy> accuracies = RunAccuracyStudy(study, AllHandEyeMethods());
-  const MethodAccuracy bound = CramerRaoBound(study);
-  std::vector<MethodAccuracy> table = accuracies;
-  table.push_back(bound);
+  StudyResult result{RunAccuracyStudy(study, AllHandEyeMethods()),
+                     CramerRaoBound(study, TransmitterModel::kMoving),
+                     CramerRaoBound(study, TransmitterModel::kStatic)};
+  std::vector<MethodAccuracy> table = result.accuracies;
+  table.push_back(result.movingBound);
+  table.push_back(result.staticBound);
   std::cout << FormatAccuracyTable(study, table);
+  const MethodAccuracy& best = BestOpenCv(result.accuracies);
+  for (HandEyeMethod method : {HandEyeMethod::kEmTrustStatic, HandEyeMethod::kEmTrust}) {
+    const MethodAccuracy& ours = AccuracyOf(result.accuracies, method);
+    std::cout << ours.name << " / best OpenCV (" << best.name
+              << ") median translation: " << ours.medianTranslation_mm / best.medianTranslation_mm
+              << "\n";
+  }
+  return result;
+}
 
-  const MethodAccuracy& ours = AccuracyOf(accuracies, HandEyeMethod::kEmTrust);
-  const MethodAccuracy& best = BestOpenCv(accuracies);
-  std::cout << "ours / best OpenCV (" << best.name
-            << ") median translation: " << ours.medianTranslation_mm / best.medianTranslation_mm
-            << ", ours / bound: " << ours.medianTranslation_mm / bound.medianTranslation_mm << "\n";
+// 200 trials of 20 stations with the paper's noise and a static transmitter. The issue asked
+// for a median X translation error of at most 0.85× (±60°) and 0.95× (full range) the best
+// OpenCV method's (SHAH). At full range the static model reaches it (0.88×). At ±60° no unbiased
+// estimator can: the static Cramér–Rao bound of these very trials is 0.678 mm against SHAH's
+// 0.756 mm, 0.90×, and ours (0.689 mm, 0.91×) is within 2% of it. What is required, each with a
+// margin of a few per cent over what is achieved: never NaN; X translation within 5% of the
+// static bound and at most `maxRatioToOpenCv` the best OpenCV method; better than our own moving
+// model by 3% and more; the static bound below the moving one (the EmBody noise taken out of the
+// loops must show); X rotation within 5% of the static bound and at most
+// `maxRotationRatioToOpenCv` the best OpenCV rotation.
+void ExpectEfficient(double maxRotation_rad, double maxRatioToOpenCv,
+                     double maxRotationRatioToOpenCv) {
+  const StudyResult result = RunAndPrint(maxRotation_rad);
+  const MethodAccuracy& ours = AccuracyOf(result.accuracies, HandEyeMethod::kEmTrustStatic);
+  const MethodAccuracy& moving = AccuracyOf(result.accuracies, HandEyeMethod::kEmTrust);
+  const MethodAccuracy& best = BestOpenCv(result.accuracies);
   EXPECT_EQ(ours.nanCount, 0);
-  EXPECT_LE(ours.medianTranslation_mm, best.medianTranslation_mm);
-  EXPECT_LE(ours.medianTranslation_mm, 1.05 * bound.medianTranslation_mm);
-  EXPECT_LE(ours.medianRotation_deg, 1.05 * bound.medianRotation_deg);
-  EXPECT_LE(ours.medianRotation_deg, maxRotationRatioToOpenCv * BestOpenCvRotation_deg(accuracies));
+  EXPECT_LE(ours.medianTranslation_mm, 1.05 * result.staticBound.medianTranslation_mm);
+  EXPECT_LE(ours.medianTranslation_mm, maxRatioToOpenCv * best.medianTranslation_mm);
+  EXPECT_LE(ours.medianTranslation_mm, 0.97 * moving.medianTranslation_mm);
+  EXPECT_LE(result.staticBound.medianTranslation_mm,
+            0.95 * result.movingBound.medianTranslation_mm);
+  EXPECT_LE(ours.medianRotation_deg, 1.05 * result.staticBound.medianRotation_deg);
+  EXPECT_LE(ours.medianRotation_deg,
+            maxRotationRatioToOpenCv * BestOpenCvRotation_deg(result.accuracies));
 }
 
-TEST(HandEyeAccuracyTest, ReachesTheBoundAndBeatsOpenCvAt60Degrees) {
-  ExpectEfficient(RadFromDeg(60.0), 0.85);
+TEST(HandEyeAccuracyTest, StaticTransmitterNearTheBoundAndBeatsOpenCvAt60Degrees) {
+  ExpectEfficient(RadFromDeg(60.0), 0.94, 0.78);
 }
 
-TEST(HandEyeAccuracyTest, ReachesTheBoundAndMatchesOpenCvAtFullRange) {
-  ExpectEfficient(kPi, 1.05);
+TEST(HandEyeAccuracyTest, StaticTransmitterNearTheBoundAndBeatsOpenCvAtFullRange) {
+  ExpectEfficient(kPi, 0.92, 1.0);
 }
 
 }  // namespace
