@@ -5,10 +5,11 @@ find_package(Ceres 2.0 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# ITK: only the image IO modules the sequence files need, so the include path stays small.
-find_package(ITK REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOMeta ITKIONRRD)
+find_package(ZLIB REQUIRED)
+# ITK is not used: its MetaIO and NRRD readers accept truncated PLUS recordings as valid and read
+# NRRD sequences as multi-component 2D images (measured in Logic/IO/Sequence/README.md).
 
-# OpenCV: the vision layer, and the baselines the benchmarks measure against.
+# OpenCV: the hand-eye baselines of the accuracy tests and benchmarks (and, later, vision).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 
 if(EMTRUST_BUILD_TESTING OR EMTRUST_BUILD_BENCHMARKS)

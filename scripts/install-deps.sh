@@ -5,15 +5,12 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
-  clang libclang-rt-14-dev clang-format
-  libeigen3-dev libceres-dev
-  libopencv-dev
-  libinsighttoolkit5-dev libgdcm-tools
-  libvtk9-dev libvtk9-qt-dev qtbase5-dev
-  libopenigtlink-dev openigtlink-examples
+  clang libclang-rt-14-dev clang-format  # libFuzzer, sanitizers, formatting
+  libeigen3-dev libceres-dev             # Logic/Core
+  zlib1g-dev libtinyxml2-dev             # Logic/IO: sequence-file payloads, PLUS XML
+  libcli11-dev                           # the emtrust command line
+  libopencv-dev                          # hand-eye baselines in tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  libtinyxml2-dev libcli11-dev
-  xvfb xauth x11-apps imagemagick
 )
 
 missing=()
