@@ -15,6 +15,5 @@ emtrust_add_benchmark(emtrust_tracking_benchmark
 emtrust_add_benchmark(emtrust_handeye_benchmark
   SOURCES
     HandEyeBenchmark.cc
-    ../Core/Calibration/HandEyeAccuracy.cc
-  DEPENDS emtrust_calibration emtrust_synthetic ${OpenCV_LIBS})
+  DEPENDS emtrust_handeye_accuracy ${OpenCV_LIBS})
 target_include_directories(emtrust_handeye_benchmark SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

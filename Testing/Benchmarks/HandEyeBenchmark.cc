@@ -9,7 +9,7 @@
 #include <iostream>
 #include <opencv2/calib3d.hpp>
 
-#include "Core/Calibration/HandEyeAccuracy.h"  // Testing/Core/Calibration
+#include "Support/HandEyeAccuracy.h"
 #include "Core/Calibration/HandEyeCalibration.h"
 #include "Support/SyntheticSetup.h"
 

@@ -28,3 +28,10 @@ target_include_directories(emtrust_synthetic_sequence PUBLIC "${PROJECT_SOURCE_D
 add_executable(emtrust_synthesize SynthesizeMain.cc)
 target_link_libraries(emtrust_synthesize PRIVATE emtrust_synthetic_sequence emtrust_plusconfig
                                                  CLI11::CLI11 emtrust_warnings)
+
+# The hand-eye accuracy study against OpenCV, shared by its test and the benchmark.
+emtrust_add_library(emtrust_handeye_accuracy
+  SOURCES
+    HandEyeAccuracy.cc
+  DEPENDS emtrust_calibration emtrust_synthetic ${OpenCV_LIBS})
+target_include_directories(emtrust_handeye_accuracy SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

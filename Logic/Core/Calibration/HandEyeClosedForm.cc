@@ -1,7 +1,6 @@
 #include "Core/Calibration/HandEyeClosedForm.h"
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <cmath>
 #include <sstream>
 
@@ -29,16 +28,20 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
 // Daniilidis 1999: [a − b, [a + b]×, 0, 0; a' − b', [a' + b']×, a − b, [a + b]×]
 // applied to (q; q') is zero for the vector parts a, a', b, b' of A's and B's dual quaternions
 // (scalar parts of equal sign). The dual parts are divided by `scale_mm`.
-void AppendRows(const HandEyeMotion& m, double scale_mm, int row, Eigen::MatrixXd* t) {
+using Matrix68d = Eigen::Matrix<double, 6, 8>;
+using Matrix8d = Eigen::Matrix<double, 8, 8>;
+
+Matrix68d MotionRows(const HandEyeMotion& m, double scale_mm) {
   const Eigen::Vector3d a = m.a.real.vec(), b = m.b.real.vec();
   const Eigen::Vector3d aDual = m.a.dual.vec() / scale_mm, bDual = m.b.dual.vec() / scale_mm;
-  t->block<6, 8>(row, 0).setZero();
-  t->block<3, 1>(row, 0) = a - b;
-  t->block<3, 3>(row, 1) = Skew(a + b);
-  t->block<3, 1>(row + 3, 0) = aDual - bDual;
-  t->block<3, 3>(row + 3, 1) = Skew(aDual + bDual);
-  t->block<3, 1>(row + 3, 4) = a - b;
-  t->block<3, 3>(row + 3, 5) = Skew(a + b);
+  Matrix68d rows = Matrix68d::Zero();
+  rows.block<3, 1>(0, 0) = a - b;
+  rows.block<3, 3>(0, 1) = Skew(a + b);
+  rows.block<3, 1>(3, 0) = aDual - bDual;
+  rows.block<3, 3>(3, 1) = Skew(aDual + bDual);
+  rows.block<3, 1>(3, 4) = a - b;
+  rows.block<3, 3>(3, 5) = Skew(a + b);
+  return rows;
 }
 
 double AxisSpread_deg(const std::vector<HandEyeMotion>& motions) {
@@ -175,13 +178,17 @@ AxEqualsXbSolution SolveAxEqualsXbDaniilidis(const std::vector<HandEyeMotion>& m
   // The equations are homogeneous in the translations, so scaling them all by 1/L scales X's
   // translation by 1/L and leaves the noise-free solution exact.
   const double scale_mm = TranslationScale_mm(usable);
-  Eigen::MatrixXd t(6 * usable.size(), 8);
-  for (std::size_t k = 0; k < usable.size(); ++k) {
-    AppendRows(usable[k], scale_mm, 6 * static_cast<int>(k), &t);
+  // The null space of the stacked 6m×8 system is that of its 8×8 normal matrix: accumulating
+  // TᵀT needs no 6m×8 matrix (m grows as n²) and a fixed-size symmetric eigensolver, whose
+  // eigenvectors of the two smallest eigenvalues span the same plane as V's last two columns.
+  Matrix8d normal = Matrix8d::Zero();
+  for (const HandEyeMotion& motion : usable) {
+    const Matrix68d rows = MotionRows(motion, scale_mm);
+    normal.noalias() += rows.transpose() * rows;
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(t, Eigen::ComputeFullV);
+  const Eigen::SelfAdjointEigenSolver<Matrix8d> eigen(normal);  // eigenvalues ascending
   const Eigen::Matrix<double, 8, 1> x =
-      UnitDualQuaternionIn(svd.matrixV().col(6), svd.matrixV().col(7));
+      UnitDualQuaternionIn(eigen.eigenvectors().col(0), eigen.eigenvectors().col(1));
   DualQuaternion dq;
   dq.real = Eigen::Quaterniond(x(0), x(1), x(2), x(3));
   dq.dual = Eigen::Quaterniond(scale_mm * x(4), scale_mm * x(5), scale_mm * x(6), scale_mm * x(7));
@@ -209,10 +216,25 @@ Rigid3 SolveYGivenX(const std::vector<HandEyeStation>& stations, const Rigid3& s
   return result;
 }
 
+namespace {
+
+std::vector<HandEyeStation> EvenlySpaced(const std::vector<HandEyeStation>& stations, int count) {
+  if (count < 2 || static_cast<int>(stations.size()) <= count) return stations;
+  std::vector<HandEyeStation> subset;
+  subset.reserve(count);
+  for (int k = 0; k < count; ++k) {
+    subset.push_back(stations[(k * (stations.size() - 1)) / (count - 1)]);
+  }
+  return subset;
+}
+
+}  // namespace
+
 HandEyeClosedForm SolveHandEyeClosedForm(const std::vector<HandEyeStation>& stations,
                                          const DaniilidisOptions& options) {
   HandEyeClosedForm result;
-  result.axEqualsXb = SolveAxEqualsXbDaniilidis(StationMotions(stations), options);
+  result.axEqualsXb = SolveAxEqualsXbDaniilidis(
+      StationMotions(EvenlySpaced(stations, options.maxStationsForMotions)), options);
   result.shaftToShaftBody = result.axEqualsXb.x;
   result.emTrackerToEmBody = SolveYGivenX(stations, result.shaftToShaftBody);
   return result;

@@ -25,6 +25,10 @@ struct DaniilidisOptions {
   // Near a half turn the scalar parts of a motion's quaternions are both near zero, so their
   // relative sign, which the equations need, can no longer be read from them; dropped too.
   double maxMotionAngle_deg = 175.0;
+  // The closed form pairs at most this many stations, evenly spaced over the recording, since
+  // the motions grow as n²: a minute of tracking at 40 Hz would give 2.9 million. It is only
+  // the start of the refinement, which uses every station.
+  int maxStationsForMotions = 100;
   // Least spread of the motions' rotation axes (see AxEqualsXbSolution::axisSpread_deg): with
   // all axes parallel, X's rotation about them and its translation along them are unobservable.
   double minAxisSpread_deg = 5.0;

@@ -4,7 +4,7 @@
 #include <iostream>
 #include <opencv2/calib3d.hpp>
 
-#include "HandEyeAccuracy.h"
+#include "Support/HandEyeAccuracy.h"
 #include "Support/PoseMatchers.h"
 #include "Support/SyntheticSetup.h"
 

@@ -34,6 +34,21 @@ TEST(HandEyeClosedFormTest, NoiseFreeSmallRotationsRecoverXAndY) {
 
 TEST(HandEyeClosedFormTest, NoiseFreeFullRangeRecoversXAndY) { ExpectNoiseFreeRecovery(kPi); }
 
+TEST(HandEyeClosedFormTest, LongRecordingsPairAnEvenlySpacedSubsetOfStations) {
+  Random random(3);
+  const SyntheticSetup setup = SyntheticSetup::Make(random);
+  const auto stations = setup.Stations(random, 2400, kPi, true);  // a minute at 40 Hz
+  DaniilidisOptions options;
+  options.maxStationsForMotions = 50;
+  const HandEyeClosedForm solution = SolveHandEyeClosedForm(stations, options);
+  const AxEqualsXbSolution& motions = solution.axEqualsXb;
+  EXPECT_EQ(
+      motions.motionsUsed + motions.motionsDroppedNearZero + motions.motionsDroppedNearHalfTurn,
+      50 * 49 / 2);
+  EXPECT_TRUE(PosesNear(solution.shaftToShaftBody, setup.shaftToShaftBody, 1e-9, 1e-9));
+  EXPECT_TRUE(PosesNear(solution.emTrackerToEmBody, setup.emTrackerToEmBody, 1e-9, 1e-9));
+}
+
 TEST(HandEyeClosedFormTest, MotionsNearAHalfTurnAreDroppedAndCounted) {
   for (double halfTurn_deg : {176.0, 179.9, 180.0}) {
     Random random(21);

@@ -1,4 +1,4 @@
-#include "HandEyeAccuracy.h"
+#include "Support/HandEyeAccuracy.h"
 
 #include <algorithm>
 #include <cmath>
