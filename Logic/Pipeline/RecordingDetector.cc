@@ -1,5 +1,7 @@
 #include "Pipeline/RecordingDetector.h"
 
+#include <limits>
+
 namespace emtrust {
 
 RecordingDetector::RecordingDetector(const DistrustSettings& settings, std::string sourceName)
@@ -26,9 +28,20 @@ void RecordingDetector::Run(const Sequence& recording,
                             const std::function<void(const std::string&)>& warn,
                             const std::function<void(std::size_t)>& progress) {
   DistrustMonitor monitor(settings_);
+  double previousTime_s = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < recording.frameCount(); ++i) {
     const SequenceFrame& frame = recording.frame(i);
     const double time_s = frame.timestamp_s;
+    if (time_s <= previousTime_s) {
+      // The history only moves forward: a frame stamped at or before its predecessor is
+      // reported and skipped rather than evaluated against poses from its future.
+      ++outOfOrderFrames_;
+      warn(sourceName_ + ": frame " + std::to_string(i) + ": Timestamp: expected a time after " +
+           "the previous frame's " + std::to_string(previousTime_s) + " s, got " +
+           std::to_string(time_s) + " s; frame skipped");
+      continue;
+    }
+    previousTime_s = time_s;
     Rigid3 pose;
     TransformStatus status = Pose(frame, i, names::kShaftBodyToTracker, &pose, warn);
     if (status != TransformStatus::kMissing) monitor.AddShaftBodyToTracker(time_s, pose, status);

@@ -28,8 +28,9 @@ struct FrameDetection {
 
 // Offline error detection over a PLUS recording: each frame's optical poses go into the
 // distrust monitor, then each frame's shaft-sensor sample is evaluated, exactly as the online
-// logic does it with live streams. A transform that is not rigid is treated as INVALID and
-// reported through `warn` (file, frame, name and what was wrong).
+// logic does it with live streams. A transform that is not rigid is treated as INVALID, and a
+// frame whose timestamp is not after its predecessor's is skipped; both are reported through
+// `warn` (file, frame, field and what was wrong).
 class RecordingDetector {
  public:
   RecordingDetector(const DistrustSettings& settings, std::string sourceName);
@@ -39,6 +40,7 @@ class RecordingDetector {
            const std::function<void(std::size_t)>& progress = {});
 
   std::size_t nonRigidTransforms() const { return nonRigidTransforms_; }
+  std::size_t outOfOrderFrames() const { return outOfOrderFrames_; }
 
  private:
   // The frame's transform `name` as a rigid pose, with its status (kMissing when absent,
@@ -49,6 +51,7 @@ class RecordingDetector {
   DistrustSettings settings_;
   std::string sourceName_;
   std::size_t nonRigidTransforms_ = 0;
+  std::size_t outOfOrderFrames_ = 0;
 };
 
 }  // namespace emtrust

@@ -130,7 +130,7 @@ void RunDetect(const DetectArguments& arguments) {
         if (++warnings <= 5) Warn("detect", message);
       },
       [&](std::size_t done) { progress.Update(done); });
-  if (warnings > 5) Warn("detect", std::to_string(warnings) + " non-rigid transforms in all");
+  if (warnings > 5) Warn("detect", std::to_string(warnings) + " warnings in all (frames skipped or taken as INVALID)");
   output->Close();
   summary.Print(settings);
   Warn("detect", "wrote " + arguments.output);

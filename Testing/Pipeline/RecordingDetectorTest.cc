@@ -78,6 +78,21 @@ TEST(RecordingDetectorTest, NonRigidMatricesAreTakenAsInvalidAndReported) {
       << collected.warnings[0];
 }
 
+TEST(RecordingDetectorTest, OutOfOrderFramesAreSkippedAndReported) {
+  Random random(83);
+  SyntheticSetup setup = SyntheticSetup::Make(random);
+  Sequence recording = testing::ToSequence(testing::MakeCalibrationFrames(setup, random, 4, 1.0));
+  recording.frame(2).timestamp_s = recording.frame(1).timestamp_s;  // a repeated stamp
+  const Collected collected = Detect(setup, recording);
+  ASSERT_EQ(collected.detections.size(), 3u);
+  EXPECT_EQ(collected.detections[2].frameIndex, 3u);
+  EXPECT_EQ(collected.samples[2].state, TrustState::kOk);
+  ASSERT_EQ(collected.warnings.size(), 1u);
+  EXPECT_EQ(
+      collected.warnings[0].rfind("rec.igs.mha: frame 2: Timestamp: expected a time after", 0), 0u)
+      << collected.warnings[0];
+}
+
 TEST(RecordingDetectorTest, FramesWithoutTheShaftSensorGiveNoRow) {
   Random random(82);
   SyntheticSetup setup = SyntheticSetup::Make(random);
