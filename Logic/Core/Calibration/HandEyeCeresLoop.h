@@ -3,11 +3,13 @@
 // Pieces shared by the two Ceres refinements (HandEyeRefinement, HandEyeStaticRefinement):
 // the templated loop of eq. 1 and rigid transforms as parameter blocks. Private to the library.
 
+#include <ceres/problem.h>
 #include <ceres/rotation.h>
 #include <ceres/solver.h>
 
 #include <Eigen/Geometry>
 
+#include "Core/Calibration/HandEyeRefinement.h"
 #include "Core/Geometry/RigidTransform.h"
 
 namespace emtrust::handeye_internal {
@@ -50,6 +52,17 @@ inline ceres::Solver::Options SolverOptions(int maxIterations) {
   options.parameter_tolerance = 1e-12;
   options.logging_type = ceres::SILENT;
   return options;
+}
+
+// Solves `problem` and fills the cost and convergence figures of `result`, which both refinements
+// report alike.
+inline void SolveInto(ceres::Problem* problem, int maxIterations, HandEyeRefinement* result) {
+  ceres::Solver::Summary summary;
+  ceres::Solve(SolverOptions(maxIterations), problem, &summary);
+  result->initialCost = summary.initial_cost;
+  result->finalCost = summary.final_cost;
+  result->iterations = static_cast<int>(summary.iterations.size()) - 1;
+  result->converged = summary.termination_type == ceres::CONVERGENCE;
 }
 
 }  // namespace emtrust::handeye_internal

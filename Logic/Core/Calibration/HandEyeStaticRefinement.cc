@@ -116,17 +116,11 @@ HandEyeRefinement RefineHandEyeStaticTransmitter(const std::vector<HandEyeStatio
   for (PoseParameters* pose : {&x, &y, &e}) {
     problem.SetManifold(pose->rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
   }
-  ceres::Solver::Summary summary;
-  ceres::Solve(handeye_internal::SolverOptions(options.maxIterations), &problem, &summary);
-
   HandEyeRefinement result;
+  handeye_internal::SolveInto(&problem, options.maxIterations, &result);
   result.shaftToShaftBody = x.ToRigid();
   result.emTrackerToEmBody = y.ToRigid();
   result.emBodyToTracker = e.ToRigid();
-  result.initialCost = summary.initial_cost;
-  result.finalCost = summary.final_cost;
-  result.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  result.converged = summary.termination_type == ceres::CONVERGENCE;
   return result;
 }
 
