@@ -10,6 +10,7 @@ packages=(
   zlib1g-dev libtinyxml2-dev             # Logic/IO: sequence-file payloads, PLUS XML
   libcli11-dev                           # the emtrust command line
   libopencv-dev                          # hand-eye baselines in tests and benchmarks
+  libinsighttoolkit5-dev libgdcm-tools   # ITK's readers, as Slicer's, read our files (test)
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 
