@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "Commands.h"
 
@@ -12,6 +13,10 @@ int main(int argc, char** argv) {
       "laparoscopic ultrasound transducer (Feuerstein et al. 2008)",
       "emtrust"};
   app.require_subcommand(1);
+  // One line for a bad command line too, like every other error of the tool.
+  app.failure_message([](const CLI::App*, const CLI::Error& error) {
+    return std::string("emtrust: ") + error.what() + " (see --help)\n";
+  });
   emtrust::cli::AddCalibrateCommand(app);
   emtrust::cli::AddDetectCommand(app);
   try {
