@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -175,7 +176,9 @@ TEST_F(CliTest, BadInputGivesOneLineNamingTheFile) {
                         " --output " + File("z.csv")),
                 *folder_);
   EXPECT_NE(run.exitCode, 0);
+  EXPECT_EQ(run.err.rfind("emtrust: ", 0), 0u) << run.err;
   EXPECT_NE(run.err.find("/nonexistent.igs.mha"), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
 }
 
 TEST_F(CliTest, TooFewStationsIsRefusedWithAReason) {
