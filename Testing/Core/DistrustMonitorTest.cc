@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "Core/Tracking/DistrustMonitor.h"
@@ -105,6 +106,38 @@ TEST_F(DistrustMonitorTest, MissingInvalidOrStaleOpticalPosesGiveUnknownWithARea
     EXPECT_EQ(result.state, TrustState::kUnknown);
     EXPECT_STREQ(result.reason, "ShaftToEmTracker is OUT_OF_VOLUME");
   }
+}
+
+// The transducer turns at 0.5 rad/s and moves at 50 mm/s; the optical tracker samples at 60 Hz
+// and the EM tracker at 40 Hz, off the optical grid. Interpolating the optical poses at each EM
+// time leaves only the chord error of the shaft body's curved path,
+// ≈ lever · (ω Δt)² / 8 ≈ 145 mm · (0.5/60)² / 8 ≈ 1.3 µm, where holding the nearest sample
+// would be wrong by up to lever · ω · Δt / 2 ≈ 0.6 mm.
+TEST_F(DistrustMonitorTest, OpticalPosesAreInterpolatedAtTheEmSampleTime) {
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.2, 1.0, 0.3).normalized();
+  auto shaftToEmTrackerAt = [&](double t) {
+    Rigid3 pose = station_.shaftToEmTracker;
+    pose.linear() = Eigen::AngleAxisd(0.5 * t, axis) * pose.linear();
+    pose.translation() += Eigen::Vector3d(50.0 * t, 0.0, 0.0);
+    return pose;
+  };
+  DistrustMonitor monitor(settings_);
+  double worst_mm = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    const double opticalTime_s = i / 60.0;
+    const HandEyeStation truth = setup_.TrueStation(shaftToEmTrackerAt(opticalTime_s));
+    monitor.AddShaftBodyToTracker(opticalTime_s, truth.shaftBodyToTracker, TransformStatus::kOk);
+    monitor.AddEmBodyToTracker(opticalTime_s, truth.emBodyToTracker, TransformStatus::kOk);
+    const double emTime_s = (i - 1) / 40.0 + 0.005;  // behind the optical stream, off its grid
+    if (emTime_s < 0.0 || emTime_s > opticalTime_s) continue;
+    SampleResult result;
+    monitor.Evaluate(emTime_s, shaftToEmTrackerAt(emTime_s), TransformStatus::kOk, nullptr,
+                     TransformStatus::kMissing, &result);
+    ASSERT_EQ(result.state, TrustState::kOk) << result.reason;
+    worst_mm = std::max(worst_mm, result.distrust.translation_mm);
+  }
+  EXPECT_LT(worst_mm, 0.002);
+  EXPECT_GT(worst_mm, 0.0);
 }
 
 TEST_F(DistrustMonitorTest, InvalidTipGivesNoCorrectionButKeepsTheDistrust) {
