@@ -1,0 +1,2 @@
+# Logic/Simulation: the built-in magneto-optic world simulator, one library per part.
+add_subdirectory(EmField)
