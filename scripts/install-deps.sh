@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libceres-dev             # Logic/Core
   zlib1g-dev libtinyxml2-dev             # Logic/IO: sequence-file payloads, PLUS XML
   libcli11-dev                           # the emtrust command line
+  libopenigtlink-dev openigtlink-examples  # Logic/IGTL, and its real-peer test
   libopencv-dev                          # hand-eye baselines in tests and benchmarks
   libinsighttoolkit5-dev libgdcm-tools   # ITK's readers, as Slicer's, read our files (test)
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,0 +1,14 @@
+# Logic/IGTL: OpenIGTLink codecs, server and client (ARCHITECTURE §3).
+include(EMTrustOpenIGTLink)
+
+emtrust_add_library(emtrust_igtl
+  SOURCES
+    DecodeError.cc
+    ImageCodec.cc
+    MessageCodec.cc
+    MessageFramer.cc
+    Messages.cc
+    TextCodecs.cc
+    TransformCodec.cc
+  DEPENDS emtrust_geometry
+  PRIVATE_DEPENDS emtrust::OpenIGTLink)

@@ -1,0 +1,157 @@
+#include "IGTL/MessageCodec.h"
+
+#include <igtlTimeStamp.h>
+#include <igtl_header.h>
+
+#include <cstring>
+
+#include "Core/Geometry/InputError.h"
+#include "Core/Geometry/TransformName.h"
+#include "IGTL/CodecDetail.h"
+
+namespace emtrust {
+namespace codec_detail {
+
+DecodeError ContentError(const Body& body, std::string field, std::string expected,
+                         std::string got) {
+  return {DecodeErrorKind::kBadContent, body.info.deviceType,
+          body.info.deviceName,         std::move(field),
+          std::move(expected),          std::move(got)};
+}
+
+DecodeError CrcError(const Body& body) {
+  return {
+      DecodeErrorKind::kCrcMismatch,    body.info.deviceType,         body.info.deviceName, "body",
+      "the CRC-64 given in the header", "a body with a different CRC"};
+}
+
+Bytes PackToBytes(igtl::MessageBase* message, const std::string& deviceName, double timestamp_s) {
+  message->SetDeviceName(deviceName.c_str());
+  igtl::TimeStamp::Pointer stamp = igtl::TimeStamp::New();
+  stamp->SetTime(timestamp_s);
+  message->SetTimeStamp(stamp);
+  message->Pack();
+  const auto* packed = static_cast<const std::uint8_t*>(message->GetPackPointer());
+  return Bytes(packed, packed + message->GetPackSize());
+}
+
+void RequireFieldName(const std::string& name, const char* type, const char* field) {
+  if (name.size() > kMaxWireNameLength) {
+    throw InputError(std::string("IGTL ") + type + " '" + name + "'", field,
+                     "at most 20 characters", std::to_string(name.size()));
+  }
+}
+
+std::string ByteCount(std::size_t bytes) { return std::to_string(bytes) + " bytes"; }
+
+}  // namespace codec_detail
+
+namespace {
+
+// Device type and name are NUL-padded ASCII; a control character means this is not a header
+// (a desynchronised stream or garbage), and nothing after it can be trusted.
+bool IsPrintable(const std::string& text) {
+  for (unsigned char c : text) {
+    if (c < 0x20 || c == 0x7f) return false;
+  }
+  return true;
+}
+
+std::string FixedField(const char* field, std::size_t size) {
+  return std::string(field, strnlen(field, size));
+}
+
+DecodeError HeaderError(DecodeErrorKind kind, const MessageHeaderInfo& info, std::string field,
+                        std::string expected, std::string got) {
+  return {kind,          info.deviceType, info.deviceName, std::move(field), std::move(expected),
+          std::move(got)};
+}
+
+}  // namespace
+
+std::variant<MessageHeaderInfo, DecodeError> DecodeHeader(const std::uint8_t* bytes,
+                                                          const DecodeLimits& limits) {
+  igtl_header raw;
+  std::memcpy(&raw, bytes, sizeof raw);
+  igtl_header_convert_byte_order(&raw);
+  MessageHeaderInfo info;
+  info.version = raw.version;
+  info.deviceType = FixedField(raw.name, IGTL_HEADER_TYPE_SIZE);
+  info.deviceName = FixedField(raw.device_name, IGTL_HEADER_NAME_SIZE);
+  info.bodyBytes = raw.body_size;
+  if (info.deviceType.empty() || !IsPrintable(info.deviceType) || !IsPrintable(info.deviceName)) {
+    return HeaderError(DecodeErrorKind::kBadHeader, {}, "device type and name",
+                       "printable ASCII text", "control characters (not an OpenIGTLink header)");
+  }
+  if (info.version < 1 || info.version > 3) {
+    return HeaderError(DecodeErrorKind::kBadHeader, info, "header version", "1",
+                       std::to_string(info.version));
+  }
+  if (info.bodyBytes > limits.maxBodyBytes) {
+    return HeaderError(DecodeErrorKind::kBodyTooLarge, info, "body size",
+                       "at most " + std::to_string(limits.maxBodyBytes) + " bytes",
+                       std::to_string(info.bodyBytes) + " bytes");
+  }
+  return info;
+}
+
+namespace {
+
+DecodeResult DecodeBody(const codec_detail::Body& body, const DecodeLimits& limits) {
+  const std::string& type = body.info.deviceType;
+  if (type == "TRANSFORM") return codec_detail::DecodeTransform(body, limits);
+  if (type == "IMAGE") return codec_detail::DecodeImage(body, limits);
+  if (type == "STRING") return codec_detail::DecodeString(body);
+  if (type == "STATUS") return codec_detail::DecodeStatus(body);
+  return DecodeError{
+      DecodeErrorKind::kUnknownType,        type, body.info.deviceName, "device type",
+      "TRANSFORM, IMAGE, STRING or STATUS", type};
+}
+
+}  // namespace
+
+DecodeResult Decode(const std::uint8_t* bytes, std::size_t size, const DecodeLimits& limits) {
+  if (size < kIgtlHeaderSize) {
+    return DecodeError{
+        DecodeErrorKind::kTruncated,  "", "", "header", codec_detail::ByteCount(kIgtlHeaderSize),
+        codec_detail::ByteCount(size)};
+  }
+  auto parsed = DecodeHeader(bytes, limits);
+  if (auto* error = std::get_if<DecodeError>(&parsed)) return *error;
+  const auto& info = std::get<MessageHeaderInfo>(parsed);
+  if (info.version != IGTL_HEADER_VERSION) {
+    // Versions 2 and 3 put metadata around the body, which OpenIGTLink 1.11 cannot parse.
+    return HeaderError(DecodeErrorKind::kUnsupportedVersion, info, "header version",
+                       "1 (this OpenIGTLink library has no v2 metadata)",
+                       std::to_string(info.version));
+  }
+  const std::size_t bodySize = size - kIgtlHeaderSize;
+  if (bodySize != info.bodyBytes) {
+    const auto kind =
+        bodySize < info.bodyBytes ? DecodeErrorKind::kTruncated : DecodeErrorKind::kBadContent;
+    return HeaderError(kind, info, "body", codec_detail::ByteCount(info.bodyBytes),
+                       codec_detail::ByteCount(bodySize));
+  }
+  igtl::MessageHeader::Pointer header = igtl::MessageHeader::New();
+  header->InitPack();
+  std::memcpy(header->GetPackPointer(), bytes, kIgtlHeaderSize);
+  header->Unpack();
+  igtl::TimeStamp::Pointer stamp = igtl::TimeStamp::New();
+  header->GetTimeStamp(stamp);
+  const codec_detail::Body body{info, header.GetPointer(), bytes + kIgtlHeaderSize, bodySize,
+                                stamp->GetTimeStamp()};
+  return DecodeBody(body, limits);
+}
+
+Bytes Encode(const Message& message) {
+  struct Encoder {
+    Bytes operator()(const TransformMessage& m) const { return codec_detail::EncodeTransform(m); }
+    Bytes operator()(const ImageMessage& m) const { return codec_detail::EncodeImage(m); }
+    Bytes operator()(const StringMessage& m) const { return codec_detail::EncodeString(m); }
+    Bytes operator()(const StatusMessage& m) const { return codec_detail::EncodeStatus(m); }
+  };
+  RequireWireName(DeviceName(message), std::string("IGTL ") + std::string(DeviceType(message)));
+  return std::visit(Encoder{}, message);
+}
+
+}  // namespace emtrust

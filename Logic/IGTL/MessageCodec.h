@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "Core/Geometry/RigidTransform.h"
+#include "IGTL/DecodeError.h"
+#include "IGTL/Messages.h"
+
+namespace emtrust {
+
+// Stateless OpenIGTLink codecs (header version 1, as PlusServer sends), built on the
+// OpenIGTLink library's own message classes for packing, unpacking and CRC. The library trusts
+// the sizes in what it unpacks, so every size is checked here before it is handed over.
+
+using Bytes = std::vector<std::uint8_t>;
+
+constexpr std::size_t kIgtlHeaderSize = 58;
+
+struct DecodeLimits {
+  std::uint64_t maxBodyBytes = 64u << 20;  // larger than any B-scan or video frame we expect
+  RigidTolerance rigid;                    // float32 on the wire: ~1e-7, well inside 1e-3
+};
+
+// The fields of a 58-byte message header.
+struct MessageHeaderInfo {
+  std::uint16_t version = 1;
+  std::string deviceType;
+  std::string deviceName;
+  std::uint64_t bodyBytes = 0;
+};
+
+// Reads a header from the first kIgtlHeaderSize bytes of `bytes` (which must hold that many).
+// Errors: kBadHeader (not a header: a version other than 1 to 3, unprintable type or name) and
+// kBodyTooLarge. Versions 2 and 3 pass here (their body size frames the stream as well) and are
+// reported by Decode() as kUnsupportedVersion.
+std::variant<MessageHeaderInfo, DecodeError> DecodeHeader(const std::uint8_t* bytes,
+                                                          const DecodeLimits& limits = {});
+
+// Decodes one whole message (header and body, nothing more). Never throws for bad input.
+DecodeResult Decode(const std::uint8_t* bytes, std::size_t size, const DecodeLimits& limits = {});
+inline DecodeResult Decode(const Bytes& bytes, const DecodeLimits& limits = {}) {
+  return Decode(bytes.data(), bytes.size(), limits);
+}
+
+// Encodes one message. Throws InputError for a value that cannot go on the wire (a name over
+// 20 characters, pixels not matching the image size, ...): those are the caller's bugs or bad
+// configuration, not network input.
+Bytes Encode(const Message& message);
+
+}  // namespace emtrust
