@@ -8,6 +8,7 @@
 #include "Core/Geometry/InputError.h"
 #include "IO/Config/CalibrationFile.h"
 #include "JsonWriter.h"
+#include "Pipeline/RecordingDetector.h"
 #include "RecordingInput.h"
 
 namespace emtrust::cli {
@@ -60,6 +61,9 @@ void RunHandEye(const HandEyeArguments& arguments) {
   }
   PlusConfiguration configuration = OutputConfiguration(arguments.output);
   const Sequence recording = ReadRecording(arguments.recording, "calibrate");
+  RequireTransforms(
+      recording, arguments.recording,
+      {names::kShaftBodyToTracker, names::kEmBodyToTracker, names::kShaftToEmTracker});
   int skipped = 0;
   const std::vector<HandEyeStation> stations = StationsOf(recording, arguments.recording, &skipped);
 

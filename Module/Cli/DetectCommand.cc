@@ -114,6 +114,7 @@ void RunDetect(const DetectArguments& arguments) {
     throw InputError("--redundancy-method", "", "Paper or Rigid", arguments.redundancyMethod);
   }
   const Sequence recording = ReadRecording(arguments.recording, "detect");
+  RequireTransforms(recording, arguments.recording, {names::kShaftToEmTracker});
   std::unique_ptr<DetectionOutput> output = OpenDetectionOutput(arguments.output, recording);
 
   DetectSummary summary(arguments.errorLimit_mm);
@@ -130,7 +131,9 @@ void RunDetect(const DetectArguments& arguments) {
         if (++warnings <= 5) Warn("detect", message);
       },
       [&](std::size_t done) { progress.Update(done); });
-  if (warnings > 5) Warn("detect", std::to_string(warnings) + " warnings in all (frames skipped or taken as INVALID)");
+  if (warnings > 5)
+    Warn("detect",
+         std::to_string(warnings) + " warnings in all (frames skipped or taken as INVALID)");
   output->Close();
   summary.Print(settings);
   Warn("detect", "wrote " + arguments.output);

@@ -1,7 +1,9 @@
 #include "RecordingInput.h"
 
+#include <algorithm>
 #include <cstdio>
 
+#include "Core/Geometry/InputError.h"
 #include "IO/Sequence/SequenceReader.h"
 #include "Pipeline/RecordingDetector.h"
 
@@ -15,6 +17,23 @@ Sequence ReadRecording(const std::string& path, const char* verb) {
   Sequence recording = ReadSequence(path);
   Warn(verb, path + ": " + std::to_string(recording.frameCount()) + " frames");
   return recording;
+}
+
+void RequireTransforms(const Sequence& recording, const std::string& path,
+                       const std::vector<std::string>& required) {
+  for (const SequenceFrame& frame : recording.frames()) {
+    const bool complete = std::all_of(required.begin(), required.end(), [&](const std::string& n) {
+      return FindTransform(frame, n) != nullptr;
+    });
+    if (complete) return;
+  }
+  std::string wanted, held;
+  for (const std::string& name : required) wanted += (wanted.empty() ? "" : ", ") + name;
+  for (const std::string& name : recording.TransformNames()) {
+    held += (held.empty() ? "" : ", ") + name;
+  }
+  throw InputError(path, "transforms", "frames with " + wanted,
+                   held.empty() ? "no transforms at all" : "only " + held);
 }
 
 namespace {

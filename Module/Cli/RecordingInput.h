@@ -17,6 +17,11 @@ Sequence ReadRecording(const std::string& path, const char* verb);
 std::vector<HandEyeStation> StationsOf(const Sequence& recording, const std::string& path,
                                        int* skipped);
 
+// Throws InputError naming `path` unless some frame holds every transform in `required`; the
+// message lists the transforms the recording does hold (a PLUS recording with other names).
+void RequireTransforms(const Sequence& recording, const std::string& path,
+                       const std::vector<std::string>& required);
+
 // Prints "emtrust <verb>: <message>" on standard error.
 void Warn(const char* verb, const std::string& message);
 

@@ -181,6 +181,26 @@ TEST_F(CliTest, BadInputGivesOneLineNamingTheFile) {
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
 }
 
+TEST_F(CliTest, ARecordingWithOtherNamesSaysWhichItHas) {
+  const std::string plus = File("plusnames.igs.mha");
+  Sequence other;
+  SequenceFrame frame;
+  frame.transforms.push_back({"ProbeToTracker", Eigen::Matrix4d::Identity(), TransformStatus::kOk});
+  other.AddFrame(frame);
+  WriteSequence(plus, other);
+  ASSERT_EQ(Calibrate(File("calib_names.xml")).exitCode, 0);
+  for (const std::string& verb : {"detect " + plus + " --calibration " + File("calib_names.xml") +
+                                      " --output " + File("o.csv"),
+                                  "calibrate handeye " + plus + " --output " + File("o.xml")}) {
+    const ProcessResult run = Execute(Emtrust(verb), *folder_);
+    EXPECT_NE(run.exitCode, 0);
+    EXPECT_NE(LastLine(run.err).find(plus + ": transforms: expected frames with "),
+              std::string::npos)
+        << run.err;
+    EXPECT_NE(LastLine(run.err).find("got only ProbeToTracker"), std::string::npos) << run.err;
+  }
+}
+
 TEST_F(CliTest, TooFewStationsIsRefusedWithAReason) {
   const Sequence all = ReadSequence(File("handeye.igs.mha"));
   Sequence two(all.geometry());
