@@ -4,10 +4,13 @@ include(EMTrustOpenIGTLink)
 emtrust_add_library(emtrust_igtl
   SOURCES
     DecodeError.cc
+    IgtlClient.cc
+    IgtlServer.cc
     ImageCodec.cc
     MessageCodec.cc
     MessageFramer.cc
     Messages.cc
+    Socket.cc
     TextCodecs.cc
     TransformCodec.cc
   DEPENDS emtrust_geometry

@@ -1,0 +1,188 @@
+#include "IGTL/IgtlServer.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <deque>
+#include <stdexcept>
+#include <vector>
+
+#include "IGTL/MessageFramer.h"
+
+namespace emtrust {
+
+struct IgtlServer::Client {
+  Client(Socket s, const DecodeLimits& limits) : socket(std::move(s)), framer(limits) {}
+  Socket socket;
+  std::deque<std::shared_ptr<const Bytes>> queue;
+  std::shared_ptr<const Bytes> sending;  // never dropped once begun: the stream stays framed
+  std::size_t sent = 0;
+  MessageFramer framer;
+  bool closed = false;
+};
+
+IgtlServer::IgtlServer(IgtlServerOptions options) : options_(std::move(options)) {}
+
+IgtlServer::~IgtlServer() { Stop(); }
+
+void IgtlServer::Start() {
+  if (thread_.joinable()) return;
+  listener_ = Socket::Listen(options_.address, options_.port);
+  port_ = listener_.LocalPort();
+  int pipeFds[2];
+  if (::pipe2(pipeFds, O_NONBLOCK | O_CLOEXEC) != 0) {
+    throw std::runtime_error("IGTL server: wake pipe: " + std::string(std::strerror(errno)));
+  }
+  wakeRead_ = Socket(pipeFds[0]);
+  wakeWrite_ = Socket(pipeFds[1]);
+  stopping_ = false;
+  thread_ = std::thread([this] { Run(); });
+}
+
+void IgtlServer::Stop() {
+  if (!thread_.joinable()) return;
+  stopping_ = true;
+  Wake();
+  thread_.join();
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& client : clients_) ::shutdown(client->socket.fd(), SHUT_RDWR);
+  stats_.closedClients += clients_.size();
+  clients_.clear();
+  listener_.Close();
+}
+
+void IgtlServer::Wake() {
+  const char byte = 1;
+  // A full pipe already guarantees a wake-up, so a failed write needs no handling.
+  [[maybe_unused]] const auto written = ::write(wakeWrite_.fd(), &byte, 1);
+}
+
+void IgtlServer::Broadcast(const Message& message) {
+  Broadcast(std::make_shared<const Bytes>(Encode(message)));
+}
+
+void IgtlServer::Broadcast(std::shared_ptr<const Bytes> encoded) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& client : clients_) {
+      if (client->queue.size() >= options_.maxQueuedPerClient) {
+        client->queue.pop_front();
+        ++stats_.droppedMessages;
+      }
+      client->queue.push_back(encoded);
+    }
+  }
+  Wake();
+}
+
+IgtlServerStats IgtlServer::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  IgtlServerStats stats = stats_;
+  stats.connectedClients = clients_.size();
+  stats.pendingMessages = 0;
+  for (const auto& client : clients_) {
+    stats.pendingMessages += client->queue.size() + (client->sending ? 1 : 0);
+  }
+  return stats;
+}
+
+void IgtlServer::Run() {
+  std::vector<pollfd> fds;
+  while (!stopping_) {
+    fds.assign({{listener_.fd(), POLLIN, 0}, {wakeRead_.fd(), POLLIN, 0}});
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const auto& client : clients_) {
+        const bool hasData = client->sending || !client->queue.empty();
+        fds.push_back(
+            {client->socket.fd(), static_cast<short>(POLLIN | (hasData ? POLLOUT : 0)), 0});
+      }
+    }
+    // Bounded, so that a missed wake-up costs at most this long.
+    if (::poll(fds.data(), fds.size(), 100) < 0 && errno != EINTR) break;
+    char drain[64];
+    while (::read(wakeRead_.fd(), drain, sizeof drain) > 0) {
+    }
+    if (fds[0].revents & POLLIN) Accept();
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::size_t index = 2;
+    for (auto& client : clients_) {
+      // Clients accepted during this round have no poll entry yet; try to flush them anyway.
+      const short events = index < fds.size() ? fds[index++].revents : short{POLLOUT};
+      Serve(*client, static_cast<short>(events | POLLOUT));
+    }
+    for (auto it = clients_.begin(); it != clients_.end();) {
+      if ((*it)->closed) {
+        ++stats_.closedClients;
+        it = clients_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+}
+
+void IgtlServer::Accept() {
+  while (true) {
+    const int fd = ::accept4(listener_.fd(), nullptr, nullptr, SOCK_CLOEXEC);
+    if (fd < 0) return;
+    Socket socket(fd);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (clients_.size() >= options_.maxClients) continue;  // closes it: too many peers
+    MakeNonBlocking(fd);
+    clients_.push_back(std::make_unique<Client>(std::move(socket), options_.limits));
+    ++stats_.acceptedClients;
+  }
+}
+
+void IgtlServer::Serve(Client& client, short events) {
+  if (events & POLLIN) Receive(client);
+  if (!client.closed && (events & POLLOUT)) Flush(client);
+  if (events & (POLLERR | POLLNVAL)) client.closed = true;
+}
+
+void IgtlServer::Flush(Client& client) {
+  while (!client.closed) {
+    if (!client.sending) {
+      if (client.queue.empty()) return;
+      client.sending = std::move(client.queue.front());
+      client.queue.pop_front();
+      client.sent = 0;
+    }
+    const Bytes& bytes = *client.sending;
+    const ssize_t n = ::send(client.socket.fd(), bytes.data() + client.sent,
+                             bytes.size() - client.sent, MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n < 0) {
+      if (errno == EAGAIN || errno == EWOULDBLOCK) return;  // its buffer is full: later
+      if (errno != EINTR) client.closed = true;
+      continue;
+    }
+    client.sent += static_cast<std::size_t>(n);
+    if (client.sent == bytes.size()) client.sending.reset();
+  }
+}
+
+void IgtlServer::Receive(Client& client) {
+  std::uint8_t buffer[16384];
+  const ssize_t n = ::recv(client.socket.fd(), buffer, sizeof buffer, MSG_DONTWAIT);
+  if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) {
+    client.closed = true;  // gone, possibly mid-message: only this client is affected
+    return;
+  }
+  if (n < 0) return;
+  client.framer.Append(buffer, static_cast<std::size_t>(n));
+  while (auto result = client.framer.Next()) {
+    if (result->ok()) {
+      ++stats_.receivedMessages;
+    } else {
+      ++stats_.rejectedInputs;
+    }
+  }
+  if (client.framer.Broken()) client.closed = true;  // garbage: framing is lost for good
+}
+
+}  // namespace emtrust

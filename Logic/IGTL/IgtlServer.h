@@ -1,0 +1,93 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "IGTL/MessageCodec.h"
+#include "IGTL/Socket.h"
+
+namespace emtrust {
+
+struct IgtlServerOptions {
+  std::string address = "127.0.0.1";      // loopback unless asked: tracking data is not for the LAN
+  std::uint16_t port = kDefaultIgtlPort;  // 0: the system picks a free port (see port())
+  std::size_t maxQueuedPerClient = 256;   // messages; beyond it the oldest unsent one is dropped
+  std::size_t maxClients = 64;
+  DecodeLimits limits;  // for what clients send us
+};
+
+struct IgtlServerStats {
+  std::size_t connectedClients = 0;
+  std::uint64_t acceptedClients = 0;
+  std::uint64_t closedClients = 0;
+  std::uint64_t droppedMessages = 0;   // oldest-first drops from full client queues
+  std::uint64_t pendingMessages = 0;   // queued or partly sent, over all clients
+  std::uint64_t receivedMessages = 0;  // valid messages clients sent (not used further yet)
+  std::uint64_t rejectedInputs = 0;    // decode errors in what clients sent
+};
+
+// A PlusServer-style OpenIGTLink server: every broadcast message goes to every connected client.
+// One thread polls the listening socket and all clients with non-blocking sends, so a client
+// that stalls only fills its own bounded queue, one that vanishes mid-message or sends garbage
+// is closed alone, and nothing ever waits on one client.
+class IgtlServer {
+ public:
+  explicit IgtlServer(IgtlServerOptions options = {});
+  ~IgtlServer();
+  IgtlServer(const IgtlServer&) = delete;
+  IgtlServer& operator=(const IgtlServer&) = delete;
+
+  // Binds and starts serving; throws std::runtime_error when the address cannot be bound.
+  void Start();
+  // Closes every connection and joins the thread; idempotent.
+  void Stop();
+  // The port actually listened on (after Start()).
+  std::uint16_t port() const { return port_; }
+
+  // Encodes once and queues for every client; throws InputError for an unencodable message.
+  void Broadcast(const Message& message);
+  void Broadcast(std::shared_ptr<const Bytes> encoded);
+
+  IgtlServerStats stats() const;
+  // Polls stats() until `done` holds or `timeout` passes; returns whether it held.
+  template <class Predicate>
+  bool WaitFor(Predicate done, std::chrono::milliseconds timeout) const;
+
+ private:
+  struct Client;
+  void Run();
+  void Accept();
+  void Serve(Client& client, short events);
+  void Flush(Client& client);
+  void Receive(Client& client);
+  void Wake();
+
+  IgtlServerOptions options_;
+  Socket listener_;
+  Socket wakeRead_;
+  Socket wakeWrite_;
+  std::uint16_t port_ = 0;
+  std::atomic<bool> stopping_{false};
+  std::thread thread_;
+  mutable std::mutex mutex_;
+  std::list<std::unique_ptr<Client>> clients_;
+  IgtlServerStats stats_;
+};
+
+template <class Predicate>
+bool IgtlServer::WaitFor(Predicate done, std::chrono::milliseconds timeout) const {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done(stats())) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+}  // namespace emtrust

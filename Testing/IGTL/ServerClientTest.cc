@@ -1,0 +1,198 @@
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <memory>
+#include <vector>
+
+#include "IGTL/IgtlClient.h"
+#include "IGTL/IgtlServer.h"
+
+namespace emtrust {
+namespace {
+
+using std::chrono::milliseconds;
+constexpr milliseconds kWait{10000};  // generous bound; never a timing assertion
+
+TransformMessage Numbered(int i) {
+  TransformMessage m;
+  m.deviceName = "ToolToTracker";
+  m.transform.translation() = Eigen::Vector3d(i, 0.5 * i, -i);
+  m.timestamp_s = 1000.0 + i;
+  return m;
+}
+
+ImageMessage Frame(int width, int height, int index) {
+  ImageMessage image;
+  image.deviceName = "Image_Reference";
+  image.width = width;
+  image.height = height;
+  image.timestamp_s = 2000.0 + index;
+  image.pixels.assign(static_cast<std::size_t>(width * height), static_cast<uint8_t>(index));
+  return image;
+}
+
+IgtlClientOptions ClientOf(const IgtlServer& server) {
+  IgtlClientOptions options;
+  options.port = server.port();
+  options.maxQueued = 4096;
+  return options;
+}
+
+// A raw loopback socket, for peers that misbehave on purpose.
+int RawConnect(std::uint16_t port, int receiveBuffer = 0) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (receiveBuffer > 0) ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receiveBuffer, sizeof(int));
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(port);
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  return fd;
+}
+
+IgtlServerOptions AnyPort(std::size_t queue) {
+  IgtlServerOptions options;
+  options.port = 0;
+  options.maxQueuedPerClient = queue;
+  return options;
+}
+
+TEST(IgtlServerClient, TenClientsEachReceiveAThousandTransformsAndTheImagesInOrder) {
+  IgtlServer server(AnyPort(4096));
+  server.Start();
+  std::vector<std::unique_ptr<IgtlClient>> clients;
+  for (int c = 0; c < 10; ++c) {
+    clients.push_back(std::make_unique<IgtlClient>(ClientOf(server)));
+    clients.back()->Start();
+  }
+  ASSERT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 10; }, kWait));
+  for (int i = 0; i < 1000; ++i) {
+    server.Broadcast(Numbered(i));
+    if (i % 200 == 0) server.Broadcast(Frame(64, 48, i / 200));
+  }
+  for (auto& client : clients) {
+    int transforms = 0;
+    int images = 0;
+    while (transforms < 1000 || images < 5) {
+      auto message = client->Pop(kWait);
+      ASSERT_TRUE(message.has_value()) << transforms << " transforms, " << images << " images";
+      if (auto* t = std::get_if<TransformMessage>(&*message)) {
+        ASSERT_EQ(t->deviceName, "ToolToTracker");
+        ASSERT_NEAR(t->transform.translation().x(), transforms, 1e-3);
+        ++transforms;
+      } else {
+        const auto& image = std::get<ImageMessage>(*message);
+        EXPECT_EQ(image.width, 64);
+        EXPECT_EQ(image.height, 48);
+        EXPECT_EQ(image.pixels.front(), images);
+        ++images;
+      }
+    }
+    EXPECT_EQ(client->stats().droppedMessages, 0u);
+    EXPECT_EQ(client->stats().decodeErrors, 0u);
+  }
+  EXPECT_EQ(server.stats().droppedMessages, 0u);
+}
+
+TEST(IgtlServerClient, StalledVanishingAndGarbageClientsDoNotDisturbTheOthers) {
+  IgtlServer server(AnyPort(16));
+  server.Start();
+  std::vector<std::unique_ptr<IgtlClient>> good;
+  for (int c = 0; c < 3; ++c) {
+    good.push_back(std::make_unique<IgtlClient>(ClientOf(server)));
+    good.back()->Start();
+  }
+  const int stalled = RawConnect(server.port(), 4096);  // connects, never reads
+  const int leavesMidMessage = RawConnect(server.port());
+  const int sendsHalfAHeader = RawConnect(server.port());
+  const int sendsGarbage = RawConnect(server.port());
+  ASSERT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 7; }, kWait));
+
+  const std::vector<std::uint8_t> garbage(100, 0xee);
+  ASSERT_EQ(::send(sendsGarbage, garbage.data(), garbage.size(), 0), 100);
+  ASSERT_EQ(::send(sendsHalfAHeader, garbage.data(), 29, 0), 29);
+  ::close(sendsHalfAHeader);
+  for (int i = 0; i < 300; ++i) {
+    server.Broadcast(Frame(320, 240, i));
+    if (i == 3) {
+      std::uint8_t part[1000];
+      ASSERT_GT(::recv(leavesMidMessage, part, sizeof part, 0), 0);
+      ::close(leavesMidMessage);  // with unread data: the server's next send fails
+    }
+    // Paced by the good clients, so their queues never overflow and the stalled one's must.
+    for (auto& client : good) {
+      auto message = client->Pop(kWait);
+      ASSERT_TRUE(message.has_value()) << "frame " << i;
+      ASSERT_EQ(std::get<ImageMessage>(*message).pixels[0], static_cast<uint8_t>(i));
+    }
+  }
+  const IgtlServerStats stats = server.stats();
+  EXPECT_GT(stats.droppedMessages, 0u) << "the stalled client's queue should have overflowed";
+  EXPECT_GE(stats.rejectedInputs, 1u);
+  EXPECT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 4; }, kWait))
+      << server.stats().connectedClients << " still connected";
+  for (auto& client : good) EXPECT_EQ(client->stats().droppedMessages, 0u);
+  ::close(stalled);
+  ::close(sendsGarbage);
+  server.Stop();
+}
+
+TEST(IgtlServerClient, ClientReconnectsAfterTheServerRestarts) {
+  auto server = std::make_unique<IgtlServer>(AnyPort(64));
+  server->Start();
+  const std::uint16_t port = server->port();
+  IgtlClientOptions options = ClientOf(*server);
+  options.maxRetryDelay = milliseconds(200);
+  IgtlClient client(options);
+  client.Start();
+  ASSERT_TRUE(server->WaitFor([](const auto& s) { return s.connectedClients == 1; }, kWait));
+  server->Broadcast(Numbered(1));
+  ASSERT_TRUE(client.Pop(kWait).has_value());
+
+  server->Stop();
+  server.reset();
+  IgtlServerOptions again = AnyPort(64);
+  again.port = port;
+  IgtlServer restarted(again);
+  restarted.Start();
+  ASSERT_TRUE(restarted.WaitFor([](const auto& s) { return s.connectedClients == 1; }, kWait));
+  restarted.Broadcast(Numbered(2));
+  auto message = client.Pop(kWait);
+  ASSERT_TRUE(message.has_value());
+  EXPECT_NEAR(std::get<TransformMessage>(*message).transform.translation().x(), 2.0, 1e-6);
+  EXPECT_EQ(client.stats().connections, 2u);
+}
+
+TEST(IgtlServerClient, StopIsCleanWithClientsConnectedAndClientStopsWithoutServer) {
+  IgtlServer server(AnyPort(8));
+  server.Start();
+  IgtlClient client(ClientOf(server));
+  client.Start();
+  ASSERT_TRUE(client.WaitConnected(kWait));
+  server.Stop();
+  server.Stop();
+  client.Stop();
+  EXPECT_FALSE(client.stats().connected);
+}
+
+TEST(IgtlServerClient, BindingAnAddressInUseFailsWithTheAddress) {
+  IgtlServer first(AnyPort(8));
+  first.Start();
+  IgtlServerOptions same = AnyPort(8);
+  same.port = first.port();
+  IgtlServer second(same);
+  try {
+    second.Start();
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(first.port())),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace emtrust
