@@ -5,3 +5,31 @@ emtrust_add_test(emtrust_igtl_codec_test
 emtrust_add_test(emtrust_igtl_network_test
   SOURCES ServerClientTest.cc
   DEPENDS emtrust_igtl)
+
+# The real peer: OpenIGTLink's own example client, built from the Debian package's source where
+# it is installed (never copied into this repository; a gzipped copy is unpacked into the build
+# tree). Without it the test skips and says why.
+set(EMTRUST_IGTL_EXAMPLE_DIR /usr/share/doc/openigtlink-examples/examples/Receiver)
+set(receiveClientSource "")
+if(EXISTS "${EMTRUST_IGTL_EXAMPLE_DIR}/ReceiveClient.cxx")
+  set(receiveClientSource "${EMTRUST_IGTL_EXAMPLE_DIR}/ReceiveClient.cxx")
+elseif(EXISTS "${EMTRUST_IGTL_EXAMPLE_DIR}/ReceiveClient.cxx.gz")
+  set(receiveClientSource "${CMAKE_CURRENT_BINARY_DIR}/ReceiveClient.cxx")
+  execute_process(COMMAND gzip -dc "${EMTRUST_IGTL_EXAMPLE_DIR}/ReceiveClient.cxx.gz"
+                  OUTPUT_FILE "${receiveClientSource}")
+endif()
+
+emtrust_add_test(emtrust_igtl_real_peer_test
+  SOURCES RealPeerTest.cc
+  DEPENDS emtrust_igtl)
+if(receiveClientSource)
+  add_executable(emtrust_igtl_receive_client "${receiveClientSource}")
+  # Not our code: its warnings are not ours to fix.
+  target_compile_options(emtrust_igtl_receive_client PRIVATE -w)
+  target_link_libraries(emtrust_igtl_receive_client PRIVATE emtrust::OpenIGTLink)
+  add_dependencies(emtrust_igtl_real_peer_test emtrust_igtl_receive_client)
+  target_compile_definitions(emtrust_igtl_real_peer_test
+    PRIVATE EMTRUST_RECEIVE_CLIENT="$<TARGET_FILE:emtrust_igtl_receive_client>")
+else()
+  target_compile_definitions(emtrust_igtl_real_peer_test PRIVATE EMTRUST_RECEIVE_CLIENT="")
+endif()
