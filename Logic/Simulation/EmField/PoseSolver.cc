@@ -16,8 +16,14 @@ using Vector9d = Eigen::Matrix<double, 9, 1>;
 using Jacobian = Eigen::Matrix<double, 9, 6>;
 
 constexpr int kMaxIterations = 50;
-constexpr double kStepTolerance_mm = 1e-11;
-constexpr double kStepTolerance_rad = 1e-13;
+constexpr double kStepTolerance_mm = 1e-9;
+constexpr double kStepTolerance_rad = 1e-11;
+constexpr double kMinLambda = 1e-9;
+constexpr double kConvergenceLambda = 1e-3;
+constexpr double kMaxLambda = 1e12;
+// With metal the cost stays finite at the minimum, and steps of ~1e-6 mm change it by less than
+// its rounding; a cost equal to rounding is progress, or the last steps could never be taken.
+constexpr double kCostRounding = 1e-12;
 
 struct Estimate {
   Eigen::Matrix3d rotation;  // sensor axes to EmTracker axes
@@ -66,35 +72,47 @@ double Cost(const Estimate& estimate, const Eigen::Matrix3d& measured, double sc
   return residual.squaredNorm();
 }
 
-// Levenberg–Marquardt with Marquardt's diagonal scaling (positions in mm and angles in rad
-// differ in scale by the distance). From a guess within centimetres and tens of degrees the
-// Gauss–Newton steps are accepted at once and converge quadratically.
-Estimate Minimize(Estimate estimate, const Eigen::Matrix3d& measured, double scale, PoseFit* fit) {
-  double lambda = 1e-6;
+enum class StepResult { kTaken, kConverged, kNoDescent };
+
+// One Levenberg–Marquardt step with Marquardt's diagonal scaling (positions in mm and angles in
+// rad differ in scale by the distance): the first λ, growing tenfold, whose step does not raise
+// the cost (to rounding). A nearly undamped step below the tolerances ends the search without a
+// cost check: at that size rounding, not the model, decides which cost is lower.
+StepResult TakeStep(Estimate* estimate, const Eigen::Matrix3d& measured, double scale,
+                    double* lambda) {
   Vector9d residual;
   Jacobian jacobian;
-  for (fit->iterations = 1; fit->iterations <= kMaxIterations; ++fit->iterations) {
-    Linearize(estimate, measured, scale, &residual, &jacobian);
-    const double cost = residual.squaredNorm();
-    const Matrix6d normal = jacobian.transpose() * jacobian;
-    const Vector6d gradient = jacobian.transpose() * residual;
-    for (; lambda < 1e12; lambda *= 10.0) {
-      Matrix6d damped = normal;
-      damped.diagonal() *= 1.0 + lambda;
-      const Vector6d step = -damped.ldlt().solve(gradient);
-      const Estimate candidate = Updated(estimate, step);
-      if (Cost(candidate, measured, scale) <= cost) {
-        estimate = candidate;
-        lambda = std::max(lambda * 0.1, 1e-9);
-        if (step.head<3>().norm() < kStepTolerance_mm &&
-            step.tail<3>().norm() < kStepTolerance_rad) {
-          fit->converged = true;
-          return estimate;
-        }
-        break;
-      }
+  Linearize(*estimate, measured, scale, &residual, &jacobian);
+  const double cost = residual.squaredNorm();
+  const Matrix6d normal = jacobian.transpose() * jacobian;
+  const Vector6d gradient = jacobian.transpose() * residual;
+  for (; *lambda < kMaxLambda; *lambda *= 10.0) {
+    Matrix6d damped = normal;
+    damped.diagonal() *= 1.0 + *lambda;
+    const Vector6d step = -damped.ldlt().solve(gradient);
+    const Estimate candidate = Updated(*estimate, step);
+    if (*lambda <= kConvergenceLambda && step.head<3>().norm() < kStepTolerance_mm &&
+        step.tail<3>().norm() < kStepTolerance_rad) {
+      *estimate = candidate;
+      return StepResult::kConverged;
     }
-    if (lambda >= 1e12) {  // no step lowers the cost: at the minimum to rounding
+    if (Cost(candidate, measured, scale) <= cost * (1.0 + kCostRounding)) {
+      *estimate = candidate;
+      *lambda = std::max(*lambda * 0.1, kMinLambda);
+      return StepResult::kTaken;
+    }
+  }
+  return StepResult::kNoDescent;
+}
+
+// From a guess within centimetres and tens of degrees the Gauss–Newton steps are accepted at
+// once; they converge quadratically without metal (zero residual) and linearly, fast, with it.
+Estimate Minimize(Estimate estimate, const Eigen::Matrix3d& measured, double scale, PoseFit* fit) {
+  double lambda = kMinLambda;
+  for (fit->iterations = 1; fit->iterations <= kMaxIterations; ++fit->iterations) {
+    const StepResult result = TakeStep(&estimate, measured, scale, &lambda);
+    // No descent at any damping: at the minimum to rounding.
+    if (result != StepResult::kTaken) {
       fit->converged = true;
       return estimate;
     }
