@@ -102,6 +102,22 @@ TEST(RodDistortionTest, TwoSensorsCloseTogetherSeeSimilarErrors) {
             0.25 * std::min(shaftError.position_mm, tipError.position_mm));
 }
 
+TEST(RodDistortionTest, ASensorTouchingTheRodGetsAFlaggedButBoundedPose) {
+  // Within a few millimetres of the axis the induced field is as strong as the primary one: no
+  // pose explains the measurement, as with a real tracker. The solver must say so and stay within
+  // the range band the field strength allows instead of running away.
+  const Rigid3 pose = MidVolumeSensor();
+  for (double d_mm : {0.0, 3.0, 6.0}) {
+    PoseFit fit;
+    const Rigid3 measured =
+        MeasuredPose(pose, SceneWithRod(RodPassing(pose.translation(), d_mm)), &fit);
+    EXPECT_TRUE(measured.matrix().allFinite());
+    EXPECT_LT(measured.translation().norm(), 3.0 * pose.translation().norm());
+    EXPECT_GT(measured.translation().norm(), pose.translation().norm() / 3.0);
+    EXPECT_TRUE(!fit.converged || fit.relativeResidual > 0.1) << "d = " << d_mm << " mm";
+  }
+}
+
 // The largest pose error a rod at `distance_mm` causes, over the sides it may pass the sensor.
 PoseError LargestErrorAround(const Rigid3& pose, double distance_mm) {
   PoseError largest{Eigen::Vector3d::Zero(), 0.0, 0.0};
