@@ -163,7 +163,10 @@ TEST(IgtlServerClient, ClientReconnectsAfterTheServerRestarts) {
   auto message = client.Pop(kWait);
   ASSERT_TRUE(message.has_value());
   EXPECT_NEAR(std::get<TransformMessage>(*message).transform.translation().x(), 2.0, 1e-6);
-  EXPECT_EQ(client.stats().connections, 2u);
+  // At least one reconnection; more when a connect lands in the old listener's backlog just
+  // before it closes (the kernel accepts it, the stopped server never does), which is then
+  // seen to close and retried: that race is the client working as designed.
+  EXPECT_GE(client.stats().connections, 2u);
 }
 
 TEST(IgtlServerClient, StopIsCleanWithClientsConnectedAndClientStopsWithoutServer) {
