@@ -17,6 +17,7 @@ emtrust_add_library(emtrust_tracking
     Tracking/TransformStatus.cc
   DEPENDS emtrust_geometry)
 add_subdirectory(Calibration)
+add_subdirectory(Temporal)
 
 # The per-EM-sample path lives in these two: Eigen's fixed-size products run about 1.5x faster
 # at -O3 than at RelWithDebInfo's -O2 (measured on Isometry3d products), and the files are small.

@@ -14,6 +14,7 @@ emtrust_add_test(emtrust_tracking_test
   DEPENDS emtrust_tracking emtrust_synthetic)
 
 add_subdirectory(Calibration)
+add_subdirectory(Temporal)
 
 emtrust_add_test(emtrust_tracking_allocation_test
   SOURCES
