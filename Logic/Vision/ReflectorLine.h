@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace emtrust {
 
@@ -18,17 +19,43 @@ struct ReflectorLine {
   double rmsResidual_px = 0.0;
 };
 
+// The line is the leading edge (half-height point) of the first echo from the top that rises
+// above mean + thresholdSigmas * sigma of the image, sampled in every columnStep_px-th column
+// and fitted by RANSAC plus least squares; see ReflectorLine.cc.
 struct ReflectorLineOptions {
-  // Set by the implementation; see ReflectorLine.cc.
+  int columnStep_px = 4;           // every k-th column gives at most one candidate point
+  int smoothingHalfWidth_px = 2;   // vertical box filter of 2h+1 rows against speckle
+  double thresholdSigmas = 3.0;    // echo threshold: mean + this many sigmas of the image
+  double minimumThreshold = 8.0;   // floor of that threshold: a black or flat image has none
+  int peakSearch_px = 12;          // how far below the threshold crossing the echo peak is sought
+  int topMargin_px = 0;            // rows skipped at the top (transducer ring-down)
+  int ransacIterations = 200;
+  double inlierDistance_px = 2.0;  // perpendicular distance of an inlier from the line
   int minimumInliers = 20;
+  double maximumAngle_deg = 30.0;  // steeper lines are rejected: not a tank bottom or membrane
+  std::uint32_t seed = 1;          // RANSAC's random generator: same image, same line
+};
+
+// Scratch buffers the detector reuses: with one workspace per stream of same-size frames, a
+// detection allocates nothing after the first (except the reason text of a failure).
+struct ReflectorLineWorkspace {
+  std::vector<std::uint8_t> columns;  // the sampled columns, transposed (column-major)
+  std::vector<float> smoothed;        // one smoothed column profile
+  std::vector<double> candidateX_px;
+  std::vector<double> candidateY_px;
 };
 
 // The first strong planar reflector from the top of an 8-bit grayscale B-scan (rows of
 // `width` bytes, `stride` bytes apart), robust to speckle and to the reverberation echoes
 // below it; nullopt with `*reason` set when there is none.
-std::optional<ReflectorLine> DetectReflectorLine(const std::uint8_t* pixels, int width,
-                                                 int height, int stride,
-                                                 const ReflectorLineOptions& options,
+std::optional<ReflectorLine> DetectReflectorLine(const std::uint8_t* pixels, int width, int height,
+                                                 int stride, const ReflectorLineOptions& options,
                                                  std::string* reason);
+
+// The same, with caller-owned scratch buffers.
+std::optional<ReflectorLine> DetectReflectorLine(const std::uint8_t* pixels, int width, int height,
+                                                 int stride, const ReflectorLineOptions& options,
+                                                 std::string* reason,
+                                                 ReflectorLineWorkspace& workspace);
 
 }  // namespace emtrust

@@ -1,0 +1,18 @@
+# Synthetic B-scans (seeded speckle, reflector, reverberation, blobs) shared with the benchmark.
+emtrust_add_library(emtrust_synthetic_bscan
+  SOURCES
+    SyntheticBScan.cc)
+
+emtrust_add_test(emtrust_vision_test
+  SOURCES
+    ReflectorLineTest.cc
+    ../Support/AllocationCounter.cc
+  DEPENDS emtrust_vision emtrust_synthetic_bscan)
+
+# The real water-tank recording; writes the frames it checks, line drawn, when
+# EMTRUST_REFLECTOR_PNG_DIR is set (to look at them).
+emtrust_add_test(emtrust_vision_plusdata_test
+  SOURCES
+    ReflectorLinePlusDataTest.cc
+  DEPENDS emtrust_vision emtrust_sequence ${OpenCV_LIBS} opencv_imgcodecs)
+target_include_directories(emtrust_vision_plusdata_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
