@@ -17,3 +17,12 @@ emtrust_add_benchmark(emtrust_handeye_benchmark
     HandEyeBenchmark.cc
   DEPENDS emtrust_handeye_accuracy ${OpenCV_LIBS})
 target_include_directories(emtrust_handeye_benchmark SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# Reflector-line detection against OpenCV's Canny + HoughLinesP on the same synthetic B-scan.
+emtrust_add_benchmark(emtrust_reflectorline_benchmark
+  SOURCES
+    ReflectorLineBenchmark.cc
+    ../Vision/SyntheticBScan.cc
+  DEPENDS emtrust_vision ${OpenCV_LIBS})
+target_include_directories(emtrust_reflectorline_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
+target_include_directories(emtrust_reflectorline_benchmark SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
