@@ -7,7 +7,9 @@ add_executable(emtrust
   DetectionOutput.cc
   JsonWriter.cc
   Progress.cc
-  RecordingInput.cc)
+  RecordingInput.cc
+  TemporalCommand.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(emtrust PRIVATE emtrust_pipeline emtrust_calibration emtrust_plusconfig
-                                      emtrust_sequence CLI11::CLI11 emtrust_warnings)
+                                      emtrust_sequence emtrust_temporal CLI11::CLI11
+                                      emtrust_warnings)

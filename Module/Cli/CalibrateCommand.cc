@@ -147,6 +147,7 @@ void AddCalibrateCommand(CLI::App& app) {
   CLI::App* calibrate = app.add_subcommand("calibrate", "Calibrate the tracking setup");
   calibrate->require_subcommand(1);
   AddHandEye(*calibrate);
+  AddTemporalCommand(*calibrate);
 }
 
 }  // namespace emtrust::cli

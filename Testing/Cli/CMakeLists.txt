@@ -7,3 +7,12 @@ target_compile_definitions(emtrust_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
   EMTRUST_SYNTHESIZE_EXECUTABLE="$<TARGET_FILE:emtrust_synthesize>")
 add_dependencies(emtrust_cli_test emtrust emtrust_synthesize)
+
+# `calibrate temporal` on the real water-tank recordings (skipped when absent).
+emtrust_add_test(emtrust_temporal_cli_test
+  SOURCES
+    TemporalCliTest.cc
+  DEPENDS emtrust_plusconfig)
+target_compile_definitions(emtrust_temporal_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_temporal_cli_test emtrust)
