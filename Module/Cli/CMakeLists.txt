@@ -11,5 +11,5 @@ add_executable(emtrust
   TemporalCommand.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(emtrust PRIVATE emtrust_pipeline emtrust_calibration emtrust_plusconfig
-                                      emtrust_sequence emtrust_temporal CLI11::CLI11
+                                      emtrust_sequence emtrust_temporal emtrust_vision CLI11::CLI11
                                       emtrust_warnings)

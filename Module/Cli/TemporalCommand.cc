@@ -12,6 +12,7 @@
 #include "IO/Config/PlusConfiguration.h"
 #include "JsonWriter.h"
 #include "RecordingInput.h"
+#include "Vision/ReflectorLine.h"
 
 namespace emtrust::cli {
 namespace {
@@ -62,8 +63,37 @@ MotionSignal TransformSignal(const Sequence& recording, const std::string& path,
   return PrincipalAxisSignal(times, positions);
 }
 
+// The depth of the first strong reflector (the water-tank bottom) in each B-scan, in pixels;
+// frames without pixels or where no line is found are counted in `skipped`.
+MotionSignal VideoSignal(const Sequence& recording, const std::string& path, int* skipped) {
+  const ImageGeometry& geometry = recording.geometry();
+  if (!geometry.HasPixels() || geometry.components != 1 ||
+      geometry.elementType != ElementType::kUInt8) {
+    throw InputError(path, "frames", "8-bit grayscale B-scans for --fixed-video",
+                     geometry.HasPixels() ? "another pixel type" : "no pixels");
+  }
+  const int width = static_cast<int>(geometry.width), height = static_cast<int>(geometry.height);
+  MotionSignal signal;
+  signal.unit = "px";
+  std::string reason;
+  for (std::size_t k = 0; k < recording.frameCount(); ++k) {
+    const auto line = recording.frame(k).imageStatus == ImageStatus::kInvalid
+                          ? std::nullopt
+                          : DetectReflectorLine(recording.FramePixels(k), width, height, width,
+                                                ReflectorLineOptions{}, &reason);
+    if (!line) {
+      ++*skipped;
+      continue;
+    }
+    signal.time_s.push_back(recording.frame(k).timestamp_s);
+    signal.value.push_back(line->depthAtCentre_px);
+  }
+  return signal;
+}
+
 MotionSignal FixedSignal(const TemporalArguments& arguments, int* skipped) {
   const Sequence recording = ReadRecording(arguments.fixed, "calibrate");
+  if (arguments.fixedVideo) return VideoSignal(recording, arguments.fixed, skipped);
   return TransformSignal(recording, arguments.fixed, arguments.fixedTransform, skipped);
 }
 
@@ -127,9 +157,15 @@ void AddTemporalCommand(CLI::App& calibrate) {
   temporal->add_option("--fixed", arguments->fixed, "Fixed stream recording (.igs.mha/.igs.nrrd)")
       ->required()
       ->check(CLI::ExistingFile);
-  temporal->add_option("--fixed-transform", arguments->fixedTransform,
-                       "Transform of the fixed stream, e.g. ProbeToReference (stored, inverted "
-                       "or composed through a common frame)");
+  CLI::Option* fixedTransform = temporal->add_option(
+      "--fixed-transform", arguments->fixedTransform,
+      "Transform of the fixed stream, e.g. ProbeToReference (stored, inverted or composed "
+      "through a common frame)");
+  temporal
+      ->add_flag("--fixed-video", arguments->fixedVideo,
+                 "The fixed stream is B-scans of a water tank: its position is the depth of the "
+                 "bottom (px); frames where it is not found are skipped")
+      ->excludes(fixedTransform);
   temporal
       ->add_option("--moving", arguments->moving, "Moving stream recording (.igs.mha/.igs.nrrd)")
       ->required()
@@ -152,10 +188,14 @@ void AddTemporalCommand(CLI::App& calibrate) {
       ->add_option("--min-motion-mm", arguments->options.minimumMotion_mm,
                    "Least RMS motion along the principal axis of a tracked stream")
       ->capture_default_str();
+  temporal
+      ->add_option("--min-motion-px", arguments->options.minimumMotion_px,
+                   "Least RMS motion of the reflector depth in a video stream")
+      ->capture_default_str();
   temporal->add_flag("--json", arguments->json, "Print a JSON summary on standard output");
   temporal->callback([arguments] {
-    if (arguments->fixedTransform.empty()) {
-      throw InputError("--fixed-transform", "", "a transform name", "nothing");
+    if (arguments->fixedTransform.empty() && !arguments->fixedVideo) {
+      throw InputError("--fixed-transform or --fixed-video", "", "one of them", "neither");
     }
     RunTemporal(*arguments);
   });

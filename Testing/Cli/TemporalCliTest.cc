@@ -71,5 +71,21 @@ TEST(TemporalCliTest, UnknownTransformIsOneClearLine) {
   EXPECT_NE(out.find("ProbeToTracker"), std::string::npos) << out;  // lists what is stored
 }
 
+TEST(TemporalCliTest, WaterTankVideoAgainstTheTrackerBufferCorrelatesWell) {
+  EMTRUST_REQUIRE_PLUS_DATA(video, "WaterTankBottomTranslationVideoBuffer.igs.mha");
+  EMTRUST_REQUIRE_PLUS_DATA(buffer, "WaterTankBottomTranslationTrackerBuffer.igs.mha");
+  int exitCode = 0;
+  const std::string out =
+      RunEmtrust("calibrate temporal --fixed " + video + " --fixed-video --moving " + buffer +
+                     " --moving-transform ProbeToReference --json",
+                 &exitCode);
+  ASSERT_EQ(exitCode, 0) << out;
+  const std::string json = out.substr(out.rfind("{\"MovingLag_s\""));
+  std::printf("%s\n", json.c_str());
+  EXPECT_GT(JsonNumber(json, "Quality"), 0.95) << json;
+  EXPECT_EQ(JsonNumber(json, "Reliable"), 1.0) << json;
+  EXPECT_LT(std::abs(JsonNumber(json, "MovingLag_s")), 0.3) << json;
+}
+
 }  // namespace
 }  // namespace emtrust

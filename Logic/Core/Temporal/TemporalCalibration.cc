@@ -112,8 +112,8 @@ LagScore Score(const GridSignal& fixed, const GridSignal& moving, std::int64_t l
   const double denominator = (n * sff - sf * sf) * (n * smm - sm * sm);
   if (!(denominator > 0.0)) return score;
   score.correlation = (n * sfm - sf * sm) / std::sqrt(denominator);
-  const double sign = score.correlation < 0.0 ? -1.0 : 1.0;
-  score.rmsDifference = std::sqrt(std::max(0.0, (sff - 2.0 * sign * sfm + smm) / n));
+  // Both normalised over the overlap, fixed − sign·moving has mean square 2 (1 − |r|).
+  score.rmsDifference = std::sqrt(std::max(0.0, 2.0 * (1.0 - std::abs(score.correlation))));
   score.valid = true;
   return score;
 }

@@ -33,7 +33,8 @@ struct TemporalCalibrationOptions {
 struct TemporalCalibrationResult {
   double movingLag_s = 0.0;    // see the sign convention above
   double correlation = 0.0;    // normalised (Pearson) correlation at the optimum, in [0, 1]
-  double rmsDifference = 0.0;  // RMS of fixed - sign * moving, both normalised, aligned
+  double rmsDifference = 0.0;  // RMS of fixed - sign * moving, aligned, each normalised
+                               // over the overlap
   bool signFlipped = false;    // the moving signal matched best when negated
   double overlap_s = 0.0;      // common time span at the optimum
   int fixedSamples = 0;
