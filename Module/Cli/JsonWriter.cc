@@ -52,6 +52,12 @@ JsonObject& JsonObject::String(std::string_view key, std::string_view value) {
   return *this;
 }
 
+JsonObject& JsonObject::Boolean(std::string_view key, bool value) {
+  Key(key);
+  body_ += value ? "true" : "false";
+  return *this;
+}
+
 JsonObject& JsonObject::Matrix(std::string_view key, const Eigen::Matrix4d& matrix) {
   Key(key);
   body_ += "[";

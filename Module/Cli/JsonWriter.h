@@ -13,6 +13,7 @@ class JsonObject {
   JsonObject& Number(std::string_view key, double value);
   JsonObject& Integer(std::string_view key, long long value);
   JsonObject& String(std::string_view key, std::string_view value);
+  JsonObject& Boolean(std::string_view key, bool value);
   // A 4x4 matrix as 16 numbers, row-major.
   JsonObject& Matrix(std::string_view key, const Eigen::Matrix4d& matrix);
   std::string str() const { return "{" + body_ + "}"; }

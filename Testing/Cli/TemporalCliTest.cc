@@ -52,7 +52,7 @@ TEST(TemporalCliTest, TrackerBufferAgainstItselfPrintsZeroLagAndStoresTheOffset)
   const std::string json = out.substr(out.rfind("{\"MovingLag_s\""));
   EXPECT_NEAR(JsonNumber(json, "MovingLag_s"), 0.0, 1e-4) << json;
   EXPECT_GT(JsonNumber(json, "Quality"), 0.999) << json;
-  EXPECT_EQ(JsonNumber(json, "Reliable"), 1.0) << json;
+  EXPECT_NE(json.find("\"Reliable\": true"), std::string::npos) << json;
   const auto offset = PlusConfiguration::Load(calibration.string()).DeviceTimeOffset_s("Tracker");
   ASSERT_TRUE(offset.has_value());
   EXPECT_NEAR(*offset, 0.0, 1e-4);
@@ -83,7 +83,7 @@ TEST(TemporalCliTest, WaterTankVideoAgainstTheTrackerBufferCorrelatesWell) {
   const std::string json = out.substr(out.rfind("{\"MovingLag_s\""));
   std::printf("%s\n", json.c_str());
   EXPECT_GT(JsonNumber(json, "Quality"), 0.95) << json;
-  EXPECT_EQ(JsonNumber(json, "Reliable"), 1.0) << json;
+  EXPECT_NE(json.find("\"Reliable\": true"), std::string::npos) << json;
   EXPECT_LT(std::abs(JsonNumber(json, "MovingLag_s")), 0.3) << json;
 }
 
