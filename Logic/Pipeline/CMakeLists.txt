@@ -3,4 +3,5 @@
 emtrust_add_library(emtrust_pipeline
   SOURCES
     RecordingDetector.cc
-  DEPENDS emtrust_tracking emtrust_sequence)
+    RecordingSignal.cc
+  DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence)

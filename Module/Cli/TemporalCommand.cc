@@ -8,9 +8,9 @@
 #include "Commands.h"
 #include "Core/Geometry/InputError.h"
 #include "Core/Temporal/TemporalCalibration.h"
-#include "Core/Temporal/TransformPath.h"
 #include "IO/Config/PlusConfiguration.h"
 #include "JsonWriter.h"
+#include "Pipeline/RecordingSignal.h"
 #include "RecordingInput.h"
 #include "Vision/ReflectorLine.h"
 
@@ -32,35 +32,13 @@ struct TemporalArguments {
   TemporalCalibrationOptions options;
 };
 
-// The principal-axis signal of transform `name` (stored or computed, see TransformPath) over the
-// frames where every transform it needs is valid; the others are counted in `skipped`.
+// The transform's signal (Pipeline/RecordingSignal.h), saying how it was derived if not stored.
 MotionSignal TransformSignal(const Sequence& recording, const std::string& path,
                              const std::string& name, int* skipped) {
-  TransformPath transformPath;
-  try {
-    transformPath = FindTransformPath(name, recording.TransformNames());
-  } catch (const InputError& error) {
-    throw InputError(path + ": " + error.what());
-  }
-  std::vector<double> times;
-  std::vector<Eigen::Vector3d> positions;
-  for (const SequenceFrame& frame : recording.frames()) {
-    const auto transform = Evaluate(transformPath, [&](const std::string& stored) {
-      const SequenceTransform* t = FindTransform(frame, stored);
-      return t != nullptr && t->status == TransformStatus::kOk ? &t->matrix : nullptr;
-    });
-    if (!transform || !transform->allFinite()) {
-      ++*skipped;
-      continue;
-    }
-    times.push_back(frame.timestamp_s);
-    positions.push_back(transform->topRightCorner<3, 1>());
-  }
-  if (positions.size() < 2) {
-    throw InputError(path, name, "valid in at least 2 frames", std::to_string(positions.size()));
-  }
-  if (transformPath.steps.size() > 1) Warn(kVerb, path + ": " + transformPath.Describe());
-  return PrincipalAxisSignal(times, positions);
+  std::string derivation;
+  MotionSignal signal = TransformSignalOf(recording, path, name, skipped, &derivation);
+  if (!derivation.empty()) Warn(kVerb, path + ": " + derivation);
+  return signal;
 }
 
 // The depth of the first strong reflector (the water-tank bottom) in each B-scan, in pixels;

@@ -26,3 +26,9 @@ emtrust_add_benchmark(emtrust_reflectorline_benchmark
   DEPENDS emtrust_vision ${OpenCV_LIBS})
 target_include_directories(emtrust_reflectorline_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
 target_include_directories(emtrust_reflectorline_benchmark SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# Temporal calibration on PLUS's water-tank tracker buffer; baseline: a one-pass 1 ms search.
+emtrust_add_benchmark(emtrust_temporal_benchmark
+  SOURCES
+    TemporalBenchmark.cc
+  DEPENDS emtrust_pipeline emtrust_testsupport)

@@ -8,4 +8,4 @@ emtrust_add_test(emtrust_temporal_test
 emtrust_add_test(emtrust_temporal_plusdata_test
   SOURCES
     TemporalPlusDataTest.cc
-  DEPENDS emtrust_temporal emtrust_sequence)
+  DEPENDS emtrust_pipeline)
