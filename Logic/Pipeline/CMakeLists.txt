@@ -2,6 +2,7 @@
 # runs over recordings.
 emtrust_add_library(emtrust_pipeline
   SOURCES
+    RecordedPose.cc
     RecordingDetector.cc
     RecordingSignal.cc
   DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence)

@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "Pipeline/RecordedPose.h"
+
 namespace emtrust {
 
 RecordingDetector::RecordingDetector(const DistrustSettings& settings, std::string sourceName)
@@ -10,17 +12,13 @@ RecordingDetector::RecordingDetector(const DistrustSettings& settings, std::stri
 TransformStatus RecordingDetector::Pose(const SequenceFrame& frame, std::size_t index,
                                         const char* name, Rigid3* pose,
                                         const std::function<void(const std::string&)>& warn) {
-  const SequenceTransform* transform = FindTransform(frame, name);
-  if (transform == nullptr) return TransformStatus::kMissing;
-  if (!IsValid(transform->status)) return transform->status;
-  RigidCheck check;
-  const RigidTolerance tolerance;
-  if (TryMakeRigid(transform->matrix, tolerance, pose, &check)) return transform->status;
-  ++nonRigidTransforms_;
-  warn(sourceName_ + ": frame " + std::to_string(index) + ": " + name +
-       "Transform: expected a rigid transform, got a matrix whose " + Describe(check, tolerance) +
-       "; taken as INVALID");
-  return TransformStatus::kInvalid;
+  std::string problem;
+  const TransformStatus status = RecordedPose(frame, index, name, sourceName_, pose, &problem);
+  if (!problem.empty()) {
+    ++nonRigidTransforms_;
+    warn(problem + "; taken as INVALID");
+  }
+  return status;
 }
 
 void RecordingDetector::Run(const Sequence& recording,

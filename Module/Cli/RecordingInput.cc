@@ -5,6 +5,7 @@
 
 #include "Core/Geometry/InputError.h"
 #include "IO/Sequence/SequenceReader.h"
+#include "Pipeline/RecordedPose.h"
 #include "Pipeline/RecordingDetector.h"
 
 namespace emtrust::cli {
@@ -40,14 +41,10 @@ namespace {
 
 bool RigidPose(const SequenceFrame& frame, std::size_t index, const char* name,
                const std::string& path, Rigid3* pose) {
-  const SequenceTransform* transform = FindTransform(frame, name);
-  if (transform == nullptr || !IsValid(transform->status)) return false;
-  RigidCheck check;
-  if (TryMakeRigid(transform->matrix, RigidTolerance(), pose, &check)) return true;
-  Warn("calibrate", path + ": frame " + std::to_string(index) + ": " + name +
-                        "Transform: expected a rigid transform, got a matrix whose " +
-                        Describe(check, RigidTolerance()) + "; frame skipped");
-  return false;
+  std::string problem;
+  const TransformStatus status = RecordedPose(frame, index, name, path, pose, &problem);
+  if (!problem.empty()) Warn("calibrate", problem + "; frame skipped");
+  return problem.empty() && IsValid(status);
 }
 
 }  // namespace
