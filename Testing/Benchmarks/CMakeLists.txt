@@ -32,3 +32,9 @@ emtrust_add_benchmark(emtrust_temporal_benchmark
   SOURCES
     TemporalBenchmark.cc
   DEPENDS emtrust_pipeline emtrust_testsupport)
+
+# Reading a large PLUS tracker buffer; baseline: reading its bytes.
+emtrust_add_benchmark(emtrust_sequence_benchmark
+  SOURCES
+    SequenceReadBenchmark.cc
+  DEPENDS emtrust_sequence emtrust_testsupport)

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
@@ -124,12 +123,10 @@ TEST(PlusDataSequenceTest, TransformInterpolationTest) {
   EXPECT_EQ(sequence.pixels()[0], 112);
 }
 
-TEST(PlusDataSequenceTest, WaterTankTrackerBufferReadsFast) {
+// Its reading time is in emtrust_sequence_benchmark: timings are not for tests.
+TEST(PlusDataSequenceTest, WaterTankTrackerBuffer) {
   EMTRUST_REQUIRE_PLUS_DATA(path, "WaterTankBottomTranslationTrackerBuffer.igs.mha");
-  const auto start = std::chrono::steady_clock::now();
   const Sequence sequence = ReadSequence(path);
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-  EXPECT_LT(elapsed.count(), 1.0) << "5000 frames, 4 MB of header";
   ASSERT_EQ(sequence.frameCount(), 5000u);
   EXPECT_FALSE(sequence.geometry().HasPixels());
   EXPECT_TRUE(sequence.pixels().empty());
