@@ -15,7 +15,8 @@ emtrust_add_library(emtrust_synthetic
     SyntheticDistortion.cc
     SyntheticRecording.cc
     SyntheticSetup.cc
-  DEPENDS emtrust_geometry emtrust_tracking)
+    SyntheticSingleWall.cc
+  DEPENDS emtrust_geometry emtrust_tracking emtrust_calibration)
 target_include_directories(emtrust_synthetic PUBLIC "${PROJECT_SOURCE_DIR}/Testing")
 
 # Synthetic recordings as PLUS sequences, and the generator the demo and CLI tests run.

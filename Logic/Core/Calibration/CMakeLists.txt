@@ -1,4 +1,5 @@
-# emtrust_calibration: hand-eye co-calibration of the optical and EM trackers.
+# emtrust_calibration: hand-eye co-calibration of the optical and EM trackers, single-wall
+# ultrasound calibration and its accuracy check.
 emtrust_add_library(emtrust_calibration
   SOURCES
     DualQuaternion.cc
@@ -9,5 +10,10 @@ emtrust_add_library(emtrust_calibration
     HandEyeStation.cc
     HandEyeStaticRefinement.cc
     HandEyeTransmitter.cc
+    SingleWallCalibration.cc
+    SingleWallInitialisation.cc
+    SingleWallObservation.cc
+    SingleWallUncertainty.cc
+    UltrasoundAccuracy.cc
   DEPENDS emtrust_geometry emtrust_tracking
   PRIVATE_DEPENDS Ceres::ceres)

@@ -7,6 +7,8 @@ emtrust_add_test(emtrust_calibration_test
     HandEyeRefinementTest.cc
     HandEyeTestStations.cc
     HandEyeTransmitterTest.cc
+    SingleWallCalibrationTest.cc
+    UltrasoundAccuracyTest.cc
   DEPENDS emtrust_calibration emtrust_synthetic)
 
 # Accuracy against OpenCV's hand-eye methods: a test, since accuracy does not depend on the

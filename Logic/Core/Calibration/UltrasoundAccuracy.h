@@ -1,0 +1,32 @@
+#pragma once
+
+#include <vector>
+
+#include "Core/Calibration/SingleWallObservation.h"
+
+namespace emtrust {
+
+// One point target seen in a B-scan, for the accuracy check of an ultrasound calibration (the
+// paper: a sensor tip in the water bath, segmented in 5 regions of the image from 4 poses not
+// used for calibration).
+struct PointTargetObservation {
+  Rigid3 tipToReference = Rigid3::Identity();
+  Eigen::Vector2d target_px = Eigen::Vector2d::Zero();             // where it was segmented
+  Eigen::Vector3d targetInReference_mm = Eigen::Vector3d::Zero();  // where it really is
+};
+
+// Distances between where the calibration puts each segmented target and where it is, with the
+// paper's figures: RMS, standard deviation and maximum (1.69, 0.51 and 2.39 mm there).
+struct PointAccuracy {
+  std::vector<double> errors_mm;
+  double rms_mm = 0.0;
+  double mean_mm = 0.0;
+  double sd_mm = 0.0;  // of the distances (sample standard deviation)
+  double max_mm = 0.0;
+};
+
+// Throws InputError when `targets` is empty.
+PointAccuracy CheckPointTargets(const ScaledImagePose& imageToTip,
+                                const std::vector<PointTargetObservation>& targets);
+
+}  // namespace emtrust

@@ -1,0 +1,78 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "Core/Calibration/SingleWallCalibration.h"
+#include "Core/Calibration/UltrasoundAccuracy.h"
+#include "Core/Geometry/InputError.h"
+#include "Support/SyntheticSingleWall.h"
+
+namespace emtrust {
+namespace {
+
+using testing::Random;
+using testing::SingleWallSetup;
+
+// The paper's EM noise on a pose averaged over 10 samples.
+const TrackerNoise kHeldPoseNoise{kPaperEmNoise.position_mm / std::sqrt(10.0),
+                                  kPaperEmNoise.rotation_deg / std::sqrt(10.0)};
+
+TEST(UltrasoundAccuracy, TrueCalibrationAndExactDataGiveZero) {
+  Random random(1);
+  const SingleWallSetup setup = SingleWallSetup::Make(random);
+  const PointAccuracy accuracy =
+      CheckPointTargets(setup.truth, setup.TargetObservations(random, 4, {0.0, 0.0}, 0.0));
+  ASSERT_EQ(accuracy.errors_mm.size(), 20u);
+  EXPECT_LT(accuracy.max_mm, 1e-9);
+}
+
+TEST(UltrasoundAccuracy, FiguresOfKnownErrors) {
+  ScaledImagePose identity;
+  std::vector<PointTargetObservation> targets(4);
+  const double errors[] = {1.0, 2.0, 2.0, 3.0};
+  for (int i = 0; i < 4; ++i) targets[i].targetInReference_mm = Eigen::Vector3d(0, errors[i], 0);
+  const PointAccuracy accuracy = CheckPointTargets(identity, targets);
+  EXPECT_DOUBLE_EQ(accuracy.mean_mm, 2.0);
+  EXPECT_DOUBLE_EQ(accuracy.max_mm, 3.0);
+  EXPECT_NEAR(accuracy.rms_mm, std::sqrt(18.0 / 4.0), 1e-15);
+  EXPECT_NEAR(accuracy.sd_mm, std::sqrt(2.0 / 3.0), 1e-15);
+  EXPECT_THROW(CheckPointTargets(identity, {}), InputError);
+}
+
+// The paper's protocol on simulated data with the paper's EM noise: calibrate from 40 membrane
+// views held for 10 frames each, then check with point targets in 5 regions from 4 other poses,
+// each held and its pose averaged over 10 samples (a single sample's 1.4 mm RMS noise alone
+// would put the check near 1.5 mm, whatever the calibration). The paper measured 1.69 mm RMS;
+// the calibration's own error at the targets (probe poses true) is bounded separately.
+TEST(UltrasoundAccuracy, PaperProtocolBeatsThePaperOnSimulatedData) {
+  double sumOfSquares = 0.0, calibrationSumOfSquares = 0.0;
+  int count = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    Random random(seed);
+    const SingleWallSetup setup = SingleWallSetup::Make(random);
+    const SingleWallResult result = CalibrateSingleWall(
+        setup.Observations(random, 40, 10, kPaperEmNoise, 0.5), setup.imageSize_px);
+    const std::vector<PointTargetObservation> targets =
+        setup.TargetObservations(random, 4, kHeldPoseNoise, 0.5);
+    for (double e : CheckPointTargets(result.image, targets).errors_mm) sumOfSquares += e * e;
+    for (const PointTargetObservation& target : targets) {
+      const double e =
+          (result.image.PixelToTip(target.target_px) - setup.truth.PixelToTip(target.target_px))
+              .norm();
+      calibrationSumOfSquares += e * e;
+      ++count;
+    }
+  }
+  const double rms_mm = std::sqrt(sumOfSquares / count);
+  const double calibrationRms_mm = std::sqrt(calibrationSumOfSquares / count);
+  RecordProperty("PaperProtocolRms_mm", std::to_string(rms_mm));
+  RecordProperty("CalibrationRms_mm", std::to_string(calibrationRms_mm));
+  std::printf("paper protocol: %.2f mm RMS; calibration alone: %.2f mm RMS\n", rms_mm,
+              calibrationRms_mm);
+  EXPECT_LT(rms_mm, 1.69);
+  EXPECT_LT(calibrationRms_mm, 1.0);
+}
+
+}  // namespace
+}  // namespace emtrust
