@@ -1,6 +1,8 @@
-# Logic/Vision: image analysis of B-scans in plain C++ (no OpenCV needed at run time).
+# Logic/Vision: the camera model and image analysis in plain C++ (no OpenCV needed at run time;
+# ImageBufferMat.h is a header for code that links OpenCV itself).
 emtrust_add_library(emtrust_vision
   SOURCES
+    CameraModel.cc
     ReflectorLine.cc
   DEPENDS emtrust_geometry)
 target_compile_options(emtrust_vision PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

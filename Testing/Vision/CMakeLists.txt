@@ -16,3 +16,10 @@ emtrust_add_test(emtrust_vision_plusdata_test
     ReflectorLinePlusDataTest.cc
   DEPENDS emtrust_vision emtrust_sequence ${OpenCV_LIBS} opencv_imgcodecs)
 target_include_directories(emtrust_vision_plusdata_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# The camera model against OpenCV's projectPoints and undistortPoints.
+emtrust_add_test(emtrust_cameramodel_test
+  SOURCES
+    CameraModelTest.cc
+  DEPENDS emtrust_vision ${OpenCV_LIBS})
+target_include_directories(emtrust_cameramodel_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
