@@ -1,0 +1,184 @@
+#include "Simulation/Render/LaparoscopeRenderer.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "Simulation/Render/CapsuleRay.h"
+#include "Simulation/Render/TissueBackground.h"
+
+namespace emtrust {
+namespace {
+
+constexpr double kAmbient = 0.12;  // light scattered back from the surrounding tissue
+constexpr double kNearPlane_mm = 1.0;
+
+struct PixelBox {
+  int u0 = 0, v0 = 0, u1 = -1, v1 = -1;  // inclusive; empty when u1 < u0
+  bool empty() const { return u1 < u0 || v1 < v0; }
+};
+
+struct PreparedTool {
+  Capsule capsule;
+  const ToolMaterial* material = nullptr;
+  PixelBox box;
+};
+
+PixelBox WholeImage(const RayTable& rays) {
+  return PixelBox{0, 0, rays.width_px() - 1, rays.height_px() - 1};
+}
+
+// The pixels a capsule can cover. Its oriented bounding box projects (pinhole) into the convex
+// hull of the corners' projections, whose bounding rectangle on the normalised plane is then
+// distorted along its border: the distorted border encloses the distorted rectangle. A box
+// reaching behind the near plane has no bounded projection: all pixels are tested.
+PixelBox ScreenBounds(const Capsule& c, const RayTable& rays) {
+  const Eigen::Vector3d e1 = c.axis.unitOrthogonal() * c.radius_mm;
+  const Eigen::Vector3d e2 = c.axis.cross(e1);
+  double x0 = rays.maximumX(), x1 = rays.minimumX(), y0 = rays.maximumY(), y1 = rays.minimumY();
+  for (double s : {-c.radius_mm, c.length_mm + c.radius_mm}) {
+    for (double i : {-1.0, 1.0}) {
+      for (double j : {-1.0, 1.0}) {
+        const Eigen::Vector3d p = c.start_mm + s * c.axis + i * e1 + j * e2;
+        if (p.z() < kNearPlane_mm) return WholeImage(rays);
+        x0 = std::min(x0, p.x() / p.z());
+        x1 = std::max(x1, p.x() / p.z());
+        y0 = std::min(y0, p.y() / p.z());
+        y1 = std::max(y1, p.y() / p.z());
+      }
+    }
+  }
+  x0 = std::max(x0, rays.minimumX());
+  x1 = std::min(x1, rays.maximumX());
+  y0 = std::max(y0, rays.minimumY());
+  y1 = std::min(y1, rays.maximumY());
+  if (x0 > x1 || y0 > y1) return PixelBox{};
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  constexpr int kSamplesPerSide = 32;
+  for (int k = 0; k <= kSamplesPerSide; ++k) {
+    const double f = static_cast<double>(k) / kSamplesPerSide;
+    const double x = x0 + f * (x1 - x0);
+    const double y = y0 + f * (y1 - y0);
+    for (const NormalisedPoint& q : {NormalisedPoint{x, y0}, NormalisedPoint{x, y1},
+                                     NormalisedPoint{x0, y}, NormalisedPoint{x1, y}}) {
+      const PixelPoint p = rays.camera().Distort(q);
+      u0 = std::min(u0, p.x_px);
+      u1 = std::max(u1, p.x_px);
+      v0 = std::min(v0, p.y_px);
+      v1 = std::max(v1, p.y_px);
+    }
+  }
+  constexpr double kMargin_px = 3.0;  // the antialiased fringe and the border's sampling
+  const PixelBox whole = WholeImage(rays);
+  return PixelBox{std::max(whole.u0, static_cast<int>(std::floor(u0 - kMargin_px))),
+                  std::max(whole.v0, static_cast<int>(std::floor(v0 - kMargin_px))),
+                  std::min(whole.u1, static_cast<int>(std::ceil(u1 + kMargin_px))),
+                  std::min(whole.v1, static_cast<int>(std::ceil(v1 + kMargin_px)))};
+}
+
+PreparedTool Prepare(const ToolCylinder& tool, const RayTable& rays) {
+  PreparedTool prepared;
+  prepared.capsule =
+      Capsule{tool.base_mm, tool.direction.normalized(), tool.length_mm, 0.5 * tool.diameter_mm};
+  prepared.material = &tool.material;
+  prepared.box = ScreenBounds(prepared.capsule, rays);
+  return prepared;
+}
+
+bool Inside(const PixelBox& box, int u, int v) {
+  return u >= box.u0 && u <= box.u1 && v >= box.v0 && v <= box.v1;
+}
+
+// Light and eye both at the lens: the light direction is the view direction, and the
+// Blinn–Phong half vector equals it, so the highlight sits where the normal faces the lens.
+Eigen::Vector3d Shade(const ToolMaterial& m, const CapsuleSample& s, double x, double y) {
+  const Eigen::Vector3d toLens = -Eigen::Vector3d(x, y, 1.0).normalized();
+  const double facing = std::max(0.0, s.normal.dot(toLens));
+  return m.albedo * (kAmbient + (1.0 - kAmbient) * facing) +
+         Eigen::Vector3d::Constant(m.specular * std::pow(facing, m.shininess));
+}
+
+struct Layer {
+  double coverage = 0.0;
+  double depth_mm = 0.0;
+  Eigen::Vector3d colour;
+};
+
+bool TraceTool(const PreparedTool* tool, int u, int v, const float* ray, double focal_px,
+               Layer* layer) {
+  if (tool == nullptr || !Inside(tool->box, u, v)) return false;
+  CapsuleSample sample;
+  if (!TraceCapsule(tool->capsule, ray[0], ray[1], focal_px, &sample)) return false;
+  layer->coverage = sample.coverage;
+  layer->depth_mm = sample.depth_mm;
+  layer->colour = Shade(*tool->material, sample, ray[0], ray[1]);
+  return true;
+}
+
+std::uint8_t Blend(std::uint8_t under, double over, double coverage) {
+  const double value = (1.0 - coverage) * under + coverage * std::min(1.0, over) * 255.0;
+  return static_cast<std::uint8_t>(std::clamp(value + 0.5, 0.0, 255.0));
+}
+
+void Composite(const Layer& layer, std::uint8_t* pixel) {
+  for (int c = 0; c < 3; ++c) pixel[c] = Blend(pixel[c], layer.colour[c], layer.coverage);
+}
+
+PixelBox Union(const PixelBox& a, const PixelBox& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return PixelBox{std::min(a.u0, b.u0), std::min(a.v0, b.v0), std::max(a.u1, b.u1),
+                  std::max(a.v1, b.v1)};
+}
+
+}  // namespace
+
+LaparoscopeRenderer::LaparoscopeRenderer(const CameraModel& camera, std::uint32_t seed)
+    : rays_(camera) {
+  PaintTissue(rays_, seed, background_);
+}
+
+LaparoscopeFrameInfo LaparoscopeRenderer::Render(const LaparoscopeScene& scene,
+                                                 Rgb8Image& out) const {
+  out.Resize(background_.width, background_.height);
+  for (int v = 0; v < out.height; ++v) {
+    std::memcpy(out.Row(v), background_.Row(v), static_cast<std::size_t>(out.width) * 3);
+  }
+  PreparedTool tip, distractor;
+  const PreparedTool* tipTool = nullptr;
+  const PreparedTool* distractorTool = nullptr;
+  if (scene.tip) tipTool = &(tip = Prepare(*scene.tip, rays_));
+  if (scene.distractor) distractorTool = &(distractor = Prepare(*scene.distractor, rays_));
+  const PixelBox box =
+      Union(tipTool ? tip.box : PixelBox{}, distractorTool ? distractor.box : PixelBox{});
+  // The mean focal length sets the antialiasing width only: the 50 % point does not use it.
+  const double focal_px = 0.5 * (camera().fx_px() + camera().fy_px());
+  LaparoscopeFrameInfo info;
+  for (int v = box.v0; v <= box.v1; ++v) {
+    for (int u = box.u0; u <= box.u1; ++u) {
+      const float* ray = rays_.Ray(u, v);
+      Layer tipLayer, distractorLayer;
+      const bool hasTip = TraceTool(tipTool, u, v, ray, focal_px, &tipLayer);
+      const bool hasDistractor = TraceTool(distractorTool, u, v, ray, focal_px, &distractorLayer);
+      if (!hasTip && !hasDistractor) continue;
+      std::uint8_t* pixel = out.Row(v) + 3 * u;
+      const bool tipInFront =
+          hasTip && (!hasDistractor || tipLayer.depth_mm < distractorLayer.depth_mm);
+      const Layer* front = tipInFront ? &tipLayer : &distractorLayer;
+      const Layer* back = tipInFront ? (hasDistractor ? &distractorLayer : nullptr)
+                                     : (hasTip ? &tipLayer : nullptr);
+      if (back != nullptr) Composite(*back, pixel);
+      Composite(*front, pixel);
+      const double frontShare = front->coverage;
+      const double backShare = back != nullptr ? (1.0 - front->coverage) * back->coverage : 0.0;
+      const double tipShare = tipInFront ? frontShare : (hasTip ? backShare : 0.0);
+      const double distractorShare = tipInFront ? backShare : frontShare;
+      info.tipPixels += tipShare >= 0.5;
+      info.distractorPixels += hasDistractor && distractorShare >= 0.5;
+    }
+  }
+  return info;
+}
+
+}  // namespace emtrust
