@@ -13,6 +13,7 @@ target_include_directories(emtrust_render_pngs SYSTEM PRIVATE ${OpenCV_INCLUDE_D
 emtrust_add_test(emtrust_render_test
   SOURCES
     LaparoscopeRendererTest.cc
+    UltrasoundRendererTest.cc
     ../../Support/AllocationCounter.cc
   DEPENDS emtrust_render_samples ${OpenCV_LIBS})
 target_include_directories(emtrust_render_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

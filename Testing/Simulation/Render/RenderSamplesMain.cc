@@ -8,6 +8,7 @@
 
 #include "SampleScenes.h"
 #include "Simulation/Render/LaparoscopeRenderer.h"
+#include "Simulation/Render/UltrasoundRenderer.h"
 #include "Vision/ImageBufferMat.h"
 
 namespace {
@@ -35,5 +36,11 @@ int main(int argc, char** argv) {
                        std::to_string(size.height_px()) + ".png",
                    frame);
   }
-  return ok ? 0 : 1;
+  const emtrust::UltrasoundRenderer ultrasound(emtrust::BScanGeometry{},
+                                               emtrust::testing::SampleWaterTank(), 7);
+  emtrust::Gray8Image bscan;
+  ultrasound.Render(emtrust::testing::SampleImageToPhantom(6.0, 0.0), bscan);
+  const bool written = cv::imwrite(folder + "bscan.png", emtrust::AsMat(bscan));
+  std::printf("%s %sbscan.png\n", written ? "wrote" : "could not write", folder.c_str());
+  return ok && written ? 0 : 1;
 }

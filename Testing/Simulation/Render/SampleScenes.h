@@ -1,6 +1,8 @@
 #pragma once
 
+#include "Core/Geometry/RigidTransform.h"
 #include "Simulation/Render/LaparoscopeScene.h"
+#include "Simulation/Render/UltrasoundPhantom.h"
 
 namespace emtrust::testing {
 
@@ -12,5 +14,14 @@ ToolCylinder SampleTip();
 ToolCylinder SamplePencil();
 
 LaparoscopeScene SampleLaparoscopeScene();
+
+// A water tank in the Phantom frame, which at the identity pose is the Image frame of a
+// 64 × 48 mm B-scan: a bottom 38 mm deep, five wires along the elevation 12–24 mm deep and
+// two beads in the plane z = 0.
+UltrasoundPhantom SampleWaterTank();
+
+// The probe tilted by `tilt_deg` about the elevation axis (the bottom's line slopes) and by
+// 8° about the lateral axis (the wires cross the image obliquely), `lift_mm` higher.
+Rigid3 SampleImageToPhantom(double tilt_deg, double lift_mm);
 
 }  // namespace emtrust::testing
