@@ -70,12 +70,13 @@ TEST(UltrasoundRenderer, BeadsShowOnlyNearTheImagePlane) {
   Rigid3 beside = inPlane;
   beside.pretranslate(Eigen::Vector3d(0.0, 0.0, 5.0));  // 5 mm in elevation: beyond the beam
   Gray8Image bscan;
-  for (const Rigid3& pose : {inPlane, beside}) {
+  for (const bool near : {true, false}) {
+    const Rigid3& pose = near ? inPlane : beside;
     const BScanTruth truth = renderer.Truth(pose);
     renderer.Render(pose, bscan);
     const PointInImage& bead = truth.targets.at(0);
     const int value = bscan.Row(static_cast<int>(std::lround(bead.y_px)))[std::lround(bead.x_px)];
-    if (&pose == &inPlane) {
+    if (near) {
       EXPECT_TRUE(bead.visible);
       EXPECT_GT(value, 150);
     } else {
