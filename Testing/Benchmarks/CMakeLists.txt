@@ -38,3 +38,14 @@ emtrust_add_benchmark(emtrust_sequence_benchmark
   SOURCES
     SequenceReadBenchmark.cc
   DEPENDS emtrust_sequence emtrust_testsupport)
+
+# The simulator's laparoscope frames and B-scans; baselines: cv::remap of a frame through the same
+# lens, cv::GaussianBlur of the same B-scan.
+emtrust_add_benchmark(emtrust_render_benchmark
+  SOURCES
+    RenderBenchmark.cc
+    ../Simulation/Render/SampleScenes.cc
+  DEPENDS emtrust_render ${OpenCV_LIBS})
+target_include_directories(emtrust_render_benchmark PRIVATE
+                           "${PROJECT_SOURCE_DIR}/Testing/Simulation/Render")
+target_include_directories(emtrust_render_benchmark SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

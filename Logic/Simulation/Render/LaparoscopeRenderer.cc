@@ -23,6 +23,8 @@ struct PreparedTool {
   Capsule capsule;
   const ToolMaterial* material = nullptr;
   PixelBox box;
+  bool cullTiles = true;     // false when the box reaches behind the near plane
+  double farthest_mm = 0.0;  // from the camera centre to the capsule's farthest point
 };
 
 PixelBox WholeImage(const RayTable& rays) {
@@ -83,7 +85,33 @@ PreparedTool Prepare(const ToolCylinder& tool, const RayTable& rays) {
       Capsule{tool.base_mm, tool.direction.normalized(), tool.length_mm, 0.5 * tool.diameter_mm};
   prepared.material = &tool.material;
   prepared.box = ScreenBounds(prepared.capsule, rays);
+  const PixelBox whole = WholeImage(rays);
+  prepared.cullTiles = !(prepared.box.u0 == whole.u0 && prepared.box.v0 == whole.v0 &&
+                         prepared.box.u1 == whole.u1 && prepared.box.v1 == whole.v1);
+  prepared.farthest_mm =
+      std::max(tool.base_mm.norm(), tool.end_mm().norm()) + prepared.capsule.radius_mm;
   return prepared;
+}
+
+// Whether any ray of a tile can come within the antialiasing fringe of the capsule. A ray at
+// angle δ from the tile's centre ray passes a point at range ρ at most ρ·δ closer than the
+// centre ray does, so the tile is skipped when the centre ray's line stays farther than the
+// radius plus ρ_max·δ plus two pixels' worth at ρ_max.
+bool TileMayHit(const PreparedTool& tool, const RayTable::Tile& tile, double focal_px) {
+  if (!tool.cullTiles) return true;
+  const Capsule& c = tool.capsule;
+  const Eigen::Vector3d d(tile.centre[0], tile.centre[1], tile.centre[2]);
+  const Eigen::Vector3d w = -c.start_mm;
+  const double da = d.dot(c.axis);
+  const double dw = d.dot(w);
+  const double aw = c.axis.dot(w);
+  const double denominator = 1.0 - da * da;
+  const double t = denominator > 1e-12 ? (aw * da - dw) / denominator : -dw;
+  const double s = std::clamp(aw + t * da, 0.0, c.length_mm);
+  const double distance_mm = (w + (s * da - dw) * d - s * c.axis).norm();
+  const double reach_mm =
+      c.radius_mm + tool.farthest_mm * (tile.angularRadius_rad + 2.0 / focal_px);
+  return distance_mm <= reach_mm;
 }
 
 bool Inside(const PixelBox& box, int u, int v) {
@@ -132,6 +160,36 @@ PixelBox Union(const PixelBox& a, const PixelBox& b) {
                   std::max(a.v1, b.v1)};
 }
 
+// Traces the pixels of `part` against the tools that may cover them and composites the
+// nearer over the farther over the tissue already in `out`.
+void RenderPixels(const PixelBox& part, const PreparedTool* tip, const PreparedTool* distractor,
+                  double focal_px, const RayTable& rays, Rgb8Image& out,
+                  LaparoscopeFrameInfo& info) {
+  for (int v = part.v0; v <= part.v1; ++v) {
+    for (int u = part.u0; u <= part.u1; ++u) {
+      const float* ray = rays.Ray(u, v);
+      Layer tipLayer, distractorLayer;
+      const bool hasTip = TraceTool(tip, u, v, ray, focal_px, &tipLayer);
+      const bool hasDistractor = TraceTool(distractor, u, v, ray, focal_px, &distractorLayer);
+      if (!hasTip && !hasDistractor) continue;
+      std::uint8_t* pixel = out.Row(v) + 3 * u;
+      const bool tipInFront =
+          hasTip && (!hasDistractor || tipLayer.depth_mm < distractorLayer.depth_mm);
+      const Layer* front = tipInFront ? &tipLayer : &distractorLayer;
+      const Layer* back = tipInFront ? (hasDistractor ? &distractorLayer : nullptr)
+                                     : (hasTip ? &tipLayer : nullptr);
+      if (back != nullptr) Composite(*back, pixel);
+      Composite(*front, pixel);
+      const double frontShare = front->coverage;
+      const double backShare = back != nullptr ? (1.0 - front->coverage) * back->coverage : 0.0;
+      const double tipShare = tipInFront ? frontShare : (hasTip ? backShare : 0.0);
+      const double distractorShare = tipInFront ? backShare : frontShare;
+      info.tipPixels += tipShare >= 0.5;
+      info.distractorPixels += hasDistractor && distractorShare >= 0.5;
+    }
+  }
+}
+
 }  // namespace
 
 LaparoscopeRenderer::LaparoscopeRenderer(const CameraModel& camera, std::uint32_t seed)
@@ -155,27 +213,21 @@ LaparoscopeFrameInfo LaparoscopeRenderer::Render(const LaparoscopeScene& scene,
   // The mean focal length sets the antialiasing width only: the 50 % point does not use it.
   const double focal_px = 0.5 * (camera().fx_px() + camera().fy_px());
   LaparoscopeFrameInfo info;
-  for (int v = box.v0; v <= box.v1; ++v) {
-    for (int u = box.u0; u <= box.u1; ++u) {
-      const float* ray = rays_.Ray(u, v);
-      Layer tipLayer, distractorLayer;
-      const bool hasTip = TraceTool(tipTool, u, v, ray, focal_px, &tipLayer);
-      const bool hasDistractor = TraceTool(distractorTool, u, v, ray, focal_px, &distractorLayer);
-      if (!hasTip && !hasDistractor) continue;
-      std::uint8_t* pixel = out.Row(v) + 3 * u;
-      const bool tipInFront =
-          hasTip && (!hasDistractor || tipLayer.depth_mm < distractorLayer.depth_mm);
-      const Layer* front = tipInFront ? &tipLayer : &distractorLayer;
-      const Layer* back = tipInFront ? (hasDistractor ? &distractorLayer : nullptr)
-                                     : (hasTip ? &tipLayer : nullptr);
-      if (back != nullptr) Composite(*back, pixel);
-      Composite(*front, pixel);
-      const double frontShare = front->coverage;
-      const double backShare = back != nullptr ? (1.0 - front->coverage) * back->coverage : 0.0;
-      const double tipShare = tipInFront ? frontShare : (hasTip ? backShare : 0.0);
-      const double distractorShare = tipInFront ? backShare : frontShare;
-      info.tipPixels += tipShare >= 0.5;
-      info.distractorPixels += hasDistractor && distractorShare >= 0.5;
+  if (box.empty()) return info;
+  constexpr int kTile = RayTable::kTile;
+  for (int ty = box.v0 / kTile; ty <= box.v1 / kTile; ++ty) {
+    for (int tx = box.u0 / kTile; tx <= box.u1 / kTile; ++tx) {
+      const RayTable::Tile& tile = rays_.TileAt(tx, ty);
+      const PreparedTool* tipHere =
+          tipTool != nullptr && TileMayHit(tip, tile, focal_px) ? tipTool : nullptr;
+      const PreparedTool* distractorHere =
+          distractorTool != nullptr && TileMayHit(distractor, tile, focal_px) ? distractorTool
+                                                                              : nullptr;
+      if (tipHere == nullptr && distractorHere == nullptr) continue;
+      const PixelBox part{std::max(box.u0, tx * kTile), std::max(box.v0, ty * kTile),
+                          std::min(box.u1, tx * kTile + kTile - 1),
+                          std::min(box.v1, ty * kTile + kTile - 1)};
+      RenderPixels(part, tipHere, distractorHere, focal_px, rays_, out, info);
     }
   }
   return info;
