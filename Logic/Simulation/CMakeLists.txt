@@ -1,2 +1,3 @@
 # Logic/Simulation: the built-in magneto-optic world simulator, one library per part.
 add_subdirectory(EmField)
+add_subdirectory(World)

@@ -8,8 +8,12 @@ add_executable(emtrust
   JsonWriter.cc
   Progress.cc
   RecordingInput.cc
+  SimulateCommand.cc
   TemporalCommand.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(emtrust PRIVATE emtrust_pipeline emtrust_calibration emtrust_plusconfig
-                                      emtrust_sequence emtrust_temporal emtrust_vision CLI11::CLI11
+                                      emtrust_sequence emtrust_temporal emtrust_world emtrust_vision CLI11::CLI11
                                       emtrust_warnings)
+# The simulator's device-set file in the source tree, the default of `emtrust simulate --config`.
+target_compile_definitions(emtrust PRIVATE
+  EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")

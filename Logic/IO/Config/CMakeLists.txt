@@ -2,6 +2,7 @@
 # and EMTrust's calibration files, which are PLUS configuration files too.
 emtrust_add_library(emtrust_plusconfig
   SOURCES
+    CalibrationExtras.cc
     CalibrationFile.cc
     PlusConfiguration.cc
   DEPENDS emtrust_tracking

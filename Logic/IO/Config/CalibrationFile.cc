@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "Core/Geometry/InputError.h"
+#include "IO/Config/CalibrationExtras.h"
 
 namespace emtrust {
 namespace {
@@ -72,6 +73,7 @@ EMTrustCalibration ReadCalibration(const PlusConfiguration& configuration) {
                        *method);
     }
   }
+  ReadCalibrationExtras(configuration, &calibration);
   return calibration;
 }
 
@@ -88,6 +90,7 @@ void WriteCalibration(const EMTrustCalibration& calibration, PlusConfiguration* 
                                     calibration.rotationWeight_mmPerDeg);
   configuration->SetAttribute(kElement, "RedundancyMethod", ToString(calibration.redundancyMethod));
   configuration->SetNumberAttribute(kElement, "MaxPoseGapSec", calibration.maxPoseGap_s);
+  WriteCalibrationExtras(calibration, configuration);
 }
 
 DistrustSettings MakeDistrustSettings(const EMTrustCalibration& calibration,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -15,7 +16,21 @@ namespace emtrust {
 //   </CoordinateDefinitions>
 //   <EMTrust DistrustThreshold="…" RotationWeightMmPerDeg="3" RedundancyMethod="Paper"
 //            MaxPoseGapSec="0.1"/>
+// and, where known, the other calibrations of the setup:
+//     <Transform From="Image" To="Tip" Matrix="…"/>     (ultrasound; pixel spacing included)
+//     <Transform From="Camera" To="LapBody" Matrix="…"/>  (telescope at its reference angle)
+//   <EMTrust … TipAxisBaseMm="x y z" TipAxisDirection="x y z"/>   (b and d, Tip coordinates)
+//   <EMTrustCamera Width="720" Height="576" FocalLengthPx="fx fy" PrincipalPointPx="cx cy"
+//                  Distortion="k1 k2 p1 p2 k3"/>                   (OpenCV's model)
 // Either direction of a transform is accepted on reading (PLUS's transform repository does so).
+struct CameraIntrinsics {
+  int width_px = 0;
+  int height_px = 0;
+  Eigen::Vector2d focalLength_px = Eigen::Vector2d::Zero();
+  Eigen::Vector2d principalPoint_px = Eigen::Vector2d::Zero();
+  std::array<double, 5> distortion{};  // k1 k2 p1 p2 k3
+};
+
 struct EMTrustCalibration {
   std::optional<Rigid3> shaftToShaftBody;   // hand-eye X
   std::optional<Rigid3> emTrackerToEmBody;  // hand-eye Y
@@ -25,6 +40,11 @@ struct EMTrustCalibration {
   double rotationWeight_mmPerDeg = kDefaultRotationWeight_mmPerDeg;
   RedundancyMethod redundancyMethod = RedundancyMethod::kPaper;
   double maxPoseGap_s = 0.1;
+  std::optional<Eigen::Vector3d> tipAxisBase_mm;    // b
+  std::optional<Eigen::Vector3d> tipAxisDirection;  // d, unit, towards the tip
+  std::optional<Eigen::Matrix4d> imageToTip;        // rotation times pixel spacing, translation
+  std::optional<Rigid3> cameraToLapBody;
+  std::optional<CameraIntrinsics> camera;
 };
 
 // Reads what is present; throws InputError naming the file, element and attribute for a
