@@ -1,1 +1,2 @@
 add_subdirectory(EmField)
+add_subdirectory(World)
