@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, then runs the whole offline chain on seeded
-# synthetic recordings — hand-eye co-calibration, distrust detection on a freehand recording with
-# static and dynamic field distortion, redundancy-based tip correction — and prints a summary.
+# recordings of the built-in simulator (emtrust simulate) — hand-eye co-calibration, distrust
+# detection on a freehand recording with static and dynamic field distortion from the physical
+# field model, redundancy-based tip correction — and prints a summary.
 # Files stay in $EMTRUST_DEMO_DIR (default ./demo-output).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -12,20 +13,25 @@ out=${EMTRUST_DEMO_DIR:-$root/demo-output}
 mkdir -p "$out"
 emtrust="$build/Module/Cli/emtrust"
 
-echo "== 1. Synthetic recordings (seed ${EMTRUST_SEED:-1}): 20 hand-eye stations, 60 s freehand at 40 Hz"
-"$build/Testing/Support/emtrust_synthesize" --seed "${EMTRUST_SEED:-1}" --output-dir "$out"
+seed=${EMTRUST_SEED:-1}
+echo "== 1. Simulated hand-eye calibration session (seed $seed): 24 stations, no metal"
+"$emtrust" simulate --scenario handeye-calibration --seed "$seed" --output "$out/handeye.igs.mha" \
+  --truth-calibration "$out/truth.xml"
 
 echo "== 2. Hand-eye co-calibration of the optical and EM trackers"
 "$emtrust" calibrate handeye "$out/handeye.igs.mha" --output "$out/calibration.xml" --json \
   > "$out/calibration.json"
 cat "$out/calibration.json"
 
-echo "== 3. Distrust of every EM sample, redundancy-corrected tip (paper's eq. 3-4)"
+echo "== 3. Simulated freehand session: 60 s, plate and steel rod coming and going, occlusions"
+"$emtrust" simulate --scenario freehand --seed "$((seed + 1))" --output "$out/freehand.igs.mha"
+
+echo "== 4. Distrust of every EM sample, redundancy-corrected tip (paper's eq. 3-4)"
 "$emtrust" detect "$out/freehand.igs.mha" --calibration "$out/calibration.xml" \
   --output "$out/detection.csv" --json > "$out/detection.json"
 cat "$out/detection.json"
 
-echo "== 4. The same with the rigid variant of the correction, which also corrects the lever arm"
+echo "== 5. The same with the rigid variant of the correction, which also corrects the lever arm"
 "$emtrust" detect "$out/freehand.igs.mha" --calibration "$out/calibration.xml" \
   --redundancy-method Rigid --output "$out/detection-rigid.csv" --json > "$out/detection-rigid.json"
 cat "$out/detection-rigid.json"

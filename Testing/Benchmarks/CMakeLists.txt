@@ -38,3 +38,9 @@ emtrust_add_benchmark(emtrust_sequence_benchmark
   SOURCES
     SequenceReadBenchmark.cc
   DEPENDS emtrust_sequence emtrust_testsupport)
+
+# The world simulator's tracking as a multiple of real time; baseline: the bare EM pose solve.
+emtrust_add_benchmark(emtrust_world_benchmark
+  SOURCES
+    WorldBenchmark.cc
+  DEPENDS emtrust_world)
