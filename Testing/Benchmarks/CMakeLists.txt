@@ -49,3 +49,9 @@ emtrust_add_benchmark(emtrust_render_benchmark
 target_include_directories(emtrust_render_benchmark PRIVATE
                            "${PROJECT_SOURCE_DIR}/Testing/Simulation/Render")
 target_include_directories(emtrust_render_benchmark SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# The world simulator's tracking as a multiple of real time; baseline: the bare EM pose solve.
+emtrust_add_benchmark(emtrust_world_benchmark
+  SOURCES
+    WorldBenchmark.cc
+  DEPENDS emtrust_world)

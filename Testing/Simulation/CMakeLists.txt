@@ -1,2 +1,3 @@
 add_subdirectory(EmField)
 add_subdirectory(Render)
+add_subdirectory(World)
