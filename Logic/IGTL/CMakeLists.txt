@@ -15,3 +15,4 @@ emtrust_add_library(emtrust_igtl
     TransformCodec.cc
   DEPENDS emtrust_geometry
   PRIVATE_DEPENDS emtrust::OpenIGTLink)
+add_subdirectory(Devices)

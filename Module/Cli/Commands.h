@@ -9,6 +9,7 @@ namespace emtrust::cli {
 // Each verb of the `emtrust` tool registers its subcommand, options and action here.
 void AddCalibrateCommand(CLI::App& app);
 void AddDetectCommand(CLI::App& app);
+void AddDevicesCommand(CLI::App& app);
 // `calibrate temporal`, a subcommand of `calibrate` (TemporalCommand.cc).
 void AddTemporalCommand(CLI::App& calibrate);
 

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   });
   emtrust::cli::AddCalibrateCommand(app);
   emtrust::cli::AddDetectCommand(app);
+  emtrust::cli::AddDevicesCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+#include "IGTL/Devices/DeviceSource.h"
+#include "IGTL/Devices/ServePlan.h"
+#include "IGTL/Devices/StreamClock.h"
+
+namespace emtrust {
+
+// Where the streamer's messages go: IgtlServer::Broadcast in the server, a vector in tests.
+using MessageSink = std::function<void(const Message&)>;
+
+struct StreamStats {
+  std::uint64_t samples = 0;
+  std::uint64_t messages = 0;
+  bool sourceEnded = false;  // false: stopped on request
+};
+
+// Sends a source's samples at their recorded pace, like PLUS's SavedDataSource: sample k goes
+// out (start + t_k − t_0) after the first, stamped with that same UTC time, so a receiver sees
+// the recording's intervals on today's clock. A late sample is sent at once, never skipped.
+class Streamer {
+ public:
+  Streamer(DeviceSource& source, const ServePlan& plan, MessageSink sink, StreamClock& clock);
+
+  // Streams until the source ends or `stop` is set, on the calling thread.
+  StreamStats Run(const std::atomic<bool>& stop);
+
+ private:
+  DeviceSource& source_;
+  const ServePlan& plan_;
+  MessageSink sink_;
+  StreamClock& clock_;
+};
+
+}  // namespace emtrust

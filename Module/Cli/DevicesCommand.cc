@@ -1,0 +1,140 @@
+// emtrust devices (--config FILE | --replay FILE | both) [--port N] [--address A] [--repeat]:
+// a PlusServer-style OpenIGTLink server over a recording (ARCHITECTURE §4-5).
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "Commands.h"
+#include "Core/Geometry/InputError.h"
+#include "IGTL/Devices/PlusServerConfig.h"
+#include "IGTL/Devices/ReplaySource.h"
+#include "IGTL/Devices/ServePlan.h"
+#include "IGTL/Devices/Streamer.h"
+#include "IGTL/IgtlServer.h"
+#include "IO/Sequence/SequenceReader.h"
+
+namespace emtrust::cli {
+namespace {
+
+struct DevicesArguments {
+  std::string config;
+  std::string replay;
+  std::optional<int> port;
+  std::string address = "127.0.0.1";
+  bool repeat = false;
+};
+
+// Set from the signal handler; lock-free, so safe there.
+std::atomic<bool> stopRequested{false};
+
+void RequestStop(int) { stopRequested = true; }
+
+void InstallStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = RequestStop;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// The recording to replay: --replay, else the config's SavedDataSource.
+std::string RecordingPath(const DevicesArguments& arguments,
+                          const std::optional<PlusServerConfig>& config) {
+  if (!arguments.replay.empty()) return arguments.replay;
+  if (config && config->savedDataSource) return config->savedDataSource->sequenceFile;
+  throw InputError(arguments.config, "DataCollection",
+                   "a <Device Type=\"SavedDataSource\" SequenceFile=\"..\"/> to replay, or "
+                   "--replay FILE",
+                   "none");
+}
+
+void PrintPlan(const ServePlan& plan) {
+  std::string text;
+  for (const auto& t : plan.transforms()) {
+    const bool direct = t.chain.hops.size() == 1 && !t.chain.hops[0].inverted;
+    text += " TRANSFORM " + (direct ? t.deviceName : t.chain.Describe()) + ";";
+  }
+  for (const auto& i : plan.images()) text += " IMAGE " + i.deviceName + ";";
+  std::fprintf(stderr, "emtrust devices: serving%s\n", text.empty() ? " nothing" : text.c_str());
+}
+
+std::uint16_t ListeningPort(const DevicesArguments& arguments,
+                            const std::optional<PlusServerConfig>& config) {
+  if (arguments.port) return static_cast<std::uint16_t>(*arguments.port);
+  if (config && config->listeningPort) return *config->listeningPort;
+  return kDefaultIgtlPort;
+}
+
+void Run(const DevicesArguments& arguments) {
+  std::optional<PlusServerConfig> config;
+  if (!arguments.config.empty()) config = LoadPlusServerConfig(arguments.config);
+  const std::string recording = RecordingPath(arguments, config);
+  const bool repeat =
+      arguments.repeat || (arguments.replay.empty() && config->savedDataSource->repeat);
+  ReplaySource source(std::make_shared<const Sequence>(ReadSequence(recording)), repeat, recording);
+  const ServePlan plan = config ? ServePlan::FromConfig(*config, source, arguments.config)
+                                : ServePlan::Everything(source, recording);
+  PrintPlan(plan);
+
+  IgtlServerOptions options;
+  options.address = arguments.address;
+  options.port = ListeningPort(arguments, config);
+  IgtlServer server(options);
+  InstallStopHandlers();
+  server.Start();
+  std::fprintf(stderr, "emtrust devices: listening on %s:%u\n", options.address.c_str(),
+               unsigned(server.port()));
+  SystemStreamClock clock;
+  Streamer streamer(
+      source, plan, [&server](const Message& message) { server.Broadcast(message); }, clock);
+  const StreamStats stats = streamer.Run(stopRequested);
+  if (stats.sourceEnded) {
+    // Like PlusServer after a recording without repeat: connections stay up until stopped.
+    std::fprintf(stderr, "emtrust devices: end of %s after %llu frames; Ctrl-C to stop\n",
+                 recording.c_str(), static_cast<unsigned long long>(stats.samples));
+    clock.SleepUntil(1e300, stopRequested);
+  }
+  const IgtlServerStats served = server.stats();
+  server.Stop();
+  std::fprintf(stderr,
+               "emtrust devices: stopped after %llu frames, %llu messages; %llu clients served\n",
+               static_cast<unsigned long long>(stats.samples),
+               static_cast<unsigned long long>(stats.messages),
+               static_cast<unsigned long long>(served.acceptedClients));
+}
+
+}  // namespace
+
+void AddDevicesCommand(CLI::App& app) {
+  auto arguments = std::make_shared<DevicesArguments>();
+  CLI::App* devices = app.add_subcommand(
+      "devices",
+      "OpenIGTLink device server that behaves like PlusServer: streams a recording's TRANSFORM "
+      "and IMAGE messages at their recorded pace to every connected client. With --replay "
+      "alone it serves every transform and image under its own name; with --config, the "
+      "device set's PlusOpenIGTLinkServer chooses the names and computes them through its "
+      "CoordinateDefinitions. Stops on Ctrl-C or SIGTERM.");
+  devices->add_option("--config", arguments->config,
+                      "PLUS device-set file with a PlusOpenIGTLinkServer element");
+  devices->add_option("--replay", arguments->replay,
+                      "PLUS sequence file to replay (default: the config's SavedDataSource)");
+  devices
+      ->add_option("--port", arguments->port,
+                   "TCP port; 0 lets the system choose (default: the config's "
+                   "ListeningPort, else 18944)")
+      ->check(CLI::Range(0, 65535));
+  devices->add_option("--address", arguments->address, "Address to listen on")
+      ->capture_default_str();
+  devices->add_flag("--repeat", arguments->repeat, "Start the recording over at its end");
+  devices->callback([arguments] {
+    if (arguments->config.empty() && arguments->replay.empty()) {
+      throw CLI::ValidationError("devices", "give --config FILE, --replay FILE or both");
+    }
+    Run(*arguments);
+  });
+}
+
+}  // namespace emtrust::cli
