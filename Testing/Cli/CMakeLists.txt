@@ -16,3 +16,12 @@ emtrust_add_test(emtrust_temporal_cli_test
 target_compile_definitions(emtrust_temporal_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_temporal_cli_test emtrust)
+
+# `emtrust devices` over loopback: our client, misbehaving clients, SIGTERM, bad input.
+emtrust_add_test(emtrust_devices_cli_test
+  SOURCES
+    DevicesCliTest.cc
+  DEPENDS emtrust_igtl emtrust_sequence emtrust_devices_testdata)
+target_compile_definitions(emtrust_devices_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_devices_cli_test emtrust)

@@ -1,0 +1,195 @@
+// `emtrust devices` as a user runs it: the real binary on port 0, received over loopback by our
+// IgtlClient while misbehaving clients come and go, stopped by SIGTERM; and its bad-input errors.
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include "DeviceTestData.h"
+#include "IGTL/IgtlClient.h"
+#include "IO/Sequence/SequenceWriter.h"
+
+extern char** environ;
+
+namespace emtrust {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::milliseconds;
+constexpr milliseconds kWait{10000};
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+class DevicesCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::path(::testing::TempDir()) / ("emtrust_devices_cli_" + std::to_string(getpid()));
+    fs::create_directories(folder_);
+    WriteSequence((folder_ / "small.igs.mha").string(), testing::SmallRecording(5));
+  }
+  void TearDown() override {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+    fs::remove_all(folder_);
+  }
+  std::string File(const std::string& name) const { return (folder_ / name).string(); }
+
+  // Starts the binary with `arguments`, standard error into a file.
+  void Start(const std::vector<std::string>& arguments) {
+    std::vector<std::string> words = {EMTRUST_EXECUTABLE, "devices"};
+    words.insert(words.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 2, File("stderr.txt").c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ASSERT_EQ(posix_spawn(&pid_, EMTRUST_EXECUTABLE, &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  // The port from "listening on 127.0.0.1:PORT", 0 after the bound.
+  std::uint16_t WaitForPort() const {
+    const std::regex listening(R"(listening on 127\.0\.0\.1:(\d+))");
+    const auto deadline = std::chrono::steady_clock::now() + kWait;
+    while (std::chrono::steady_clock::now() < deadline) {
+      std::smatch match;
+      const std::string text = ReadAll(folder_ / "stderr.txt");
+      if (std::regex_search(text, match, listening)) return std::uint16_t(std::stoi(match[1]));
+      std::this_thread::sleep_for(milliseconds(10));
+    }
+    return 0;
+  }
+  // Waits for the exit status, -1 when it does not come within the bound.
+  int WaitForExit() {
+    const auto deadline = std::chrono::steady_clock::now() + kWait;
+    while (std::chrono::steady_clock::now() < deadline) {
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(milliseconds(10));
+    }
+    return -1;
+  }
+  std::string Errors() const { return ReadAll(folder_ / "stderr.txt"); }
+
+  fs::path folder_;
+  pid_t pid_ = -1;
+};
+
+int RawConnect(std::uint16_t port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(port);
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  return fd;
+}
+
+// Pops until every name in `wanted` has arrived or the bound passes.
+std::set<std::string> Receive(IgtlClient& client, const std::set<std::string>& wanted) {
+  std::set<std::string> seen;
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  while (seen != wanted && std::chrono::steady_clock::now() < deadline) {
+    if (auto message = client.Pop(milliseconds(100))) seen.insert(DeviceName(*message));
+  }
+  return seen;
+}
+
+TEST_F(DevicesCli, ServesAReplayToAGoodClientDespiteBadOnesAndStopsOnSigterm) {
+  Start({"--replay", File("small.igs.mha"), "--port", "0", "--repeat"});
+  const std::uint16_t port = WaitForPort();
+  ASSERT_NE(port, 0) << Errors();
+  IgtlClientOptions options;
+  options.port = port;
+  IgtlClient good(options);
+  good.Start();
+  ASSERT_TRUE(good.WaitConnected(kWait));
+  const std::set<std::string> all = {"ProbeToTracker", "ReferenceToTracker", "StylusToTracker",
+                                     "Image"};
+  EXPECT_EQ(Receive(good, all), all);
+
+  const int garbage = RawConnect(port);
+  const std::string noise(200, 'x');
+  EXPECT_EQ(::send(garbage, noise.data(), noise.size(), MSG_NOSIGNAL), 200);
+  const int halfHeader = RawConnect(port);
+  EXPECT_EQ(::send(halfHeader, "\x00\x01TRANSFORM", 11, MSG_NOSIGNAL), 11);
+  ::close(halfHeader);  // gone mid-message
+  const int neverReads = RawConnect(port);
+  // Still receiving everything, now without one old message left in the queue.
+  while (good.Pop()) {
+  }
+  EXPECT_EQ(Receive(good, all), all);
+  EXPECT_EQ(good.stats().decodeErrors, 0u);
+
+  ASSERT_EQ(::kill(pid_, SIGTERM), 0);
+  EXPECT_EQ(WaitForExit(), 0) << Errors();
+  EXPECT_NE(Errors().find("stopped after"), std::string::npos) << Errors();
+  good.Stop();
+  ::close(garbage);
+  ::close(neverReads);
+}
+
+TEST_F(DevicesCli, ServesTheConfiguredNamesAndComputedTransforms) {
+  std::ofstream(File("set.xml")) << testing::SmallDeviceSet("small.igs.mha");
+  Start({"--config", File("set.xml"), "--port", "0", "--repeat"});
+  const std::uint16_t port = WaitForPort();
+  ASSERT_NE(port, 0) << Errors();
+  IgtlClientOptions options;
+  options.port = port;
+  IgtlClient client(options);
+  client.Start();
+  ASSERT_TRUE(client.WaitConnected(kWait));
+  const std::set<std::string> served = {"ProbeToTracker", "ProbeToReference", "StylusToTracker",
+                                        "Image_Reference"};
+  EXPECT_EQ(Receive(client, served), served);
+  ASSERT_EQ(::kill(pid_, SIGINT), 0);
+  EXPECT_EQ(WaitForExit(), 0) << Errors();
+  client.Stop();
+}
+
+TEST_F(DevicesCli, BadInputFailsWithOneLineNamingTheProblem) {
+  const std::string good = testing::SmallDeviceSet("small.igs.mha");
+  std::ofstream(File("noserver.xml")) << "<PlusConfiguration version=\"2.1\"/>";
+  std::ofstream(File("needle.xml"))
+      << std::regex_replace(good, std::regex("StylusToTracker"), "NeedleToReference");
+  std::ofstream(File("long.xml")) << std::regex_replace(good, std::regex("StylusToTracker"),
+                                                        "StylusToOpticalTracker1");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--replay", File("missing.igs.mha")}, "missing.igs.mha"},
+      {{"--config", File("missing.xml")}, "missing.xml"},
+      {{"--config", File("noserver.xml")}, "PlusOpenIGTLinkServer"},
+      {{"--config", File("needle.xml"), "--port", "0"}, "NeedleToReference"},
+      {{"--config", File("long.xml")}, "20 characters"},
+      {{"--port", "0"}, "--config FILE, --replay FILE or both"},
+  };
+  for (const auto& [arguments, mention] : cases) {
+    Start(arguments);
+    EXPECT_NE(WaitForExit(), 0) << mention;
+    const std::string errors = Errors();
+    EXPECT_NE(errors.find(mention), std::string::npos) << errors;
+    EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
+  }
+}
+
+}  // namespace
+}  // namespace emtrust
