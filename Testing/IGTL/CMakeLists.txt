@@ -1,3 +1,5 @@
+add_subdirectory(Devices)
+
 emtrust_add_test(emtrust_igtl_codec_test
   SOURCES CodecTest.cc
   DEPENDS emtrust_igtl emtrust::OpenIGTLink)
@@ -21,7 +23,11 @@ endif()
 
 emtrust_add_test(emtrust_igtl_real_peer_test
   SOURCES RealPeerTest.cc
-  DEPENDS emtrust_igtl)
+  DEPENDS emtrust_igtl emtrust_sequence emtrust_devices_testdata)
+# It also runs `emtrust devices` against the example client.
+target_compile_definitions(emtrust_igtl_real_peer_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_igtl_real_peer_test emtrust)
 if(receiveClientSource)
   add_executable(emtrust_igtl_receive_client "${receiveClientSource}")
   # Not our code: its warnings are not ours to fix.
@@ -33,4 +39,3 @@ if(receiveClientSource)
 else()
   target_compile_definitions(emtrust_igtl_real_peer_test PRIVATE EMTRUST_RECEIVE_CLIENT="")
 endif()
-add_subdirectory(Devices)

@@ -2,17 +2,21 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
 
+#include "DeviceTestData.h"
 #include "IGTL/IgtlServer.h"
+#include "IO/Sequence/SequenceWriter.h"
 
 extern char** environ;
 
@@ -65,7 +69,8 @@ std::vector<double> TransformNumbers(const std::string& output) {
   std::vector<double> numbers;
   if (begin == std::string::npos) return numbers;
   const std::string block = output.substr(begin, output.find("\n\n", begin) - begin);
-  const std::regex number(R"(-?\d+(\.\d+)?)");
+  // A near-zero float prints with an exponent, e.g. -4.37114e-08.
+  const std::regex number(R"(-?\d+(\.\d+)?(e[-+]?\d+)?)");
   for (auto it = std::sregex_iterator(block.begin(), block.end(), number);
        it != std::sregex_iterator(); ++it) {
     numbers.push_back(std::stod(it->str()));
@@ -82,7 +87,7 @@ TEST(IgtlRealPeer, OpenIgtLinkExampleClientReceivesOurTransformAndImages) {
   options.port = 0;
   IgtlServer server(options);
   server.Start();
-  const std::string outputPath = testing::TempDir() + "emtrust_receive_client.txt";
+  const std::string outputPath = ::testing::TempDir() + "emtrust_receive_client.txt";
   const pid_t child = SpawnReceiveClient(server.port(), outputPath);
   ASSERT_GT(child, 0) << "could not start " << EMTRUST_RECEIVE_CLIENT;
   ASSERT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 1; }, kWait));
@@ -124,6 +129,61 @@ TEST(IgtlRealPeer, OpenIgtLinkExampleClientReceivesOurTransformAndImages) {
   EXPECT_NE(output.find("Spacing               : (0.25, 0.5, 1)"), std::string::npos) << output;
   EXPECT_NE(output.find("Device Name           : LaparoscopeVideo"), std::string::npos) << output;
   EXPECT_NE(output.find("Dimensions            : (32, 16, 1)"), std::string::npos) << output;
+}
+
+// `emtrust devices` itself, replaying a recording through a device set, received by the example
+// client: the computed ProbeToReference and the image with its calibrated spacing.
+TEST(IgtlRealPeer, OpenIgtLinkExampleClientReceivesEmtrustDevices) {
+  if (std::string(EMTRUST_RECEIVE_CLIENT).empty()) {
+    GTEST_SKIP() << "OpenIGTLink's ReceiveClient.cxx is not installed "
+                    "(apt-get install openigtlink-examples): real-peer test skipped";
+  }
+  const std::string folder =
+      ::testing::TempDir() + "emtrust_devices_peer_" + std::to_string(getpid());
+  ::mkdir(folder.c_str(), 0755);
+  WriteSequence(folder + "/small.igs.mha", emtrust::testing::SmallRecording(5));
+  std::string config = emtrust::testing::SmallDeviceSet("small.igs.mha");
+  // Only the computed transform, so that every matrix the client prints is that one.
+  config = std::regex_replace(
+      config, std::regex(R"re(<Transform Name="(ProbeToTracker|StylusToTracker)"/>)re"), "");
+  std::ofstream(folder + "/set.xml") << config;
+  const std::string log = folder + "/devices.txt";
+  const std::string command = std::string(EMTRUST_EXECUTABLE) +
+                              " devices --repeat --port 0 --config " + folder + "/set.xml 2>" +
+                              log + " & echo $!";
+  FILE* shell = popen(command.c_str(), "r");
+  int devices = 0;
+  ASSERT_EQ(std::fscanf(shell, "%d", &devices), 1);
+  pclose(shell);
+  std::smatch match;
+  const std::regex listening(R"(listening on 127\.0\.0\.1:(\d+))");
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  std::string text;
+  while (!std::regex_search(text = ReadAll(log), match, listening) &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  ASSERT_FALSE(match.empty()) << text;
+  const std::string outputPath = folder + "/receive_client.txt";
+  const pid_t child = SpawnReceiveClient(std::uint16_t(std::stoi(match[1])), outputPath);
+  ASSERT_GT(child, 0);
+  std::string output;
+  while (((output = ReadAll(outputPath)).find("Spacing") == std::string::npos ||
+          output.find("Receiving TRANSFORM data type.") == std::string::npos) &&
+         std::chrono::steady_clock::now() < deadline + kWait) {
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  ::kill(devices, SIGTERM);
+  EXPECT_TRUE(WaitForExit(child)) << "ReceiveClient did not exit after the server stopped";
+  output = ReadAll(outputPath);
+  const std::vector<double> m = TransformNumbers(output);
+  ASSERT_EQ(m.size(), 16u) << output;
+  const Eigen::Matrix4d expected =
+      emtrust::testing::ReferenceToTracker().inverse() * emtrust::testing::ProbeToTracker();
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(m[i], expected(i / 4, i % 4), 1e-4) << "element " << i;
+  EXPECT_NE(output.find("Device Name           : Image_Reference"), std::string::npos) << output;
+  EXPECT_NE(output.find("Dimensions            : (8, 6, 1)"), std::string::npos) << output;
+  EXPECT_NE(output.find("Spacing               : (0.5, 0.5, 0.5)"), std::string::npos) << output;
 }
 
 }  // namespace
