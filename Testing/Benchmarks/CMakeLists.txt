@@ -38,3 +38,9 @@ emtrust_add_benchmark(emtrust_sequence_benchmark
   SOURCES
     SequenceReadBenchmark.cc
   DEPENDS emtrust_sequence emtrust_testsupport)
+
+# Device-server broadcast to 10 loopback clients; baseline: the same to one client.
+emtrust_add_benchmark(emtrust_devices_server_benchmark
+  SOURCES
+    DevicesServerBenchmark.cc
+  DEPENDS emtrust_igtl)
