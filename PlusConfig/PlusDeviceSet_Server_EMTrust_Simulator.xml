@@ -38,6 +38,32 @@
       <Ultrasound Width="820" Height="616" PixelSpacingMm="0.05 0.1"
         ImageToTip="0 1 0 10.85  0 0 1 0  1 0 0 -10  0 0 0 1"
         RateHz="30" LatencySec="0.08" JitterSec="0.002"/>
+      <OutputChannels>
+        <OutputChannel Id="EMTrustStream" />
+      </OutputChannels>
     </Device>
   </DataCollection>
+  <!-- Served as PlusServer serves the hardware set (emtrust devices --config this file). -->
+  <PlusOpenIGTLinkServer ListeningPort="18944" SendValidTransformsOnly="true"
+                         OutputChannelId="EMTrustStream">
+    <DefaultClientInfo>
+      <MessageTypes>
+        <Message Type="TRANSFORM" />
+        <Message Type="IMAGE" />
+      </MessageTypes>
+      <TransformNames>
+        <Transform Name="ShaftBodyToTracker" />
+        <Transform Name="EmBodyToTracker" />
+        <Transform Name="LapBodyToTracker" />
+        <Transform Name="TelescopeToTracker" />
+        <Transform Name="TipBodyToTracker" />
+        <Transform Name="ShaftToEmTracker" />
+        <Transform Name="TipToEmTracker" />
+      </TransformNames>
+      <ImageNames>
+        <Image Name="Image" EmbeddedTransformToFrame="Image" />
+        <Image Name="Video" EmbeddedTransformToFrame="Video" />
+      </ImageNames>
+    </DefaultClientInfo>
+  </PlusOpenIGTLinkServer>
 </PlusConfiguration>

@@ -55,3 +55,9 @@ emtrust_add_benchmark(emtrust_world_benchmark
   SOURCES
     WorldBenchmark.cc
   DEPENDS emtrust_world)
+
+# Device-server broadcast to 10 loopback clients; baseline: the same to one client.
+emtrust_add_benchmark(emtrust_devices_server_benchmark
+  SOURCES
+    DevicesServerBenchmark.cc
+  DEPENDS emtrust_igtl)
