@@ -5,4 +5,5 @@ emtrust_add_library(emtrust_pipeline
     RecordedPose.cc
     RecordingDetector.cc
     RecordingSignal.cc
-  DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence)
+    UltrasoundFrames.cc
+  DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence emtrust_calibration emtrust_vision)

@@ -3,6 +3,7 @@
 emtrust_add_library(emtrust_vision
   SOURCES
     CameraModel.cc
+    PointTarget.cc
     ReflectorLine.cc
   DEPENDS emtrust_geometry)
 target_compile_options(emtrust_vision PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

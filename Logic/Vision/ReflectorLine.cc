@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <random>
 
 namespace emtrust {
@@ -119,6 +120,17 @@ Line Ransac(const std::vector<double>& xs, const std::vector<double>& ys,
     }
   }
   return best;
+}
+
+void InlierRange(const Line& line, const std::vector<double>& xs, const std::vector<double>& ys,
+                 double tolerance, ReflectorLine* result) {
+  result->firstInlierX_px = std::numeric_limits<double>::infinity();
+  result->lastInlierX_px = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    if (line.Distance(xs[i], ys[i]) > tolerance) continue;
+    result->firstInlierX_px = std::min(result->firstInlierX_px, xs[i]);
+    result->lastInlierX_px = std::max(result->lastInlierX_px, xs[i]);
+  }
 }
 
 // Total least squares through the points within `tolerance` of `line`: the centroid and the
@@ -244,6 +256,7 @@ std::optional<ReflectorLine> DetectReflectorLine(const std::uint8_t* pixels, int
   result.depthAtCentre_px = line.py + (0.5 * (width - 1) - line.px) * line.dy / line.dx;
   result.inliers = inliers;
   result.rmsResidual_px = RmsResidual(line, xs, ys, options.inlierDistance_px);
+  InlierRange(line, xs, ys, options.inlierDistance_px, &result);
   return result;
 }
 

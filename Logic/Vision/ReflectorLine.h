@@ -17,18 +17,25 @@ struct ReflectorLine {
   double depthAtCentre_px = 0.0;  // y where the line crosses the image's middle column
   int inliers = 0;
   double rmsResidual_px = 0.0;
+  double firstInlierX_px = 0.0;  // the columns of the leftmost and rightmost inliers: the part
+  double lastInlierX_px = 0.0;   // of the line that the image supports
+
+  // y of the line at column x (the line is never steeper than maximumAngle_deg).
+  double DepthAt(double x_px) const {
+    return pointY_px + (x_px - pointX_px) * directionY / directionX;
+  }
 };
 
 // The line is the leading edge (half-height point) of the first echo from the top that rises
 // above mean + thresholdSigmas * sigma of the image, sampled in every columnStep_px-th column
 // and fitted by RANSAC plus least squares; see ReflectorLine.cc.
 struct ReflectorLineOptions {
-  int columnStep_px = 4;           // every k-th column gives at most one candidate point
-  int smoothingHalfWidth_px = 2;   // vertical box filter of 2h+1 rows against speckle
-  double thresholdSigmas = 3.0;    // echo threshold: mean + this many sigmas of the image
-  double minimumThreshold = 8.0;   // floor of that threshold: a black or flat image has none
-  int peakSearch_px = 12;          // how far below the threshold crossing the echo peak is sought
-  int topMargin_px = 0;            // rows skipped at the top (transducer ring-down)
+  int columnStep_px = 4;          // every k-th column gives at most one candidate point
+  int smoothingHalfWidth_px = 2;  // vertical box filter of 2h+1 rows against speckle
+  double thresholdSigmas = 3.0;   // echo threshold: mean + this many sigmas of the image
+  double minimumThreshold = 8.0;  // floor of that threshold: a black or flat image has none
+  int peakSearch_px = 12;         // how far below the threshold crossing the echo peak is sought
+  int topMargin_px = 0;           // rows skipped at the top (transducer ring-down)
   int ransacIterations = 200;
   double inlierDistance_px = 2.0;  // perpendicular distance of an inlier from the line
   int minimumInliers = 20;

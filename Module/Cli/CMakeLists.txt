@@ -10,7 +10,8 @@ add_executable(emtrust
   Progress.cc
   RecordingInput.cc
   SimulateCommand.cc
-  TemporalCommand.cc)
+  TemporalCommand.cc
+  UltrasoundCommand.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(emtrust PRIVATE emtrust_devices emtrust_pipeline emtrust_calibration
                                       emtrust_plusconfig emtrust_sequence emtrust_temporal

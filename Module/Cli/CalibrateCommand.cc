@@ -148,6 +148,7 @@ void AddCalibrateCommand(CLI::App& app) {
   calibrate->require_subcommand(1);
   AddHandEye(*calibrate);
   AddTemporalCommand(*calibrate);
+  AddUltrasoundCommand(*calibrate);
 }
 
 }  // namespace emtrust::cli

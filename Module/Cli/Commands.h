@@ -13,5 +13,7 @@ void AddDevicesCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 // `calibrate temporal`, a subcommand of `calibrate` (TemporalCommand.cc).
 void AddTemporalCommand(CLI::App& calibrate);
+// `calibrate ultrasound` (UltrasoundCommand.cc).
+void AddUltrasoundCommand(CLI::App& calibrate);
 
 }  // namespace emtrust::cli

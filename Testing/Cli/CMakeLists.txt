@@ -25,3 +25,12 @@ emtrust_add_test(emtrust_devices_cli_test
 target_compile_definitions(emtrust_devices_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_devices_cli_test emtrust)
+
+# `calibrate ultrasound` on rendered single-wall recordings and on PLUS's N-wire recording.
+emtrust_add_test(emtrust_ultrasound_cli_test
+  SOURCES
+    UltrasoundCliTest.cc
+  DEPENDS emtrust_plusconfig emtrust_sequence emtrust_synthetic_ultrasound)
+target_compile_definitions(emtrust_ultrasound_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_ultrasound_cli_test emtrust)

@@ -26,6 +26,13 @@ emtrust_add_library(emtrust_synthetic_sequence
   DEPENDS emtrust_synthetic emtrust_sequence)
 target_include_directories(emtrust_synthetic_sequence PUBLIC "${PROJECT_SOURCE_DIR}/Testing")
 
+# Rendered single-wall ultrasound calibration recordings.
+emtrust_add_library(emtrust_synthetic_ultrasound
+  SOURCES
+    SyntheticUltrasoundRecording.cc
+  DEPENDS emtrust_synthetic emtrust_sequence emtrust_render)
+target_include_directories(emtrust_synthetic_ultrasound PUBLIC "${PROJECT_SOURCE_DIR}/Testing")
+
 add_executable(emtrust_synthesize SynthesizeMain.cc)
 target_link_libraries(emtrust_synthesize PRIVATE emtrust_synthetic_sequence emtrust_plusconfig
                                                  CLI11::CLI11 emtrust_warnings)

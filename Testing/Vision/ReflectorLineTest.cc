@@ -45,6 +45,10 @@ TEST(ReflectorLine, FindsTheFirstReflectorWithinOnePixel) {
             << "depth " << depth << " angle " << angle << " x " << x;
       }
       EXPECT_NEAR(std::hypot(line->directionX, line->directionY), 1.0, 1e-12);
+      EXPECT_DOUBLE_EQ(line->DepthAt(spec.width - 1.0), DetectedDepth(*line, spec.width - 1.0));
+      // The reflector spans the image: inliers from the first to the last sampled column.
+      EXPECT_LE(line->firstInlierX_px, 8.0);
+      EXPECT_GE(line->lastInlierX_px, spec.width - 12.0);
       EXPECT_GT(line->inliers, 150);  // of 205 sampled columns, a few lost to the blobs
       EXPECT_LT(line->rmsResidual_px, 1.0);
     }

@@ -7,6 +7,48 @@
 
 namespace emtrust {
 
+namespace {
+
+PointTargetObservation Mean(std::vector<PointTargetObservation>::const_iterator begin,
+                            std::vector<PointTargetObservation>::const_iterator end) {
+  const double n = static_cast<double>(end - begin);
+  const Eigen::Quaterniond first(begin->tipToReference.linear());
+  Eigen::Vector4d quaternions = Eigen::Vector4d::Zero();
+  PointTargetObservation mean;
+  mean.targetInReference_mm.setZero();
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  for (auto it = begin; it != end; ++it) {
+    const Eigen::Quaterniond q(it->tipToReference.linear());
+    quaternions += (q.dot(first) < 0 ? -1.0 : 1.0) * q.coeffs();
+    position += it->tipToReference.translation() / n;
+    mean.target_px += it->target_px / n;
+    mean.targetInReference_mm += it->targetInReference_mm / n;
+  }
+  mean.tipToReference = Rigid3::Identity();
+  mean.tipToReference.linear() =
+      Eigen::Quaterniond(Eigen::Vector4d(quaternions.normalized())).toRotationMatrix();
+  mean.tipToReference.translation() = position;
+  return mean;
+}
+
+}  // namespace
+
+std::vector<PointTargetObservation> AverageHolds(
+    const std::vector<PointTargetObservation>& observations, double holdTolerance_mm) {
+  std::vector<PointTargetObservation> holds;
+  auto begin = observations.begin();
+  while (begin != observations.end()) {
+    auto end = begin + 1;
+    while (end != observations.end() &&
+           (end->targetInReference_mm - begin->targetInReference_mm).norm() <= holdTolerance_mm) {
+      ++end;
+    }
+    holds.push_back(Mean(begin, end));
+    begin = end;
+  }
+  return holds;
+}
+
 PointAccuracy CheckPointTargets(const ScaledImagePose& imageToTip,
                                 const std::vector<PointTargetObservation>& targets) {
   if (targets.empty()) {

@@ -25,6 +25,14 @@ struct PointAccuracy {
   double max_mm = 0.0;
 };
 
+// Averages each run of consecutive observations whose true target positions lie within
+// `holdTolerance_mm` of the run's first (the probe held still while a target was imaged): the
+// mean pixel, the mean probe pose (rotations averaged as sign-aligned quaternions) and the mean
+// target position. The paper's check images each target from a held pose; averaging the frames
+// of a hold keeps the tracker's per-sample noise from dominating the calibration's error.
+std::vector<PointTargetObservation> AverageHolds(
+    const std::vector<PointTargetObservation>& observations, double holdTolerance_mm = 3.0);
+
 // Throws InputError when `targets` is empty.
 PointAccuracy CheckPointTargets(const ScaledImagePose& imageToTip,
                                 const std::vector<PointTargetObservation>& targets);

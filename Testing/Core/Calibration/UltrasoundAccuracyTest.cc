@@ -40,6 +40,25 @@ TEST(UltrasoundAccuracy, FiguresOfKnownErrors) {
   EXPECT_THROW(CheckPointTargets(identity, {}), InputError);
 }
 
+TEST(UltrasoundAccuracy, AverageHoldsMeansEachRunOfOneTarget) {
+  std::vector<PointTargetObservation> frames(5);
+  for (int i = 0; i < 5; ++i) {
+    frames[i].target_px = Eigen::Vector2d(i, 2 * i);
+    frames[i].tipToReference.translation() = Eigen::Vector3d(i, 0, 0);
+    // Frames 0-2 image one target, 3-4 another 20 mm away (with 1 mm of measurement noise).
+    frames[i].targetInReference_mm = Eigen::Vector3d(i < 3 ? 0.0 : 20.0, i % 2, 0);
+  }
+  frames[1].tipToReference.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()).matrix();
+  frames[2].tipToReference.linear() = Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitZ()).matrix();
+  const std::vector<PointTargetObservation> holds = AverageHolds(frames);
+  ASSERT_EQ(holds.size(), 2u);
+  EXPECT_LT((holds[0].target_px - Eigen::Vector2d(1, 2)).norm(), 1e-12);
+  EXPECT_LT((holds[1].target_px - Eigen::Vector2d(3.5, 7)).norm(), 1e-12);
+  EXPECT_LT((holds[0].tipToReference.translation() - Eigen::Vector3d(1, 0, 0)).norm(), 1e-12);
+  EXPECT_LT(RotationAngle(holds[0].tipToReference.linear()), 1e-12);  // ±0.2 rad cancel
+  EXPECT_LT((holds[1].targetInReference_mm - Eigen::Vector3d(20, 0.5, 0)).norm(), 1e-12);
+}
+
 // The paper's protocol on simulated data with the paper's EM noise: calibrate from 40 membrane
 // views held for 10 frames each, then check with point targets in 5 regions from 4 other poses,
 // each held and its pose averaged over 10 samples (a single sample's 1.4 mm RMS noise alone

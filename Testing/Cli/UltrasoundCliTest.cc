@@ -1,0 +1,113 @@
+// Runs `emtrust calibrate ultrasound` as a user would: on a rendered single-wall recording with
+// known truth, on bad input, and on PLUS's N-wire recording (no wall: refused).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "Core/Calibration/SingleWallObservation.h"
+#include "IO/Config/PlusConfiguration.h"
+#include "IO/Sequence/SequenceWriter.h"
+#include "Support/PlusData.h"
+#include "Support/SyntheticUltrasoundRecording.h"
+
+namespace emtrust {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Standard output and error of a command line; `exitCode` its status.
+std::string RunEmtrust(const std::string& arguments, int* exitCode) {
+  FILE* pipe = popen((std::string(EMTRUST_EXECUTABLE) + " " + arguments + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  *exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+double JsonNumber(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(json.substr(at + key.size() + 3));
+}
+
+fs::path TempPath(const std::string& name) {
+  return fs::path(::testing::TempDir()) / ("us_" + std::to_string(getpid()) + "_" + name);
+}
+
+// 40 membrane views held for 5 frames each with the paper's EM noise, then the bead check.
+TEST(UltrasoundCli, CalibratesARenderedRecordingAndBeatsThePapersCheck) {
+  testing::Random random(11);
+  testing::SingleWallSetup setup = testing::SingleWallSetup::Make(random);
+  setup.imageSize_px = Eigen::Vector2d(400, 300);
+  setup.truth.spacing_mm *= 1.6;  // the same field of view in fewer pixels: a smaller file
+  const fs::path recording = TempPath("wall.igs.mha"), calibration = TempPath("calib.xml");
+  WriteSequence(recording.string(),
+                testing::MakeUltrasoundCalibrationRecording(setup, random, 40, 5, kPaperEmNoise));
+  int exitCode = 0;
+  const std::string out = RunEmtrust("calibrate ultrasound " + recording.string() +
+                                         " --calibration " + calibration.string() + " --json",
+                                     &exitCode);
+  ASSERT_EQ(exitCode, 0) << out;
+  const std::string json = out.substr(out.rfind("{\"ImageToProbe\""));
+  std::printf("%s\n", out.c_str());
+  EXPECT_EQ(JsonNumber(json, "WallFrames"), 200) << json;
+  EXPECT_EQ(JsonNumber(json, "CheckTargets"), 20) << json;
+  EXPECT_LT(JsonNumber(json, "CheckRms_mm"), 1.69) << json;
+  EXPECT_NEAR(JsonNumber(json, "PixelSpacingX_mm"), setup.truth.spacing_mm.x(), 0.01) << json;
+  EXPECT_NEAR(JsonNumber(json, "PixelSpacingY_mm"), setup.truth.spacing_mm.y(), 0.01) << json;
+
+  const auto stored =
+      PlusConfiguration::Load(calibration.string()).FindCoordinateDefinition("Image", "Tip");
+  ASSERT_TRUE(stored);
+  const ScaledImagePose image = ScaledImagePose::FromMatrix(stored->matrix, "test");
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0, 0), setup.imageSize_px}) {
+    EXPECT_LT((image.PixelToTip(corner) - setup.truth.PixelToTip(corner)).norm(), 3.0);
+  }
+  fs::remove(recording);
+  fs::remove(calibration);
+}
+
+TEST(UltrasoundCli, RefusesTooFewViewsWithOneLine) {
+  testing::Random random(12);
+  testing::SingleWallSetup setup = testing::SingleWallSetup::Make(random);
+  setup.imageSize_px = Eigen::Vector2d(200, 150);
+  setup.truth.spacing_mm *= 3.0;
+  const fs::path recording = TempPath("few.igs.mha");
+  WriteSequence(recording.string(),
+                testing::MakeUltrasoundCalibrationRecording(setup, random, 30, 1, kPaperEmNoise));
+  int exitCode = 0;
+  const std::string out = RunEmtrust(
+      "calibrate ultrasound " + recording.string() + " --calibration " + TempPath("x.xml").string(),
+      &exitCode);
+  EXPECT_EQ(exitCode, 1) << out;
+  EXPECT_NE(out.find("expected at least 40 B-scans with a detected wall line, got "),
+            std::string::npos)
+      << out;
+  fs::remove(recording);
+}
+
+// PLUS's N-wire calibration recording shows wires, not a wall: the command must say so, not
+// calibrate on what it wrongly takes for lines.
+TEST(UltrasoundCli, RefusesPlusNWireRecording) {
+  EMTRUST_REQUIRE_PLUS_DATA(nwires, "fCal_Test_Calibration_3NWires.igs.mha");
+  int exitCode = 0;
+  const std::string out = RunEmtrust("calibrate ultrasound " + nwires +
+                                         " --probe-transform ProbeToReference --calibration " +
+                                         TempPath("nwire.xml").string(),
+                                     &exitCode);
+  EXPECT_EQ(exitCode, 1) << out;
+  EXPECT_NE(out.find("single-wall calibration"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(TempPath("nwire.xml")));
+}
+
+}  // namespace
+}  // namespace emtrust
