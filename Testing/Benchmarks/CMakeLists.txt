@@ -61,3 +61,9 @@ emtrust_add_benchmark(emtrust_devices_server_benchmark
   SOURCES
     DevicesServerBenchmark.cc
   DEPENDS emtrust_igtl)
+
+# Single-wall ultrasound calibration on 40 views; baseline: its plain linear start.
+emtrust_add_benchmark(emtrust_ultrasound_calibration_benchmark
+  SOURCES
+    UltrasoundCalibrationBenchmark.cc
+  DEPENDS emtrust_calibration emtrust_synthetic)
