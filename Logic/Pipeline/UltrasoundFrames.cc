@@ -1,6 +1,8 @@
 #include "Pipeline/UltrasoundFrames.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "Core/Geometry/InputError.h"
 #include "Core/Temporal/TransformPath.h"
@@ -32,35 +34,30 @@ TransformPath PathOf(const Sequence& recording, const std::string& source,
   }
 }
 
-}  // namespace
-
-UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string& source,
-                                    const std::string& probeTransform,
-                                    const std::string& targetTransform,
-                                    const ReflectorLineOptions& lineOptions) {
+void RequireGrayscale(const Sequence& recording, const std::string& source) {
   const ImageGeometry& geometry = recording.geometry();
   if (!geometry.HasPixels() || geometry.components != 1 ||
       geometry.elementType != ElementType::kUInt8) {
     throw InputError(source, "frames", "8-bit grayscale B-scans",
                      geometry.HasPixels() ? "another pixel type" : "no pixels");
   }
+}
+
+// The wall and check frames of `recording`, with the probe pose of frame k from `probePose`.
+template <class ProbePose>
+UltrasoundFrames Collect(const Sequence& recording, const ProbePose& probePose,
+                         const std::optional<TransformPath>& target,
+                         const ReflectorLineOptions& lineOptions) {
   UltrasoundFrames frames;
-  const int width = static_cast<int>(geometry.width), height = static_cast<int>(geometry.height);
+  const int width = static_cast<int>(recording.geometry().width);
+  const int height = static_cast<int>(recording.geometry().height);
   frames.imageSize_px = Eigen::Vector2d(width, height);
-  const TransformPath probe = PathOf(recording, source, probeTransform);
-  if (probe.steps.size() > 1) frames.probeDerivation = probe.Describe();
-  std::optional<TransformPath> target;
-  try {
-    target = FindTransformPath(targetTransform, recording.TransformNames());
-  } catch (const InputError&) {
-    // No target in this recording: every frame is a wall frame.
-  }
   ReflectorLineWorkspace workspace;
   std::string reason;
   for (std::size_t k = 0; k < recording.frameCount(); ++k) {
     const SequenceFrame& frame = recording.frame(k);
     Rigid3 tipToReference, targetToReference;
-    if (frame.imageStatus == ImageStatus::kInvalid || !PoseOf(probe, frame, &tipToReference)) {
+    if (frame.imageStatus == ImageStatus::kInvalid || !probePose(k, &tipToReference)) {
       ++frames.withoutPose;
       continue;
     }
@@ -79,6 +76,76 @@ UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string
          Eigen::Vector2d(line->firstInlierX_px, line->DepthAt(line->firstInlierX_px)),
          Eigen::Vector2d(line->lastInlierX_px, line->DepthAt(line->lastInlierX_px))});
   }
+  return frames;
+}
+
+// The valid poses of `path` over a recording, in time order, for interpolation.
+struct TimedPoses {
+  std::vector<double> time_s;
+  std::vector<Rigid3> pose;
+
+  bool At(double t, double maxGap_s, Rigid3* result) const {
+    const auto after = std::lower_bound(time_s.begin(), time_s.end(), t);  // the first ≥ t
+    if (after == time_s.end()) return false;
+    const std::size_t j = static_cast<std::size_t>(after - time_s.begin());
+    if (time_s[j] == t) {
+      *result = pose[j];
+      return true;
+    }
+    if (j == 0 || time_s[j] - time_s[j - 1] > maxGap_s) return false;
+    *result = Interpolate(pose[j - 1], pose[j], (t - time_s[j - 1]) / (time_s[j] - time_s[j - 1]));
+    return true;
+  }
+};
+
+TimedPoses TimedPosesOf(const Sequence& recording, const TransformPath& path) {
+  TimedPoses poses;
+  for (const SequenceFrame& frame : recording.frames()) {
+    Rigid3 pose;
+    if (!PoseOf(path, frame, &pose)) continue;
+    if (!poses.time_s.empty() && frame.timestamp_s <= poses.time_s.back()) continue;
+    poses.time_s.push_back(frame.timestamp_s);
+    poses.pose.push_back(pose);
+  }
+  return poses;
+}
+
+}  // namespace
+
+UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string& source,
+                                    const std::string& probeTransform,
+                                    const std::string& targetTransform,
+                                    const ReflectorLineOptions& lineOptions) {
+  RequireGrayscale(recording, source);
+  const TransformPath probe = PathOf(recording, source, probeTransform);
+  std::optional<TransformPath> target;
+  try {
+    target = FindTransformPath(targetTransform, recording.TransformNames());
+  } catch (const InputError&) {
+    // No target in this recording: every frame is a wall frame.
+  }
+  UltrasoundFrames frames = Collect(
+      recording,
+      [&](std::size_t k, Rigid3* pose) { return PoseOf(probe, recording.frame(k), pose); }, target,
+      lineOptions);
+  if (probe.steps.size() > 1) frames.probeDerivation = probe.Describe();
+  return frames;
+}
+
+UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string& source,
+                                    const SeparatePoses& poses, const std::string& probeTransform,
+                                    const ReflectorLineOptions& lineOptions) {
+  RequireGrayscale(recording, source);
+  const TransformPath probe = PathOf(*poses.poses, poses.source, probeTransform);
+  const TimedPoses timed = TimedPosesOf(*poses.poses, probe);
+  UltrasoundFrames frames = Collect(
+      recording,
+      [&](std::size_t k, Rigid3* pose) {
+        return timed.At(recording.frame(k).timestamp_s + poses.poseTimeOffset_s, poses.maxGap_s,
+                        pose);
+      },
+      std::nullopt, lineOptions);
+  if (probe.steps.size() > 1) frames.probeDerivation = probe.Describe();
   return frames;
 }
 

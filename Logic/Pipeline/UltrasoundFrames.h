@@ -43,6 +43,20 @@ UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string
                                     const std::string& targetTransform,
                                     const ReflectorLineOptions& lineOptions = {});
 
+// Where the poses are in another recording (PLUS's fCal saves the video and the tracker buffer
+// apart): the probe pose of each B-scan is interpolated in `poses` at the B-scan's timestamp
+// plus `poseTimeOffset_s` (SLERP between the nearest valid poses before and after, no more than
+// `maxGap_s` apart); frames outside the tracked span count as without pose.
+struct SeparatePoses {
+  const Sequence* poses = nullptr;
+  std::string source;
+  double poseTimeOffset_s = 0.0;
+  double maxGap_s = 0.1;
+};
+UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string& source,
+                                    const SeparatePoses& poses, const std::string& probeTransform,
+                                    const ReflectorLineOptions& lineOptions = {});
+
 struct TargetSegmentation {
   double searchRadius_mm = 5.0;  // around where the calibration predicts the target
   double maxElevation_mm = 2.0;  // a target farther from the image plane is not in the beam

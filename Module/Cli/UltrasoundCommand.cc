@@ -24,6 +24,8 @@ struct UltrasoundArguments {
   std::string calibration;
   std::string probeTransform = "TipToEmTracker";
   std::string targetTransform = "TargetToEmTracker";
+  std::string poses;  // a separate tracker recording, if any
+  double poseTimeOffset_s = 0.0;
   bool json = false;
   SingleWallOptions options;
   TargetSegmentation segmentation;
@@ -89,10 +91,20 @@ void AddCheck(const Sequence& recording, const UltrasoundFrames& frames,
       .Number("CheckMax_mm", accuracy.max_mm);
 }
 
+UltrasoundFrames FramesOf(const Sequence& recording, const UltrasoundArguments& arguments) {
+  if (arguments.poses.empty()) {
+    return UltrasoundFramesOf(recording, arguments.recording, arguments.probeTransform,
+                              arguments.targetTransform);
+  }
+  const Sequence poses = ReadRecording(arguments.poses, "calibrate");
+  return UltrasoundFramesOf(recording, arguments.recording,
+                            {&poses, arguments.poses, arguments.poseTimeOffset_s},
+                            arguments.probeTransform);
+}
+
 void RunUltrasound(const UltrasoundArguments& arguments) {
   const Sequence recording = ReadRecording(arguments.recording, "calibrate");
-  const UltrasoundFrames frames = UltrasoundFramesOf(
-      recording, arguments.recording, arguments.probeTransform, arguments.targetTransform);
+  const UltrasoundFrames frames = FramesOf(recording, arguments);
   if (!frames.probeDerivation.empty())
     Warn(kVerb, arguments.recording + ": " + frames.probeDerivation);
   SingleWallResult result;
@@ -146,6 +158,17 @@ void AddUltrasoundCommand(CLI::App& calibrate) {
   command
       ->add_option("--target-transform", arguments->targetTransform,
                    "The check target's pose in the probe transform's reference frame")
+      ->capture_default_str();
+  command
+      ->add_option("--poses", arguments->poses,
+                   "Take the probe poses from this tracker recording instead, interpolated at "
+                   "each B-scan's timestamp (PLUS's separate video and tracker buffers; no check "
+                   "frames then)")
+      ->check(CLI::ExistingFile);
+  command
+      ->add_option("--pose-time-offset", arguments->poseTimeOffset_s,
+                   "Seconds added to a B-scan's timestamp to look its pose up in --poses (minus "
+                   "the tracker's lag from calibrate temporal)")
       ->capture_default_str();
   command
       ->add_option("--min-observations", arguments->options.minimumObservations,

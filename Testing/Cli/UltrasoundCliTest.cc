@@ -109,5 +109,22 @@ TEST(UltrasoundCli, RefusesPlusNWireRecording) {
   EXPECT_FALSE(fs::exists(TempPath("nwire.xml")));
 }
 
+// PLUS's water-tank video with its separate tracker buffer: real B-scans of a real tank bottom
+// with real poses, but the probe only translated up and down, which cannot determine the
+// calibration; every frame's line is found and the command says why it refuses.
+TEST(UltrasoundCli, RefusesPlusWaterTankTranslationAsDegenerate) {
+  EMTRUST_REQUIRE_PLUS_DATA(video, "WaterTankBottomTranslationVideoBuffer.igs.mha");
+  EMTRUST_REQUIRE_PLUS_DATA(tracker, "WaterTankBottomTranslationTrackerBuffer.igs.mha");
+  int exitCode = 0;
+  const std::string out = RunEmtrust("calibrate ultrasound " + video + " --poses " + tracker +
+                                         " --probe-transform ProbeToReference --calibration " +
+                                         TempPath("tank.xml").string(),
+                                     &exitCode);
+  EXPECT_EQ(exitCode, 1) << out;
+  EXPECT_NE(out.find("probe orientations: expected a spread of at least 10"), std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(TempPath("tank.xml")));
+}
+
 }  // namespace
 }  // namespace emtrust
