@@ -12,6 +12,7 @@ add_dependencies(emtrust_cli_test emtrust emtrust_synthesize)
 emtrust_add_test(emtrust_temporal_cli_test
   SOURCES
     TemporalCliTest.cc
+    CommandRun.cc
   DEPENDS emtrust_plusconfig)
 target_compile_definitions(emtrust_temporal_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
@@ -30,6 +31,7 @@ add_dependencies(emtrust_devices_cli_test emtrust)
 emtrust_add_test(emtrust_ultrasound_cli_test
   SOURCES
     UltrasoundCliTest.cc
+    CommandRun.cc
   DEPENDS emtrust_plusconfig emtrust_sequence emtrust_synthetic_ultrasound)
 target_compile_definitions(emtrust_ultrasound_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")

@@ -1,15 +1,14 @@
 // Runs `emtrust calibrate temporal` as a user would, on PLUS's water-tank tracker buffer
 // (skipped when the data is absent).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
+#include "CommandRun.h"
 #include "IO/Config/PlusConfiguration.h"
 #include "Support/PlusData.h"
 
@@ -18,24 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Standard output of a command line (standard error discarded); `exitCode` its status.
-std::string RunEmtrust(const std::string& arguments, int* exitCode) {
-  FILE* pipe = popen((std::string(EMTRUST_EXECUTABLE) + " " + arguments + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  *exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
-
-// The number after "key": in a one-line JSON object.
-double JsonNumber(const std::string& json, const std::string& key) {
-  const std::size_t at = json.find("\"" + key + "\":");
-  if (at == std::string::npos) return std::nan("");
-  return std::stod(json.substr(at + key.size() + 3));
-}
+using testing::JsonNumber;
+using testing::RunEmtrust;
 
 TEST(TemporalCliTest, TrackerBufferAgainstItselfPrintsZeroLagAndStoresTheOffset) {
   EMTRUST_REQUIRE_PLUS_DATA(buffer, "WaterTankBottomTranslationTrackerBuffer.igs.mha");

@@ -1,15 +1,14 @@
 // Runs `emtrust calibrate ultrasound` as a user would: on a rendered single-wall recording with
 // known truth, on bad input, and on PLUS's N-wire recording (no wall: refused).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
+#include "CommandRun.h"
 #include "Core/Calibration/SingleWallObservation.h"
 #include "IO/Config/PlusConfiguration.h"
 #include "IO/Sequence/SequenceWriter.h"
@@ -21,23 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Standard output and error of a command line; `exitCode` its status.
-std::string RunEmtrust(const std::string& arguments, int* exitCode) {
-  FILE* pipe = popen((std::string(EMTRUST_EXECUTABLE) + " " + arguments + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  *exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
-
-double JsonNumber(const std::string& json, const std::string& key) {
-  const std::size_t at = json.find("\"" + key + "\":");
-  if (at == std::string::npos) return std::nan("");
-  return std::stod(json.substr(at + key.size() + 3));
-}
+using testing::JsonNumber;
+using testing::RunEmtrust;
 
 fs::path TempPath(const std::string& name) {
   return fs::path(::testing::TempDir()) / ("us_" + std::to_string(getpid()) + "_" + name);
