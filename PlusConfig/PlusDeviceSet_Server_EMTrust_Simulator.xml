@@ -28,12 +28,13 @@
       <!-- Dynamic distortion: a steel rod of 10 mm diameter (induced dipole, alpha = 3 (D/2)^3). -->
       <Rod DiameterMm="10" LengthMm="250" PolarizabilityMm3="375"/>
       <!-- 30 degree forward-oblique telescope; CameraToLapBody and TelescopeToLapBody at telescope
-           angle 0; OpenCV intrinsics and distortion (k1 k2 p1 p2 k3). -->
+           angle 0; OpenCV intrinsics and distortion (k1 k2 p1 p2 k3); PAL frames at 25 fps. -->
       <Laparoscope TelescopeAxisPointMm="0 -40 0" TelescopeAxis="0 0 1"
         CameraToLapBody="1 0 0 0  0 0.8660254037844387 -0.5 -40  0 0.5 0.8660254037844387 300  0 0 0 1"
         TelescopeToLapBody="1 0 0 0  0 1 0 30  0 0 1 60  0 0 0 1"
         Width="720" Height="576" FocalLengthPx="620 620" PrincipalPointPx="360 288"
-        Distortion="-0.32 0.12 0 0 0"/>
+        Distortion="-0.32 0.12 0 0 0"
+        RateHz="25" LatencySec="0.06" JitterSec="0.002"/>
       <!-- B-scan: ImageToTip without the pixel spacing, which PixelSpacingMm adds. -->
       <Ultrasound Width="820" Height="616" PixelSpacingMm="0.05 0.1"
         ImageToTip="0 1 0 10.85  0 0 1 0  1 0 0 -10  0 0 0 1"

@@ -2,3 +2,4 @@
 add_subdirectory(EmField)
 add_subdirectory(Render)
 add_subdirectory(World)
+add_subdirectory(Live)

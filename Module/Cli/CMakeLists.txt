@@ -12,7 +12,7 @@ add_executable(emtrust
   SimulateCommand.cc
   TemporalCommand.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(emtrust PRIVATE emtrust_devices emtrust_pipeline emtrust_calibration
+target_link_libraries(emtrust PRIVATE emtrust_devices emtrust_live emtrust_pipeline emtrust_calibration
                                       emtrust_plusconfig emtrust_sequence emtrust_temporal
                                       emtrust_world emtrust_vision CLI11::CLI11
                                       emtrust_warnings)

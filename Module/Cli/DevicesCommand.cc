@@ -1,5 +1,7 @@
-// emtrust devices (--config FILE | --replay FILE | both) [--port N] [--address A] [--repeat]:
-// a PlusServer-style OpenIGTLink server over a recording (ARCHITECTURE §4-5).
+// emtrust devices (--config FILE | --replay FILE | both) [--port N] [--address A] [--repeat]
+//                 [--scenario NAME] [--seed N]:
+// a PlusServer-style OpenIGTLink server over a recording or the live simulator
+// (ARCHITECTURE §4-5).
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
@@ -15,6 +17,8 @@
 #include "IGTL/Devices/Streamer.h"
 #include "IGTL/IgtlServer.h"
 #include "IO/Sequence/SequenceReader.h"
+#include "Simulation/Live/SimulatorSource.h"
+#include "Simulation/World/WorldConfigFile.h"
 
 namespace emtrust::cli {
 namespace {
@@ -25,6 +29,8 @@ struct DevicesArguments {
   std::optional<int> port;
   std::string address = "127.0.0.1";
   bool repeat = false;
+  std::string scenario = "freehand";
+  std::uint64_t seed = 1;
 };
 
 // Set from the signal handler; lock-free, so safe there.
@@ -40,15 +46,40 @@ void InstallStopHandlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+// The simulator when the config describes it (a Device of Type="EMTrustSimulator") and no
+// recording is given.
+bool ServesSimulator(const DevicesArguments& arguments,
+                     const std::optional<PlusServerConfig>& config) {
+  if (!config || !arguments.replay.empty() || config->savedDataSource) return false;
+  return world::HasSimulatorDevice(PlusConfiguration::Load(arguments.config));
+}
+
 // The recording to replay: --replay, else the config's SavedDataSource.
 std::string RecordingPath(const DevicesArguments& arguments,
                           const std::optional<PlusServerConfig>& config) {
   if (!arguments.replay.empty()) return arguments.replay;
   if (config && config->savedDataSource) return config->savedDataSource->sequenceFile;
   throw InputError(arguments.config, "DataCollection",
-                   "a <Device Type=\"SavedDataSource\" SequenceFile=\"..\"/> to replay, or "
-                   "--replay FILE",
+                   "a <Device Type=\"SavedDataSource\" SequenceFile=\"..\"/> to replay, a "
+                   "<Device Type=\"EMTrustSimulator\"/>, or --replay FILE",
                    "none");
+}
+
+// What to serve, and its name for messages.
+std::unique_ptr<DeviceSource> MakeSource(const DevicesArguments& arguments,
+                                         const std::optional<PlusServerConfig>& config,
+                                         std::string* sourceName) {
+  if (ServesSimulator(arguments, config)) {
+    *sourceName = "the simulator (" + arguments.scenario + ")";
+    const world::WorldConfig world =
+        world::ReadWorldConfig(PlusConfiguration::Load(arguments.config));
+    return std::make_unique<world::SimulatorSource>(world, arguments.scenario, arguments.seed);
+  }
+  *sourceName = RecordingPath(arguments, config);
+  const bool repeat =
+      arguments.repeat || (arguments.replay.empty() && config->savedDataSource->repeat);
+  return std::make_unique<ReplaySource>(std::make_shared<const Sequence>(ReadSequence(*sourceName)),
+                                        repeat, *sourceName);
 }
 
 void PrintPlan(const ServePlan& plan) {
@@ -71,12 +102,10 @@ std::uint16_t ListeningPort(const DevicesArguments& arguments,
 void Run(const DevicesArguments& arguments) {
   std::optional<PlusServerConfig> config;
   if (!arguments.config.empty()) config = LoadPlusServerConfig(arguments.config);
-  const std::string recording = RecordingPath(arguments, config);
-  const bool repeat =
-      arguments.repeat || (arguments.replay.empty() && config->savedDataSource->repeat);
-  ReplaySource source(std::make_shared<const Sequence>(ReadSequence(recording)), repeat, recording);
-  const ServePlan plan = config ? ServePlan::FromConfig(*config, source, arguments.config)
-                                : ServePlan::Everything(source, recording);
+  std::string sourceName;
+  const std::unique_ptr<DeviceSource> source = MakeSource(arguments, config, &sourceName);
+  const ServePlan plan = config ? ServePlan::FromConfig(*config, *source, arguments.config)
+                                : ServePlan::Everything(*source, sourceName);
   PrintPlan(plan);
 
   IgtlServerOptions options;
@@ -89,12 +118,12 @@ void Run(const DevicesArguments& arguments) {
                unsigned(server.port()));
   SystemStreamClock clock;
   Streamer streamer(
-      source, plan, [&server](const Message& message) { server.Broadcast(message); }, clock);
+      *source, plan, [&server](const Message& message) { server.Broadcast(message); }, clock);
   const StreamStats stats = streamer.Run(stopRequested);
   if (stats.sourceEnded) {
     // Like PlusServer after a recording without repeat: connections stay up until stopped.
     std::fprintf(stderr, "emtrust devices: end of %s after %llu frames; Ctrl-C to stop\n",
-                 recording.c_str(), static_cast<unsigned long long>(stats.samples));
+                 sourceName.c_str(), static_cast<unsigned long long>(stats.samples));
     clock.SleepUntil(1e300, stopRequested);
   }
   const IgtlServerStats served = server.stats();
@@ -113,7 +142,10 @@ void AddDevicesCommand(CLI::App& app) {
   CLI::App* devices = app.add_subcommand(
       "devices",
       "OpenIGTLink device server that behaves like PlusServer: streams a recording's TRANSFORM "
-      "and IMAGE messages at their recorded pace to every connected client. With --replay "
+      "and IMAGE messages at their recorded pace to every connected client, or runs the "
+      "built-in simulator live when the --config file describes it (Device Type "
+      "EMTrustSimulator): every device at its own rate and latency, B-scans and laparoscope "
+      "video rendered as they are sent. With --replay "
       "alone it serves every transform and image under its own name; with --config, the "
       "device set's PlusOpenIGTLinkServer chooses the names and computes them through its "
       "CoordinateDefinitions. Stops on Ctrl-C or SIGTERM.");
@@ -129,6 +161,13 @@ void AddDevicesCommand(CLI::App& app) {
   devices->add_option("--address", arguments->address, "Address to listen on")
       ->capture_default_str();
   devices->add_flag("--repeat", arguments->repeat, "Start the recording over at its end");
+  devices
+      ->add_option("--scenario", arguments->scenario,
+                   "Simulator: the scenario to run, over and over (freehand, paper-protocol, "
+                   "handeye-calibration, tipaxis-calibration, ultrasound-calibration)")
+      ->capture_default_str();
+  devices->add_option("--seed", arguments->seed, "Simulator: seed of the noise and the motion")
+      ->capture_default_str();
   devices->callback([arguments] {
     if (arguments->config.empty() && arguments->replay.empty()) {
       throw CLI::ValidationError("devices", "give --config FILE, --replay FILE or both");

@@ -1,5 +1,6 @@
 // emtrust simulate --scenario NAME [--seed N] [--duration S] [--config FILE]
 //                  --output REC.igs.mha [--truth-calibration TRUE.xml]
+//                  [--no-images] [--video-size WxH]
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -7,7 +8,10 @@
 #include <optional>
 
 #include "Commands.h"
+#include "Core/Geometry/InputError.h"
 #include "IO/Sequence/SequenceWriter.h"
+#include "Progress.h"
+#include "Simulation/Live/ImageRecordings.h"
 #include "Simulation/World/TrackingSequence.h"
 #include "Simulation/World/TrueCalibration.h"
 #include "Simulation/World/WorldConfigFile.h"
@@ -23,7 +27,43 @@ struct SimulateArguments {
   std::string output;
   std::string truthCalibration;
   double falseAlarmRate = 0.01;
+  bool noImages = false;
+  std::string videoSize;
 };
+
+// "WxH" with both at least 16 pixels; nullopt when not given.
+std::optional<world::VideoSize> ParseVideoSize(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  int width = 0;
+  int height = 0;
+  char end = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &end) != 2 || width < 16 ||
+      height < 16) {
+    throw InputError("--video-size", "", "WIDTHxHEIGHT in pixels, each at least 16", text);
+  }
+  return world::VideoSize{width, height};
+}
+
+void WriteImages(const SimulateArguments& arguments, const world::World& simulated,
+                 const world::TrackingRecord& record) {
+  using namespace world;
+  const ScenarioImages images = ImagesOf(arguments.scenario);
+  if (arguments.noImages || !(images.ultrasound || images.laparoscope)) return;
+  const WorldImaging imaging(simulated, arguments.seed, ParseVideoSize(arguments.videoSize));
+  auto write = [&](const char* suffix, auto writer) {
+    const std::string path = CompanionPath(arguments.output, suffix);
+    // Rendering takes a while: report from a few hundred frames on.
+    std::optional<Progress> progress;
+    const std::size_t frames = writer(path, simulated, imaging, record, arguments.seed,
+                                      [&](std::size_t done, std::size_t total) {
+                                        if (!progress) progress.emplace(path, total, 300);
+                                        progress->Update(done);
+                                      });
+    std::fprintf(stderr, "emtrust simulate: %zu %s frames in %s\n", frames, suffix, path.c_str());
+  };
+  if (images.ultrasound) write("Ultrasound", WriteUltrasoundRecording);
+  if (images.laparoscope) write("Laparoscope", WriteLaparoscopeRecording);
+}
 
 void RunSimulate(const SimulateArguments& arguments) {
   using namespace world;
@@ -39,6 +79,7 @@ void RunSimulate(const SimulateArguments& arguments) {
                arguments.scenario.c_str(), static_cast<unsigned long long>(arguments.seed),
                simulated.duration_s(), record.optical.size(), record.em.size(),
                sequence.frameCount(), arguments.output.c_str());
+  WriteImages(arguments, simulated, record);
   if (arguments.truthCalibration.empty()) return;
   PlusConfiguration truth;
   WriteTrueCalibration(config, arguments.falseAlarmRate, &truth);
@@ -55,10 +96,13 @@ void AddSimulateCommand(CLI::App& app) {
       "simulate",
       "Simulate the magneto-optic setup (optical and EM trackers, field distortion by a plate "
       "and a steel rod, flexible tip, laparoscope) through a scenario and write a tracker-only "
-      "PLUS recording with ground truth.");
+      "PLUS recording with ground truth; where the scenario images something, also the "
+      "B-scans (REC_Ultrasound.igs.mha) and the laparoscope video (REC_Laparoscope.igs.mha) "
+      "as tracked image recordings with ground truth.");
   simulate
       ->add_option("--scenario", arguments->scenario,
-                   "handeye-calibration, tipaxis-calibration, paper-protocol or freehand")
+                   "handeye-calibration, tipaxis-calibration, ultrasound-calibration, "
+                   "paper-protocol or freehand")
       ->required();
   simulate->add_option("--seed", arguments->seed, "Seed of the noise and the motion")
       ->capture_default_str();
@@ -79,6 +123,11 @@ void AddSimulateCommand(CLI::App& app) {
                    "Share of pure-noise samples above the true calibration's distrust threshold")
       ->capture_default_str()
       ->check(CLI::Range(1e-6, 0.5));
+  simulate->add_flag("--no-images", arguments->noImages,
+                     "Write the tracking recording only, no B-scans or video");
+  simulate->add_option("--video-size", arguments->videoSize,
+                       "Laparoscope frame size WIDTHxHEIGHT (default: the config's camera, "
+                       "720x576); the same lens, resampled");
   simulate->callback([arguments] { RunSimulate(*arguments); });
 }
 

@@ -23,5 +23,6 @@ emtrust_add_test(emtrust_devices_cli_test
     DevicesCliTest.cc
   DEPENDS emtrust_igtl emtrust_sequence emtrust_devices_testdata)
 target_compile_definitions(emtrust_devices_cli_test PRIVATE
-  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
+  EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
 add_dependencies(emtrust_devices_cli_test emtrust)

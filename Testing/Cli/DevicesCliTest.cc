@@ -9,9 +9,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <thread>
@@ -163,6 +165,93 @@ TEST_F(DevicesCli, ServesTheConfiguredNamesAndComputedTransforms) {
                                         "Image_Reference"};
   EXPECT_EQ(Receive(client, served), served);
   ASSERT_EQ(::kill(pid_, SIGINT), 0);
+  EXPECT_EQ(WaitForExit(), 0) << Errors();
+  client.Stop();
+}
+
+// What arrived of one device name from the live simulator.
+struct Arrivals {
+  std::vector<double> timestamps_s;
+  bool rigid = true;
+  int width = 0;
+  int height = 0;
+  PixelFormat format = PixelFormat::kGray8;
+
+  // The median interval between timestamps: the device's period, robust to a brief occlusion.
+  double MedianInterval_s() const {
+    std::vector<double> intervals;
+    for (std::size_t i = 1; i < timestamps_s.size(); ++i) {
+      intervals.push_back(timestamps_s[i] - timestamps_s[i - 1]);
+    }
+    std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
+    return intervals[intervals.size() / 2];
+  }
+};
+
+void Record(const Message& message, std::map<std::string, Arrivals>* arrivals) {
+  Arrivals& a = (*arrivals)[DeviceName(message)];
+  if (const auto* transform = std::get_if<TransformMessage>(&message)) {
+    a.timestamps_s.push_back(transform->timestamp_s);
+    const Eigen::Matrix3d r = transform->transform.linear();
+    a.rigid = a.rigid && (r.transpose() * r - Eigen::Matrix3d::Identity()).norm() < 1e-4 &&
+              std::abs(r.determinant() - 1.0) < 1e-4;
+  } else if (const auto* image = std::get_if<ImageMessage>(&message)) {
+    a.timestamps_s.push_back(image->timestamp_s);
+    a.width = image->width;
+    a.height = image->height;
+    a.format = image->format;
+  }
+}
+
+// Receives until every name has `count` messages or the bound passes.
+std::map<std::string, Arrivals> ReceiveAtLeast(IgtlClient& client,
+                                               const std::vector<std::string>& names,
+                                               std::size_t count) {
+  std::map<std::string, Arrivals> arrivals;
+  auto enough = [&] {
+    for (const std::string& name : names) {
+      if (arrivals[name].timestamps_s.size() < count) return false;
+    }
+    return true;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  while (!enough() && std::chrono::steady_clock::now() < deadline) {
+    if (auto message = client.Pop(milliseconds(100))) Record(*message, &arrivals);
+  }
+  return arrivals;
+}
+
+TEST_F(DevicesCli, ServesTheLiveSimulatorEveryDeviceAtItsRate) {
+  Start({"--config", EMTRUST_SIMULATOR_CONFIG, "--port", "0", "--seed", "3"});
+  const std::uint16_t port = WaitForPort();
+  ASSERT_NE(port, 0) << Errors();
+  IgtlClientOptions options;
+  options.port = port;
+  IgtlClient client(options);
+  client.Start();
+  ASSERT_TRUE(client.WaitConnected(kWait));
+  // Rates from the timestamps the server stamps (each sample's own), not from arrival times.
+  const std::map<std::string, double> rates_Hz = {
+      {"ShaftBodyToTracker", 60.0}, {"EmBodyToTracker", 60.0},  {"LapBodyToTracker", 60.0},
+      {"TelescopeToTracker", 60.0}, {"TipBodyToTracker", 60.0}, {"ShaftToEmTracker", 40.0},
+      {"TipToEmTracker", 40.0},     {"Image_Image", 30.0},      {"Video_Video", 25.0}};
+  std::vector<std::string> names;
+  for (const auto& [name, rate] : rates_Hz) names.push_back(name);
+  std::map<std::string, Arrivals> arrivals = ReceiveAtLeast(client, names, 30);
+  for (const auto& [name, rate_Hz] : rates_Hz) {
+    const Arrivals& a = arrivals[name];
+    ASSERT_GE(a.timestamps_s.size(), 30u) << name << "\n" << Errors();
+    EXPECT_NEAR(a.MedianInterval_s(), 1.0 / rate_Hz, 0.1 / rate_Hz) << name;
+    EXPECT_TRUE(a.rigid) << name;
+  }
+  EXPECT_EQ(arrivals["Image_Image"].width, 820);
+  EXPECT_EQ(arrivals["Image_Image"].height, 616);
+  EXPECT_EQ(arrivals["Image_Image"].format, PixelFormat::kGray8);
+  EXPECT_EQ(arrivals["Video_Video"].width, 720);
+  EXPECT_EQ(arrivals["Video_Video"].height, 576);
+  EXPECT_EQ(arrivals["Video_Video"].format, PixelFormat::kRgb8);
+  EXPECT_EQ(client.stats().decodeErrors, 0u);
+  ASSERT_EQ(::kill(pid_, SIGTERM), 0);
   EXPECT_EQ(WaitForExit(), 0) << Errors();
   client.Stop();
 }

@@ -13,13 +13,15 @@ emtrust_add_library(emtrust_world
     SceneState.cc
     StationScenario.cc
     TrackingSequence.cc
+    RecordLookup.cc
     TrackingSimulation.cc
     TrueCalibration.cc
+    UltrasoundCalibrationScenario.cc
     World.cc
     WorldConfig.cc
     WorldConfigFile.cc
     WorldRandom.cc
-  DEPENDS emtrust_emfield emtrust_tracking emtrust_plusconfig emtrust_sequence
+  DEPENDS emtrust_emfield emtrust_render emtrust_tracking emtrust_plusconfig emtrust_sequence
   PRIVATE_DEPENDS tinyxml2::tinyxml2)
 # Per-sample simulation runs at many times real time: fixed-size Eigen code, as in EmField.
 target_compile_options(emtrust_world PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

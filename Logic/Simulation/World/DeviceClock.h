@@ -12,6 +12,11 @@ struct SampleTime {
   double recorded_s = 0.0;
 };
 
+// Sample `index` of a device running at `clock.rate_Hz` from true time 0, drawing its jitter
+// from `jitter`: called for index 0, 1, 2, … in turn, it gives SampleTimes' sequence one by one,
+// as a live device produces it.
+SampleTime NthSampleTime(const StreamClock& clock, long index, Random& jitter);
+
 // The samples of a device running at `clock.rate_Hz` from true time 0 to `duration_s`:
 // recorded = true + latency + jitter. The jitter is Gaussian (RMS `clock.jitter_s`) clamped to
 // a third of the period, so that timestamps keep their order.

@@ -3,13 +3,15 @@
 #include "Core/Geometry/InputError.h"
 #include "Simulation/World/CalibrationScenarios.h"
 #include "Simulation/World/FreehandScenario.h"
+#include "Simulation/World/UltrasoundCalibrationScenario.h"
 #include "Simulation/World/WorldRandom.h"
 
 namespace emtrust::world {
 
 const std::vector<std::string>& ScenarioNames() {
   static const std::vector<std::string> names{"handeye-calibration", "tipaxis-calibration",
-                                              "paper-protocol", "freehand"};
+                                              "paper-protocol", "freehand",
+                                              "ultrasound-calibration"};
   return names;
 }
 
@@ -24,6 +26,9 @@ std::unique_ptr<Scenario> MakeScenario(const std::string& name, const WorldConfi
   if (name == "tipaxis-calibration") return MakeTipAxisScenario(config, motion, duration_s);
   if (name == "paper-protocol") return MakePaperProtocolScenario(config, motion, duration_s);
   if (name == "freehand") return MakeFreehandScenario(config, motion, duration_s);
+  if (name == "ultrasound-calibration") {
+    return MakeUltrasoundCalibrationScenario(config, motion, duration_s);
+  }
   std::string known;
   for (const std::string& n : ScenarioNames()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("--scenario", "", "one of " + known, name);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "Simulation/Render/UltrasoundPhantom.h"
 #include "Simulation/World/SceneState.h"
 #include "Simulation/World/WorldConfig.h"
 
@@ -18,9 +19,13 @@ class Scenario {
   virtual ~Scenario() = default;
   virtual SceneState At(double time_s) const = 0;
   virtual double duration_s() const = 0;
+  // What the B-scans image, fixed in the EmTracker frame, when the session scripts it (a
+  // calibration phantom); empty when the renderer may place a phantom of its own.
+  virtual UltrasoundPhantom PhantomInEmTracker() const { return {}; }
 };
 
-// "handeye-calibration", "tipaxis-calibration", "paper-protocol", "freehand".
+// "handeye-calibration", "tipaxis-calibration", "paper-protocol", "freehand",
+// "ultrasound-calibration".
 const std::vector<std::string>& ScenarioNames();
 
 // The scenario called `name`; `duration_s` stretches or shrinks a scripted one to that length

@@ -29,6 +29,9 @@ struct SceneState {
   std::array<bool, kOpticalBodyCount> visible{true, true, true, true, true};
   // False while the operator moves between stations that are not to be recorded.
   bool recording = true;
+  // The part of a calibration session the recorder labels its frames with (field Phase), or
+  // nullptr for sessions without parts.
+  const char* phase = nullptr;
 };
 
 // "none", "static" (the plate only) or "dynamic" (a rod, with or without the plate), the

@@ -23,4 +23,8 @@ namespace emtrust::world {
 // EM samples the scenario records (`EmSample::recording`) become frames.
 Sequence ToSequence(const TrackingRecord& record);
 
+// Appends `pose` to `frame` as `<name>Transform`: its matrix with status OK, or the identity with
+// status INVALID.
+void AddTracked(SequenceFrame* frame, std::string name, const TrackedPose& pose);
+
 }  // namespace emtrust::world

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "Simulation/World/DeviceClock.h"
 #include "Simulation/World/World.h"
 
 namespace emtrust::world {
@@ -41,6 +42,11 @@ struct TrackingRecord {
   std::vector<OpticalSample> optical;
   std::vector<EmSample> em;
 };
+
+// One sample of each tracker at `time`, as SimulateTracking takes them; a live source calls
+// these per sample, with the same generators, to get the same record.
+OpticalSample MeasureOptical(const World& world, const SampleTime& time, Random& noise);
+EmSample MeasureEmSample(const World& world, const SampleTime& time, Random& noise);
 
 // Runs both trackers through the world's whole scenario. Noise, jitter and motion come from
 // separate generators seeded from `seed`, so the same seed gives the same record.

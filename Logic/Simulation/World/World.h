@@ -52,6 +52,7 @@ class World {
   const WorldConfig& config() const { return config_; }
   double duration_s() const { return scenario_->duration_s(); }
   SceneState Scene(double time_s) const { return scenario_->At(time_s); }
+  UltrasoundPhantom PhantomInEmTracker() const { return scenario_->PhantomInEmTracker(); }
 
   // The truth query for renderers and the recorder.
   WorldTruth Truth(double time_s) const;

@@ -58,6 +58,7 @@ struct LaparoscopeGeometry {
   Eigen::Vector2d focalLength_px{620.0, 620.0};
   Eigen::Vector2d principalPoint_px{360.0, 288.0};
   std::array<double, 5> distortion{-0.32, 0.12, 0.0, 0.0, 0.0};
+  StreamClock clock{25.0, 0.060, 0.002};  // PAL video through a frame grabber
 };
 
 // The B-scan: its pixel frame `Image` (origin at the first pixel, x along columns, y along

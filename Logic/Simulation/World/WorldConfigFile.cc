@@ -102,7 +102,7 @@ class ElementReader {
   std::string name_;
 };
 
-const XMLElement* FindDevice(const PlusConfiguration& configuration) {
+const XMLElement* SimulatorDevice(const PlusConfiguration& configuration) {
   const XMLElement* root = configuration.document().RootElement();
   const XMLElement* collection = root ? root->FirstChildElement("DataCollection") : nullptr;
   for (const XMLElement* device = collection ? collection->FirstChildElement("Device") : nullptr;
@@ -110,11 +110,20 @@ const XMLElement* FindDevice(const PlusConfiguration& configuration) {
     const char* type = device->Attribute("Type");
     if (type != nullptr && std::strcmp(type, kSimulatorDeviceId) == 0) return device;
   }
+  return nullptr;
+}
+
+const XMLElement* FindDevice(const PlusConfiguration& configuration) {
+  if (const XMLElement* device = SimulatorDevice(configuration)) return device;
   throw InputError(configuration.sourceName(), "<DataCollection><Device>",
                    std::string("a Device with Type=\"") + kSimulatorDeviceId + "\"", "none");
 }
 
 }  // namespace
+
+bool HasSimulatorDevice(const PlusConfiguration& configuration) {
+  return SimulatorDevice(configuration) != nullptr;
+}
 
 WorldConfig ReadWorldConfig(const PlusConfiguration& configuration) {
   const XMLElement* device = FindDevice(configuration);
@@ -160,6 +169,7 @@ WorldConfig ReadWorldConfig(const PlusConfiguration& configuration) {
   laparoscope.Vector2("FocalLengthPx", &lap.focalLength_px);
   laparoscope.Vector2("PrincipalPointPx", &lap.principalPoint_px);
   laparoscope.Array5("Distortion", &lap.distortion);
+  laparoscope.Clock(&lap.clock);
   UltrasoundGeometry& us = config.ultrasound;
   const ElementReader ultrasound(configuration, device, "Ultrasound");
   ultrasound.Integer("Width", &us.width_px);

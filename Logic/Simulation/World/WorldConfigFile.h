@@ -22,12 +22,15 @@ namespace emtrust::world {
 //   <Rod DiameterMm= LengthMm= PolarizabilityMm3= />
 //   <Laparoscope TelescopeAxisPointMm= TelescopeAxis= CameraToLapBody= TelescopeToLapBody=
 //                Width= Height= FocalLengthPx="fx fy" PrincipalPointPx="cx cy"
-//                Distortion="k1 k2 p1 p2 k3"/>
+//                Distortion="k1 k2 p1 p2 k3" RateHz= LatencySec= JitterSec= />
 //   <Ultrasound Width= Height= PixelSpacingMm="sx sy" ImageToTip= RateHz= LatencySec=
 //               JitterSec= />
 // Other elements of the file (PlusOpenIGTLinkServer, other devices) are ignored. Throws
 // InputError naming the file, line, element and attribute, and what was expected.
 WorldConfig ReadWorldConfig(const PlusConfiguration& configuration);
+
+// Whether the file has that device, i.e. describes the simulator.
+bool HasSimulatorDevice(const PlusConfiguration& configuration);
 
 // The device element's Id and Type.
 inline constexpr const char* kSimulatorDeviceId = "EMTrustSimulator";

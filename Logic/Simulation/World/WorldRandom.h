@@ -20,7 +20,9 @@ enum class RandomStream : std::uint32_t {
   kOpticalJitter,
   kOpticalNoise,
   kEmJitter,
-  kEmNoise
+  kEmNoise,
+  kUltrasoundJitter,
+  kLaparoscopeJitter
 };
 Random MakeRandom(std::uint64_t seed, RandomStream stream);
 
