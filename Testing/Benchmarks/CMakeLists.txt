@@ -61,3 +61,10 @@ emtrust_add_benchmark(emtrust_devices_server_benchmark
   SOURCES
     DevicesServerBenchmark.cc
   DEPENDS emtrust_igtl)
+
+# The live simulator with B-scans and video, as a multiple of real time; baseline: its tracking
+# alone in the same run.
+emtrust_add_benchmark(emtrust_simulator_benchmark
+  SOURCES
+    SimulatorBenchmark.cc
+  DEPENDS emtrust_live)
