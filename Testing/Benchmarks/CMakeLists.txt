@@ -67,3 +67,10 @@ emtrust_add_benchmark(emtrust_ultrasound_calibration_benchmark
   SOURCES
     UltrasoundCalibrationBenchmark.cc
   DEPENDS emtrust_calibration emtrust_synthetic)
+
+# The live simulator with B-scans and video, as a multiple of real time; baseline: its tracking
+# alone in the same run.
+emtrust_add_benchmark(emtrust_simulator_benchmark
+  SOURCES
+    SimulatorBenchmark.cc
+  DEPENDS emtrust_live)
