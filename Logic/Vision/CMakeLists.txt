@@ -6,3 +6,23 @@ emtrust_add_library(emtrust_vision
     ReflectorLine.cc
   DEPENDS emtrust_geometry)
 target_compile_options(emtrust_vision PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+
+# The vision-based correction of the tip (paper eq. 5–9): OpenCV's Canny and Hough inside a
+# region of interest around the EM-predicted tip; the edge selection itself is plain Eigen.
+emtrust_add_library(emtrust_vision_correction
+  SOURCES
+    TipEdgeSelection.cc
+    TipSegmenter.cc
+    VisionCorrection.cc
+  DEPENDS emtrust_vision ${OpenCV_LIBS})
+target_include_directories(emtrust_vision_correction SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_compile_options(emtrust_vision_correction PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+
+# Camera calibration: intrinsics from chessboard or circle-grid views (OpenCV), CameraToLapBody by
+# the project's hand-eye solver, and the telescope's rotation.
+emtrust_add_library(emtrust_camera_calibration
+  SOURCES
+    CameraCalibration.cc
+    TelescopeRotation.cc
+  DEPENDS emtrust_vision emtrust_calibration ${OpenCV_LIBS})
+target_include_directories(emtrust_camera_calibration SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -148,6 +148,8 @@ void AddCalibrateCommand(CLI::App& app) {
   calibrate->require_subcommand(1);
   AddHandEye(*calibrate);
   AddTemporalCommand(*calibrate);
+  AddTipAxisCommand(*calibrate);
+  AddCameraCommand(*calibrate);
 }
 
 }  // namespace emtrust::cli

@@ -13,5 +13,8 @@ void AddDevicesCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 // `calibrate temporal`, a subcommand of `calibrate` (TemporalCommand.cc).
 void AddTemporalCommand(CLI::App& calibrate);
+// `calibrate tipaxis` (TipAxisCommand.cc) and `calibrate camera` (CameraCommand.cc).
+void AddTipAxisCommand(CLI::App& calibrate);
+void AddCameraCommand(CLI::App& calibrate);
 
 }  // namespace emtrust::cli

@@ -61,3 +61,9 @@ emtrust_add_benchmark(emtrust_devices_server_benchmark
   SOURCES
     DevicesServerBenchmark.cc
   DEPENDS emtrust_igtl)
+
+# The vision-based correction per frame; baseline: full-frame Canny + HoughLinesP on the same frame.
+emtrust_add_benchmark(emtrust_vision_correction_benchmark
+  SOURCES
+    VisionCorrectionBenchmark.cc
+  DEPENDS emtrust_vision_correction emtrust_tip_scene)

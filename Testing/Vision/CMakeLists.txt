@@ -23,3 +23,24 @@ emtrust_add_test(emtrust_cameramodel_test
     CameraModelTest.cc
   DEPENDS emtrust_vision ${OpenCV_LIBS})
 target_include_directories(emtrust_cameramodel_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# Rendered tip views with ground truth, shared by the vision correction's test and benchmark.
+emtrust_add_library(emtrust_tip_scene
+  SOURCES
+    TipScene.cc
+  DEPENDS emtrust_render)
+target_include_directories(emtrust_tip_scene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# The vision-based correction on rendered laparoscope frames (LaparoscopeRenderer).
+emtrust_add_test(emtrust_vision_correction_test
+  SOURCES
+    VisionCorrectionTest.cc
+  DEPENDS emtrust_vision_correction emtrust_tip_scene)
+
+# Camera calibration on rendered chessboards (BoardRenderer: known intrinsics and distortion),
+# and the telescope model against the simulator's.
+emtrust_add_test(emtrust_camera_calibration_test
+  SOURCES
+    BoardRenderer.cc
+    CameraCalibrationTest.cc
+  DEPENDS emtrust_camera_calibration emtrust_world)

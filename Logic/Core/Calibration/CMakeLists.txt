@@ -2,6 +2,7 @@
 # ultrasound calibration and its accuracy check.
 emtrust_add_library(emtrust_calibration
   SOURCES
+    CircleFit.cc
     DualQuaternion.cc
     HandEyeCalibration.cc
     HandEyeClosedForm.cc
@@ -14,6 +15,7 @@ emtrust_add_library(emtrust_calibration
     SingleWallInitialisation.cc
     SingleWallObservation.cc
     SingleWallUncertainty.cc
+    TipAxisCalibration.cc
     UltrasoundAccuracy.cc
   DEPENDS emtrust_geometry emtrust_tracking
   PRIVATE_DEPENDS Ceres::ceres)

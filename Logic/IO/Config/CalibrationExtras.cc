@@ -77,6 +77,11 @@ void ReadCalibrationExtras(const PlusConfiguration& configuration,
         MakeRigid(camera->matrix,
                   configuration.sourceName() + ": CoordinateDefinitions: " + "CameraToLapBody");
   }
+  if (auto telescope = configuration.FindCoordinateDefinition("Telescope", "LapBody")) {
+    calibration->telescopeToLapBody =
+        MakeRigid(telescope->matrix,
+                  configuration.sourceName() + ": CoordinateDefinitions: TelescopeToLapBody");
+  }
   const auto size = Numbers(configuration, kCamera, "Width", 1);
   if (size.empty()) return;
   CameraIntrinsics camera;
@@ -112,6 +117,8 @@ void WriteCalibrationExtras(const EMTrustCalibration& calibration,
   if (calibration.imageToTip) define("Image", "Tip", *calibration.imageToTip);
   if (calibration.cameraToLapBody)
     define("Camera", "LapBody", calibration.cameraToLapBody->matrix());
+  if (calibration.telescopeToLapBody)
+    define("Telescope", "LapBody", calibration.telescopeToLapBody->matrix());
   if (!calibration.camera) return;
   const CameraIntrinsics& camera = *calibration.camera;
   configuration->SetNumberAttribute(kCamera, "Width", camera.width_px);

@@ -19,6 +19,7 @@ namespace emtrust {
 // and, where known, the other calibrations of the setup:
 //     <Transform From="Image" To="Tip" Matrix="…"/>     (ultrasound; pixel spacing included)
 //     <Transform From="Camera" To="LapBody" Matrix="…"/>  (telescope at its reference angle)
+//     <Transform From="Telescope" To="LapBody" Matrix="…"/>  (that reference angle)
 //   <EMTrust … TipAxisBaseMm="x y z" TipAxisDirection="x y z"/>   (b and d, Tip coordinates)
 //   <EMTrustCamera Width="720" Height="576" FocalLengthPx="fx fy" PrincipalPointPx="cx cy"
 //                  Distortion="k1 k2 p1 p2 k3"/>                   (OpenCV's model)
@@ -44,6 +45,7 @@ struct EMTrustCalibration {
   std::optional<Eigen::Vector3d> tipAxisDirection;  // d, unit, towards the tip
   std::optional<Eigen::Matrix4d> imageToTip;        // rotation times pixel spacing, translation
   std::optional<Rigid3> cameraToLapBody;
+  std::optional<Rigid3> telescopeToLapBody;  // the telescope's pose at camera calibration
   std::optional<CameraIntrinsics> camera;
 };
 

@@ -18,3 +18,9 @@ emtrust_add_test(emtrust_handeye_accuracy_test
     HandEyeAccuracyTest.cc
     HandEyeTestStations.cc
   DEPENDS emtrust_handeye_accuracy)
+
+# Tip axis calibration from the calibration cylinder's two turns (robust 3D circle fits).
+emtrust_add_test(emtrust_tipaxis_test
+  SOURCES
+    TipAxisCalibrationTest.cc
+  DEPENDS emtrust_calibration)
