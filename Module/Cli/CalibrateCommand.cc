@@ -149,6 +149,8 @@ void AddCalibrateCommand(CLI::App& app) {
   AddHandEye(*calibrate);
   AddTemporalCommand(*calibrate);
   AddUltrasoundCommand(*calibrate);
+  AddTipAxisCommand(*calibrate);
+  AddCameraCommand(*calibrate);
 }
 
 }  // namespace emtrust::cli

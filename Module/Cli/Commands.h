@@ -15,5 +15,8 @@ void AddSimulateCommand(CLI::App& app);
 void AddTemporalCommand(CLI::App& calibrate);
 // `calibrate ultrasound` (UltrasoundCommand.cc).
 void AddUltrasoundCommand(CLI::App& calibrate);
+// `calibrate tipaxis` (TipAxisCommand.cc) and `calibrate camera` (CameraCommand.cc).
+void AddTipAxisCommand(CLI::App& calibrate);
+void AddCameraCommand(CLI::App& calibrate);
 
 }  // namespace emtrust::cli

@@ -74,3 +74,9 @@ emtrust_add_benchmark(emtrust_simulator_benchmark
   SOURCES
     SimulatorBenchmark.cc
   DEPENDS emtrust_live)
+
+# The vision-based correction per frame; baseline: full-frame Canny + HoughLinesP on the same frame.
+emtrust_add_benchmark(emtrust_vision_correction_benchmark
+  SOURCES
+    VisionCorrectionBenchmark.cc
+  DEPENDS emtrust_vision_correction emtrust_tip_scene)
