@@ -35,5 +35,6 @@ emtrust_add_test(emtrust_ultrasound_cli_test
     CommandRun.cc
   DEPENDS emtrust_plusconfig emtrust_sequence emtrust_synthetic_ultrasound)
 target_compile_definitions(emtrust_ultrasound_cli_test PRIVATE
-  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
+  EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
 add_dependencies(emtrust_ultrasound_cli_test emtrust)

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "CommandRun.h"
@@ -58,6 +60,51 @@ TEST(UltrasoundCli, CalibratesARenderedRecordingAndBeatsThePapersCheck) {
   }
   fs::remove(recording);
   fs::remove(calibration);
+}
+
+// The whole chain on the built-in simulator: `emtrust simulate --scenario ultrasound-calibration`
+// (B-scans halved in each direction against the default configuration, to keep the file small),
+// then `calibrate ultrasound` on its B-scans, against the true calibration simulate writes.
+TEST(UltrasoundCli, CalibratesTheSimulatorsUltrasoundCalibrationScenario) {
+  std::ifstream in(EMTRUST_SIMULATOR_CONFIG);
+  std::string config((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string full = "Width=\"820\" Height=\"616\" PixelSpacingMm=\"0.05 0.1\"";
+  ASSERT_NE(config.find(full), std::string::npos);
+  config.replace(config.find(full), full.size(),
+                 "Width=\"410\" Height=\"308\" PixelSpacingMm=\"0.1 0.2\"");
+  const fs::path configPath = TempPath("simulator.xml"), recording = TempPath("scan.igs.mha");
+  const fs::path bscans = TempPath("scan_Ultrasound.igs.mha");
+  const fs::path truth = TempPath("truth.xml"), calibration = TempPath("scan.xml");
+  std::ofstream(configPath) << config;
+  int exitCode = 0;
+  std::string out =
+      RunEmtrust("simulate --scenario ultrasound-calibration --config " + configPath.string() +
+                     " --output " + recording.string() + " --truth-calibration " + truth.string(),
+                 &exitCode);
+  ASSERT_EQ(exitCode, 0) << out;
+  out = RunEmtrust("calibrate ultrasound " + bscans.string() + " --calibration " +
+                       calibration.string() + " --json",
+                   &exitCode);
+  ASSERT_EQ(exitCode, 0) << out;
+  std::printf("%s\n", out.c_str());
+  const std::string json = out.substr(out.rfind("{\"ImageToProbe\""));
+  EXPECT_EQ(JsonNumber(json, "CheckTargets"), 20) << json;
+  EXPECT_LT(JsonNumber(json, "CheckRms_mm"), 1.69) << json;
+  const auto Image = [](const fs::path& file) {
+    const auto definition =
+        PlusConfiguration::Load(file.string()).FindCoordinateDefinition("Image", "Tip");
+    return ScaledImagePose::FromMatrix(definition.value().matrix, file.string());
+  };
+  const ScaledImagePose found = Image(calibration), expected = Image(truth);
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0, 0), Eigen::Vector2d(410, 0),
+                                        Eigen::Vector2d(0, 308), Eigen::Vector2d(410, 308)}) {
+    EXPECT_LT((found.PixelToTip(corner) - expected.PixelToTip(corner)).norm(),
+              4.0 * JsonNumber(json, "CornerUncertainty_mm"));
+  }
+  for (const fs::path& file :
+       {configPath, recording, bscans, truth, calibration, TempPath("scan_Laparoscope.igs.mha")}) {
+    fs::remove(file);
+  }
 }
 
 TEST(UltrasoundCli, RefusesTooFewViewsWithOneLine) {

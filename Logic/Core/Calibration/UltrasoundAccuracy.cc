@@ -31,18 +31,26 @@ PointTargetObservation Mean(std::vector<PointTargetObservation>::const_iterator 
   return mean;
 }
 
+bool SameHold(const PointTargetObservation& first, const PointTargetObservation& next,
+              const HoldTolerance& tolerance) {
+  constexpr double kDegreesPerRadian = 57.29577951308232;
+  return (next.targetInReference_mm - first.targetInReference_mm).norm() <= tolerance.target_mm &&
+         (next.tipToReference.translation() - first.tipToReference.translation()).norm() <=
+             tolerance.probe_mm &&
+         RotationAngle(first.tipToReference.linear().transpose() * next.tipToReference.linear()) *
+                 kDegreesPerRadian <=
+             tolerance.probe_deg;
+}
+
 }  // namespace
 
 std::vector<PointTargetObservation> AverageHolds(
-    const std::vector<PointTargetObservation>& observations, double holdTolerance_mm) {
+    const std::vector<PointTargetObservation>& observations, const HoldTolerance& tolerance) {
   std::vector<PointTargetObservation> holds;
   auto begin = observations.begin();
   while (begin != observations.end()) {
     auto end = begin + 1;
-    while (end != observations.end() &&
-           (end->targetInReference_mm - begin->targetInReference_mm).norm() <= holdTolerance_mm) {
-      ++end;
-    }
+    while (end != observations.end() && SameHold(*begin, *end, tolerance)) ++end;
     holds.push_back(Mean(begin, end));
     begin = end;
   }

@@ -25,13 +25,22 @@ struct PointAccuracy {
   double max_mm = 0.0;
 };
 
-// Averages each run of consecutive observations whose true target positions lie within
-// `holdTolerance_mm` of the run's first (the probe held still while a target was imaged): the
-// mean pixel, the mean probe pose (rotations averaged as sign-aligned quaternions) and the mean
-// target position. The paper's check images each target from a held pose; averaging the frames
-// of a hold keeps the tracker's per-sample noise from dominating the calibration's error.
+// How far the probe and the target may move within one hold (the probe held still while a
+// target is imaged). The probe limits are several times the EM tracker's stated noise (1.4 mm,
+// 0.5°), so its jitter does not split a hold, and far below the moves between the check's poses.
+struct HoldTolerance {
+  double target_mm = 3.0;
+  double probe_mm = 5.0;
+  double probe_deg = 3.0;
+};
+
+// Averages each run of consecutive observations in which neither the target nor the probe
+// moved beyond `tolerance` from the run's first observation: the mean pixel, the mean probe
+// pose (rotations averaged as sign-aligned quaternions) and the mean target position. The
+// paper's check images each target from a held pose; averaging the frames of a hold keeps the
+// tracker's per-sample noise from dominating the calibration's error.
 std::vector<PointTargetObservation> AverageHolds(
-    const std::vector<PointTargetObservation>& observations, double holdTolerance_mm = 3.0);
+    const std::vector<PointTargetObservation>& observations, const HoldTolerance& tolerance = {});
 
 // Throws InputError when `targets` is empty.
 PointAccuracy CheckPointTargets(const ScaledImagePose& imageToTip,

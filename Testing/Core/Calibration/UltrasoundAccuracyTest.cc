@@ -40,7 +40,7 @@ TEST(UltrasoundAccuracy, FiguresOfKnownErrors) {
   EXPECT_THROW(CheckPointTargets(identity, {}), InputError);
 }
 
-TEST(UltrasoundAccuracy, AverageHoldsMeansEachRunOfOneTarget) {
+TEST(UltrasoundAccuracy, AverageHoldsMeansEachRunOfOneTargetAndPose) {
   std::vector<PointTargetObservation> frames(5);
   for (int i = 0; i < 5; ++i) {
     frames[i].target_px = Eigen::Vector2d(i, 2 * i);
@@ -48,15 +48,24 @@ TEST(UltrasoundAccuracy, AverageHoldsMeansEachRunOfOneTarget) {
     // Frames 0-2 image one target, 3-4 another 20 mm away (with 1 mm of measurement noise).
     frames[i].targetInReference_mm = Eigen::Vector3d(i < 3 ? 0.0 : 20.0, i % 2, 0);
   }
-  frames[1].tipToReference.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()).matrix();
-  frames[2].tipToReference.linear() = Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitZ()).matrix();
+  frames[1].tipToReference.linear() = Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitZ()).matrix();
+  frames[2].tipToReference.linear() = Eigen::AngleAxisd(-0.02, Eigen::Vector3d::UnitZ()).matrix();
   const std::vector<PointTargetObservation> holds = AverageHolds(frames);
   ASSERT_EQ(holds.size(), 2u);
   EXPECT_LT((holds[0].target_px - Eigen::Vector2d(1, 2)).norm(), 1e-12);
   EXPECT_LT((holds[1].target_px - Eigen::Vector2d(3.5, 7)).norm(), 1e-12);
   EXPECT_LT((holds[0].tipToReference.translation() - Eigen::Vector3d(1, 0, 0)).norm(), 1e-12);
-  EXPECT_LT(RotationAngle(holds[0].tipToReference.linear()), 1e-12);  // ±0.2 rad cancel
+  EXPECT_LT(RotationAngle(holds[0].tipToReference.linear()), 1e-12);  // ±0.02 rad cancel
   EXPECT_LT((holds[1].targetInReference_mm - Eigen::Vector3d(20, 0.5, 0)).norm(), 1e-12);
+}
+
+// One bead fixed in the bath, the probe moved so that it shows in another region: a new hold.
+TEST(UltrasoundAccuracy, AMovedProbeStartsANewHold) {
+  std::vector<PointTargetObservation> frames(4);
+  frames[2].tipToReference.translation() = Eigen::Vector3d(0, 20, 0);
+  frames[3].tipToReference.translation() = Eigen::Vector3d(0, 20, 0);
+  frames[3].tipToReference.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()).matrix();
+  EXPECT_EQ(AverageHolds(frames).size(), 3u);  // the last turned by 5.7°
 }
 
 // The paper's protocol on simulated data with the paper's EM noise: calibrate from 40 membrane
