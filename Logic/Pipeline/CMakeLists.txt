@@ -2,8 +2,12 @@
 # runs over recordings.
 emtrust_add_library(emtrust_pipeline
   SOURCES
+    OnlinePipeline.cc
+    OnlinePipelineImages.cc
+    OnlineSettings.cc
     RecordedPose.cc
     RecordingDetector.cc
     RecordingSignal.cc
     UltrasoundFrames.cc
-  DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence emtrust_calibration emtrust_vision)
+  DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence emtrust_calibration emtrust_vision
+          emtrust_plusconfig emtrust_igtl)

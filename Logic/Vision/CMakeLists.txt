@@ -2,6 +2,7 @@
 # ImageBufferMat.h is a header for code that links OpenCV itself).
 emtrust_add_library(emtrust_vision
   SOURCES
+    BScanOverlay.cc
     CameraModel.cc
     PointTarget.cc
     ReflectorLine.cc

@@ -2,3 +2,16 @@ emtrust_add_test(emtrust_pipeline_test
   SOURCES
     RecordingDetectorTest.cc
   DEPENDS emtrust_pipeline emtrust_synthetic_sequence)
+
+# Synthetic streams for the online pipeline, shared by its tests and benchmark.
+emtrust_add_library(emtrust_online_rig
+  SOURCES OnlineRig.cc
+  DEPENDS emtrust_pipeline emtrust_synthetic)
+target_include_directories(emtrust_online_rig PUBLIC "${PROJECT_SOURCE_DIR}/Testing")
+
+emtrust_add_test(emtrust_online_pipeline_test
+  SOURCES
+    OnlinePipelineTest.cc
+    OnlinePipelineAllocationTest.cc
+    ../Support/AllocationCounter.cc
+  DEPENDS emtrust_online_rig emtrust_testsupport)

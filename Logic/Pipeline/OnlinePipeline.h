@@ -1,0 +1,126 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "Core/Tracking/DistrustMonitor.h"
+#include "IGTL/Messages.h"
+#include "Pipeline/OnlineSettings.h"
+#include "Pipeline/SceneSink.h"
+#include "Vision/BScanOverlay.h"
+
+namespace emtrust {
+
+// Contract names of what the pipeline publishes (ARCHITECTURE §1, README "emtrust run").
+namespace outputs {
+inline constexpr const char* kShaftToTracker = "ShaftToTracker";
+inline constexpr const char* kTipToTracker = "TipToTracker";
+inline constexpr const char* kTipRedundToTracker = "TipRedundToTracker";
+inline constexpr const char* kTipVisionToTracker = "TipVisionToTracker";
+inline constexpr const char* kImageToTracker = "ImageToTracker";
+inline constexpr const char* kOverlay = "Overlay";
+inline constexpr const char* kUltrasound = "Ultrasound";
+inline constexpr const char* kDistrust = "Distrust";
+inline constexpr const char* kDistrustTranslation = "DistrustTranslation_mm";
+inline constexpr const char* kDistrustRotation = "DistrustRotation_deg";
+}  // namespace outputs
+
+// What the vision-based correction sees of one laparoscope frame.
+struct VisionFrame {
+  double time_s = 0.0;        // common time base
+  const Rgb8Image* frame;     // before the overlay is drawn into it
+  const CameraModel* camera;  // for the frame's size
+  Rigid3 cameraToTracker = Rigid3::Identity();
+  const SampleResult* latest;  // the newest EM sample's result
+};
+// The seam for the vision-based correction (Feuerstein et al. 2008, eq. 5-6): given a frame,
+// the tip pose it finds, or nothing. Without a hook, or when it finds nothing,
+// TipVisionToTracker is not published and no state is CORRECTED.
+using VisionCorrection = std::function<std::optional<Rigid3>(const VisionFrame&)>;
+
+// The online logic of ARCHITECTURE §2 on one thread, without sockets: the host feeds it decoded
+// messages and the time of its own clock, and it publishes into a SceneSink.
+//  - TRANSFORM ShaftBodyToTracker, EmBodyToTracker, LapBodyToTracker (optical device) and
+//    ShaftToEmTracker, TipToEmTracker (EM device) get their device's time offset; every EM
+//    sample is evaluated (DistrustMonitor: optical poses interpolated at its time, distrust,
+//    state, redundancy correction) and published with ShaftToTracker, TipToTracker,
+//    TipRedundToTracker, ImageToTracker (from the selected tip: raw when OK, corrected when
+//    DISTORTED) and the distrust scalars, then its state.
+//  - IMAGE `ultrasoundImageName` (8-bit grey) is published as `Ultrasound` with ImageToTracker
+//    at its own time; IMAGE `videoImageName` (grey or RGB) as `Overlay`, the latest B-scan drawn
+//    into it through the camera, outlined in the colour of its state.
+//  - Tick() reports UNKNOWN every staleReportInterval_s while a needed stream (the shaft sensor
+//    or either optical body) has been silent for longer than staleLimit_s by the host's clock.
+// After the first frames of each size, nothing is allocated per sample or frame.
+class OnlinePipeline {
+ public:
+  OnlinePipeline(OnlineSettings settings, SceneSink* sink);
+
+  void SetVisionCorrection(VisionCorrection correction) { vision_ = std::move(correction); }
+
+  // `now_s`: the host's clock when the message was taken off the queue (seconds, any origin,
+  // never going back). Messages with other names are ignored.
+  void OnMessage(const Message& message, double now_s);
+  // Evaluates an EM sample still waiting for its tip and reports staleness; call after each
+  // batch of messages and whenever the queue is empty.
+  void Tick(double now_s);
+
+  std::uint64_t evaluatedSamples() const { return evaluatedSamples_; }
+  std::uint64_t skippedMessages() const { return skippedMessages_; }  // out of order, bad images
+  const SampleResult& latest() const { return latest_; }
+
+ private:
+  enum Stream { kShaftSensor, kShaftBody, kEmBody, kStreamCount };
+  struct PendingEm {
+    bool shaft = false;
+    bool tip = false;
+    double time_s = 0.0;
+    double arrival_s = 0.0;  // host clock
+    Rigid3 shaftToEmTracker = Rigid3::Identity();
+    Rigid3 tipToEmTracker = Rigid3::Identity();
+  };
+  struct BScan {
+    bool present = false;
+    double time_s = 0.0;
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> pixels;
+    bool placed = false;  // its tip pose was known
+    Rigid3 imageToTracker = Rigid3::Identity();
+    TrustState state = TrustState::kUnknown;
+  };
+
+  void OnTransform(const TransformMessage& message, double now_s);
+  void OnEmTransform(bool shaft, double time_s, const Rigid3& pose, double now_s);
+  void OnUltrasound(const ImageMessage& message);
+  void OnVideo(const ImageMessage& message, double now_s);
+  void EvaluatePending(double now_s);
+  void Publish(const SampleResult& result);
+  bool Stale(double now_s, char* reason, std::size_t size) const;
+  bool CopyVideoFrame(const ImageMessage& message);
+  Rigid3 ImageToTracker(const Rigid3& tipToTracker) const;
+  static OutlineStyle StyleOf(TrustState state);
+
+  OnlineSettings settings_;
+  SceneSink* sink_;
+  DistrustMonitor monitor_;
+  PoseTrack lapBodyToTracker_;
+  PoseTrack selectedTipToTracker_;  // common time base: the tip shown, per EM sample
+  std::optional<BScanOverlay> overlay_;
+  VisionCorrection vision_;
+  std::array<double, kStreamCount> lastArrival_s_;
+  PendingEm pending_;
+  double lastEmTime_s_;
+  double lastStaleReport_s_;
+  bool tipSeen_ = false;  // once a tip sensor has reported, an EM sample waits for its tip
+  SampleResult latest_;
+  BScan bscan_;
+  Rgb8Image frame_;
+  std::uint64_t evaluatedSamples_ = 0;
+  std::uint64_t skippedMessages_ = 0;
+};
+
+}  // namespace emtrust

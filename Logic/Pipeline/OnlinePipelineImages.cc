@@ -1,0 +1,114 @@
+// The image half of the online pipeline: B-scans placed by the selected tip, laparoscope frames
+// with the B-scan drawn into them (OnlinePipeline.h).
+#include <cstring>
+
+#include "Pipeline/OnlinePipeline.h"
+
+namespace emtrust {
+
+namespace {
+
+std::size_t PixelBytes(const ImageMessage& image) {
+  return static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
+         static_cast<std::size_t>(ComponentCount(image.format));
+}
+
+}  // namespace
+
+OutlineStyle OnlinePipeline::StyleOf(TrustState state) {
+  switch (state) {
+    case TrustState::kOk:
+      return {0, 200, 0, false};
+    case TrustState::kDistorted:
+      return {230, 0, 0, false};
+    case TrustState::kCorrected:
+      return {255, 220, 0, false};
+    case TrustState::kUnknown:
+      break;
+  }
+  return {160, 160, 160, true};
+}
+
+void OnlinePipeline::OnUltrasound(const ImageMessage& message) {
+  if (message.format != PixelFormat::kGray8 || message.width < 2 || message.height < 2 ||
+      message.pixels.size() != PixelBytes(message) || !settings_.imageToTip) {
+    ++skippedMessages_;
+    return;
+  }
+  bscan_.present = true;
+  bscan_.time_s = message.timestamp_s + settings_.ultrasoundTimeOffset_s;
+  bscan_.width = message.width;
+  bscan_.height = message.height;
+  bscan_.pixels.resize(message.pixels.size());
+  std::memcpy(bscan_.pixels.data(), message.pixels.data(), message.pixels.size());
+  const AlignedPose tip = selectedTipToTracker_.At(bscan_.time_s, settings_.distrust.maxPoseGap_s);
+  bscan_.placed = tip.ok();
+  if (!bscan_.placed) return;
+  bscan_.imageToTracker = ImageToTracker(tip.pose);
+  bscan_.state = latest_.state;
+  SceneImage image;
+  image.time_s = bscan_.time_s;
+  image.format = PixelFormat::kGray8;
+  image.width = bscan_.width;
+  image.height = bscan_.height;
+  image.spacing_mm << settings_.imageToTip->spacing_mm, 1.0;
+  image.imageToTracker = bscan_.imageToTracker;
+  image.pixels = bscan_.pixels.data();
+  sink_->SetImage(outputs::kUltrasound, image);
+}
+
+bool OnlinePipeline::CopyVideoFrame(const ImageMessage& message) {
+  if (message.width <= 0 || message.height <= 0 || message.pixels.size() != PixelBytes(message)) {
+    return false;
+  }
+  frame_.Resize(message.width, message.height);
+  if (message.format == PixelFormat::kRgb8) {
+    std::memcpy(frame_.pixels.data(), message.pixels.data(), message.pixels.size());
+    return true;
+  }
+  std::uint8_t* out = frame_.pixels.data();
+  for (const std::uint8_t gray : message.pixels) {
+    out[0] = out[1] = out[2] = gray;
+    out += 3;
+  }
+  return true;
+}
+
+void OnlinePipeline::OnVideo(const ImageMessage& message, double now_s) {
+  if (!CopyVideoFrame(message)) {
+    ++skippedMessages_;
+    return;
+  }
+  const double time_s = message.timestamp_s + settings_.videoTimeOffset_s;
+  const AlignedPose lap = lapBodyToTracker_.At(time_s, settings_.distrust.maxPoseGap_s);
+  if (overlay_ && lap.ok()) {
+    const Rigid3 cameraToTracker = lap.pose * *settings_.cameraToLapBody;
+    char reason[sizeof latest_.reason];
+    const bool stale = Stale(now_s, reason, sizeof reason);
+    TrustState state = stale ? TrustState::kUnknown : bscan_.state;
+    Rigid3 imageToTracker = bscan_.imageToTracker;
+    if (vision_ && latest_.state == TrustState::kDistorted && !stale) {
+      const VisionFrame input{time_s, &frame_, &*settings_.camera, cameraToTracker, &latest_};
+      if (const std::optional<Rigid3> tip = vision_(input)) {
+        sink_->SetTransform(outputs::kTipVisionToTracker, *tip, time_s);
+        sink_->SetState(TrustState::kCorrected, "", time_s);
+        imageToTracker = ImageToTracker(*tip);
+        state = TrustState::kCorrected;
+      }
+    }
+    if (bscan_.placed) {
+      const GrayView view{bscan_.pixels.data(), bscan_.width, bscan_.height};
+      overlay_->Draw(view, settings_.imageToTip->spacing_mm,
+                     cameraToTracker.inverse() * imageToTracker, StyleOf(state), &frame_);
+    }
+  }
+  SceneImage image;
+  image.time_s = time_s;
+  image.format = PixelFormat::kRgb8;
+  image.width = frame_.width;
+  image.height = frame_.height;
+  image.pixels = frame_.pixels.data();
+  sink_->SetImage(outputs::kOverlay, image);
+}
+
+}  // namespace emtrust
