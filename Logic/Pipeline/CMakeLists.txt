@@ -2,6 +2,8 @@
 # runs over recordings.
 emtrust_add_library(emtrust_pipeline
   SOURCES
+    IgtlSceneSink.cc
+    MessageRecorder.cc
     OnlinePipeline.cc
     OnlinePipelineImages.cc
     OnlineSettings.cc

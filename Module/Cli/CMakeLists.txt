@@ -9,7 +9,9 @@ add_executable(emtrust
   JsonWriter.cc
   Progress.cc
   RecordingInput.cc
+  RunCommand.cc
   SimulateCommand.cc
+  StopSignal.cc
   TemporalCommand.cc
   UltrasoundCommand.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,8 +1,6 @@
 // emtrust devices (--config FILE | --replay FILE | both) [--port N] [--address A] [--repeat]:
 // a PlusServer-style OpenIGTLink server over a recording (ARCHITECTURE §4-5).
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -15,6 +13,7 @@
 #include "IGTL/Devices/Streamer.h"
 #include "IGTL/IgtlServer.h"
 #include "IO/Sequence/SequenceReader.h"
+#include "StopSignal.h"
 
 namespace emtrust::cli {
 namespace {
@@ -26,19 +25,6 @@ struct DevicesArguments {
   std::string address = "127.0.0.1";
   bool repeat = false;
 };
-
-// Set from the signal handler; lock-free, so safe there.
-std::atomic<bool> stopRequested{false};
-
-void RequestStop(int) { stopRequested = true; }
-
-void InstallStopHandlers() {
-  struct sigaction action {};
-  action.sa_handler = RequestStop;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 // The recording to replay: --replay, else the config's SavedDataSource.
 std::string RecordingPath(const DevicesArguments& arguments,

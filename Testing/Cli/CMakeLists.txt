@@ -34,3 +34,13 @@ emtrust_add_test(emtrust_ultrasound_cli_test
 target_compile_definitions(emtrust_ultrasound_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_ultrasound_cli_test emtrust)
+
+# `emtrust run` between `emtrust devices` (killed, restarted) or a malformed upstream and
+# downstream clients; its recording after kill -9.
+emtrust_add_test(emtrust_run_cli_test
+  SOURCES
+    RunCliTest.cc
+  DEPENDS emtrust_igtl emtrust_sequence)
+target_compile_definitions(emtrust_run_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_run_cli_test emtrust)

@@ -1,0 +1,102 @@
+#include "Pipeline/IgtlSceneSink.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "Pipeline/OnlinePipeline.h"
+
+namespace emtrust {
+
+namespace {
+
+void AppendNumber(std::string* out, double value) {
+  if (!std::isfinite(value)) {
+    *out += "null";
+    return;
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", value);
+  *out += text;
+}
+
+void AppendQuoted(std::string* out, std::string_view text) {
+  *out += '"';
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      *out += '\\';
+      *out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
+      *out += escaped;
+    } else {
+      *out += c;
+    }
+  }
+  *out += '"';
+}
+
+}  // namespace
+
+std::string TrustStatusJson(double time_s, TrustState state, double distrust, double translation_mm,
+                            double rotation_deg, std::string_view reason) {
+  std::string json = "{\"Timestamp\": ";
+  char time[32];
+  std::snprintf(time, sizeof time, "%.6f", time_s);
+  json += time;
+  json += ", \"State\": ";
+  AppendQuoted(&json, ToString(state));
+  json += ", \"Distrust\": ";
+  AppendNumber(&json, distrust);
+  json += ", \"DistrustTranslation_mm\": ";
+  AppendNumber(&json, translation_mm);
+  json += ", \"DistrustRotation_deg\": ";
+  AppendNumber(&json, rotation_deg);
+  json += ", \"Reason\": ";
+  AppendQuoted(&json, reason);
+  json += '}';
+  return json;
+}
+
+IgtlSceneSink::IgtlSceneSink(std::function<void(const Message&)> send) : send_(std::move(send)) {
+  ClearScalars();
+}
+
+void IgtlSceneSink::ClearScalars() {
+  distrust_ = translation_mm_ = rotation_deg_ = std::numeric_limits<double>::quiet_NaN();
+}
+
+void IgtlSceneSink::SetTransform(std::string_view name, const Rigid3& transform, double time_s) {
+  send_(TransformMessage{std::string(name), transform, time_s});
+}
+
+void IgtlSceneSink::SetScalar(std::string_view name, double value, double) {
+  if (name == outputs::kDistrust) distrust_ = value;
+  if (name == outputs::kDistrustTranslation) translation_mm_ = value;
+  if (name == outputs::kDistrustRotation) rotation_deg_ = value;
+}
+
+void IgtlSceneSink::SetState(TrustState state, std::string_view reason, double time_s) {
+  send_(StringMessage{
+      kStatusDeviceName, time_s,
+      TrustStatusJson(time_s, state, distrust_, translation_mm_, rotation_deg_, reason)});
+  ClearScalars();
+}
+
+void IgtlSceneSink::SetImage(std::string_view name, const SceneImage& image) {
+  ImageMessage message;
+  message.deviceName = std::string(name);
+  message.timestamp_s = image.time_s;
+  message.format = image.format;
+  message.width = image.width;
+  message.height = image.height;
+  message.spacing_mm = image.spacing_mm;
+  message.imageToReference = image.imageToTracker;
+  const std::size_t bytes =
+      static_cast<std::size_t>(image.width) * image.height * ComponentCount(image.format);
+  message.pixels.assign(image.pixels, image.pixels + bytes);
+  send_(message);
+}
+
+}  // namespace emtrust

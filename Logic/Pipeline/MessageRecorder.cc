@@ -1,0 +1,136 @@
+#include "Pipeline/MessageRecorder.h"
+
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+namespace emtrust {
+
+namespace {
+
+// MetaIO keys and values are single words and single lines.
+std::string FieldName(const std::string& deviceName, const char* suffix) {
+  std::string name;
+  for (const char c : deviceName) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return name + suffix;
+}
+
+std::string OneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return text;
+}
+
+std::string Stem(const std::string& path) {
+  const std::string suffix = ".igs.mha";
+  if (path.size() > suffix.size() &&
+      path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return path.substr(0, path.size() - suffix.size());
+  }
+  return path.substr(0, path.size() - 4);  // ".mha"
+}
+
+}  // namespace
+
+MessageRecorder::MessageRecorder(std::string path, const SequenceAppenderOptions& options)
+    : path_(std::move(path)), options_(options), tracking_(path_, ImageGeometry{}, {}, options) {}
+
+MessageRecorder::~MessageRecorder() {
+  try {
+    Close();
+  } catch (const std::exception&) {
+    // Close() reports I/O errors to a caller who asks; a destructor has none.
+  }
+}
+
+std::string MessageRecorder::ImagePath(const std::string& deviceName) const {
+  return Stem(path_) + "_" + FieldName(deviceName, "") + ".igs.mha";
+}
+
+SequenceFrame& MessageRecorder::FrameAt(double timestamp_s) {
+  if (pending_ && pending_->timestamp_s != timestamp_s) AppendPending();
+  if (!pending_) {
+    pending_.emplace();
+    pending_->timestamp_s = timestamp_s;
+  }
+  return *pending_;
+}
+
+void MessageRecorder::Record(const Message& message) {
+  const double t = std::visit([](const auto& m) { return m.timestamp_s; }, message);
+  if (!std::isfinite(t)) {
+    ++skipped_;
+    return;
+  }
+  if (const auto* image = std::get_if<ImageMessage>(&message)) {
+    RecordImage(*image);
+    return;
+  }
+  SequenceFrame& frame = FrameAt(t);
+  if (const auto* transform = std::get_if<TransformMessage>(&message)) {
+    frame.transforms.push_back(
+        {transform->deviceName, transform->transform.matrix(), TransformStatus::kOk});
+  } else if (const auto* text = std::get_if<StringMessage>(&message)) {
+    frame.fields.push_back({FieldName(text->deviceName, "Text"), OneLine(text->text)});
+  } else if (const auto* status = std::get_if<StatusMessage>(&message)) {
+    frame.fields.push_back(
+        {FieldName(status->deviceName, "Status"),
+         OneLine(std::to_string(status->code) + " " + std::to_string(status->subCode) + " " +
+                 status->errorName + ": " + status->statusText)});
+  }
+}
+
+void MessageRecorder::AppendPending() {
+  if (!pending_) return;
+  try {
+    tracking_.Append(*pending_);
+    ++recorded_;
+  } catch (const std::invalid_argument&) {
+    ++skipped_;  // e.g. a name twice in one frame: nothing the reader could read back
+  }
+  pending_.reset();
+}
+
+void MessageRecorder::RecordImage(const ImageMessage& image) {
+  ImageGeometry geometry;
+  geometry.width = static_cast<std::size_t>(image.width);
+  geometry.height = static_cast<std::size_t>(image.height);
+  geometry.components = static_cast<std::size_t>(ComponentCount(image.format));
+  geometry.spacing = image.spacing_mm;
+  auto& appender = images_[image.deviceName];
+  if (!appender) {
+    appender = std::make_unique<SequenceAppender>(ImagePath(image.deviceName), geometry,
+                                                  std::vector<SequenceField>{}, options_);
+    geometries_[image.deviceName] = geometry;
+  }
+  if (geometries_[image.deviceName] != geometry || image.pixels.size() != geometry.FrameBytes()) {
+    ++skipped_;
+    return;
+  }
+  SequenceFrame frame;
+  frame.timestamp_s = image.timestamp_s;
+  frame.imageStatus = ImageStatus::kOk;
+  frame.transforms.push_back(
+      {"ImageToReference", image.imageToReference.matrix(), TransformStatus::kOk});
+  try {
+    appender->Append(frame, image.pixels.data());
+    ++recorded_;
+  } catch (const std::invalid_argument&) {
+    ++skipped_;
+  }
+}
+
+void MessageRecorder::Flush() {
+  AppendPending();
+  tracking_.Flush();
+  for (auto& entry : images_) entry.second->Flush();
+}
+
+void MessageRecorder::Close() {
+  AppendPending();
+  tracking_.Close();
+  for (auto& entry : images_) entry.second->Close();
+}
+
+}  // namespace emtrust

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "IGTL/Messages.h"
+#include "IO/Sequence/SequenceAppender.h"
+
+namespace emtrust {
+
+// Records received OpenIGTLink messages into PLUS sequence files while running (SequenceAppender:
+// a killed process loses at most the frames since the last header rewrite, one second by
+// default). A sequence file has one image geometry, so:
+//  - TRANSFORM, STRING and STATUS go to `path` (tracker-only): messages with the same
+//    timestamp make one frame, as PLUS records one tracker sample; STRING text is the frame
+//    field `<Device>Text`, STATUS the field `<Device>Status` ("code subcode name: text").
+//  - each IMAGE device goes to `<path without .igs.mha>_<Device>.igs.mha`, one frame per image;
+//    an image whose size or format differs from that device's first one is counted and skipped.
+// A message that cannot be recorded (a non-finite timestamp, ...) is counted, never thrown.
+class MessageRecorder {
+ public:
+  // Throws std::invalid_argument unless `path` ends in .igs.mha or .mha.
+  explicit MessageRecorder(std::string path, const SequenceAppenderOptions& options = {});
+  ~MessageRecorder();
+
+  void Record(const Message& message);
+  // Appends the frame being assembled and rewrites every file's header: after this everything
+  // recorded so far opens. The host calls it about twice a second.
+  void Flush();
+  void Close();
+
+  std::uint64_t recorded() const { return recorded_; }
+  std::uint64_t skipped() const { return skipped_; }
+  std::string ImagePath(const std::string& deviceName) const;
+
+ private:
+  void AppendPending();
+  void RecordImage(const ImageMessage& image);
+  SequenceFrame& FrameAt(double timestamp_s);
+
+  std::string path_;
+  SequenceAppenderOptions options_;
+  SequenceAppender tracking_;
+  std::optional<SequenceFrame> pending_;
+  std::map<std::string, std::unique_ptr<SequenceAppender>> images_;
+  std::map<std::string, ImageGeometry> geometries_;
+  std::uint64_t recorded_ = 0;
+  std::uint64_t skipped_ = 0;
+};
+
+}  // namespace emtrust

@@ -1,0 +1,288 @@
+// `emtrust run` as a user runs it: the real binaries on loopback, port 0, bounded waits.
+// Upstream is `emtrust devices` replaying an `emtrust simulate` recording (killed and
+// restarted), or a server in this test that sends malformed messages; downstream our client
+// and a client that sends garbage; the recording survives kill -9.
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include "IGTL/IgtlClient.h"
+#include "IGTL/IgtlServer.h"
+#include "IO/Sequence/SequenceReader.h"
+
+extern char** environ;
+
+namespace emtrust {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::milliseconds;
+constexpr milliseconds kWait{20000};
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// One child process of the `emtrust` binary, its standard error in a file.
+class Process {
+ public:
+  Process(const std::vector<std::string>& arguments, fs::path errors) : errors_(std::move(errors)) {
+    std::vector<std::string> words = {EMTRUST_EXECUTABLE};
+    words.insert(words.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 2, errors_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    if (posix_spawn(&pid_, EMTRUST_EXECUTABLE, &actions, nullptr, argv.data(), environ) != 0) {
+      pid_ = -1;
+    }
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~Process() { Kill(SIGKILL); }
+  void Kill(int signal) {
+    if (pid_ <= 0) return;
+    ::kill(pid_, signal);
+    ::waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+  // Exit status, -1 when it does not exit within the bound.
+  int Wait() {
+    const auto deadline = std::chrono::steady_clock::now() + kWait;
+    while (pid_ > 0 && std::chrono::steady_clock::now() < deadline) {
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(milliseconds(10));
+    }
+    return -1;
+  }
+  // The port of "listening on 127.0.0.1:PORT", 0 after the bound.
+  std::uint16_t Port() const {
+    const std::regex listening(R"(listening on 127\.0\.0\.1:(\d+))");
+    const auto deadline = std::chrono::steady_clock::now() + kWait;
+    while (std::chrono::steady_clock::now() < deadline) {
+      std::smatch match;
+      const std::string text = Errors();
+      if (std::regex_search(text, match, listening)) return std::uint16_t(std::stoi(match[1]));
+      std::this_thread::sleep_for(milliseconds(10));
+    }
+    return 0;
+  }
+  std::string Errors() const { return ReadAll(errors_); }
+
+ private:
+  fs::path errors_;
+  pid_t pid_ = -1;
+};
+
+std::string StateOf(const std::string& json) {
+  std::smatch match;
+  static const std::regex state(R"re("State": "([A-Z]+)")re");
+  return std::regex_search(json, match, state) ? match[1].str() : "";
+}
+
+// Pops until a status whose state satisfies `wanted` arrives; its text, or empty after the bound.
+template <class Wanted>
+std::string WaitForStatus(IgtlClient& client, Wanted wanted,
+                          std::set<std::string>* names = nullptr) {
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::optional<Message> message = client.Pop(milliseconds(100));
+    if (!message) continue;
+    if (names) names->insert(DeviceName(*message));
+    const auto* text = std::get_if<StringMessage>(&*message);
+    if (text && text->deviceName == "EMTrustStatus" && wanted(StateOf(text->text)))
+      return text->text;
+  }
+  return "";
+}
+
+class RunCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::path(::testing::TempDir()) / ("emtrust_run_cli_" + std::to_string(getpid()));
+    fs::create_directories(folder_);
+    Process simulate({"simulate", "--scenario", "freehand", "--duration", "6", "--output",
+                      File("f.igs.mha"), "--truth-calibration", File("t.xml")},
+                     folder_ / "simulate.txt");
+    ASSERT_EQ(simulate.Wait(), 0) << simulate.Errors();
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+  std::string File(const std::string& name) const { return (folder_ / name).string(); }
+  std::unique_ptr<Process> Devices(const std::string& port) {
+    return std::make_unique<Process>(
+        std::vector<std::string>{"devices", "--replay", File("f.igs.mha"), "--port", port,
+                                 "--repeat"},
+        folder_ / "devices.txt");
+  }
+  std::unique_ptr<Process> Run(std::uint16_t upstream, const std::string& record = "") {
+    std::vector<std::string> arguments = {
+        "run",           "--upstream", "127.0.0.1:" + std::to_string(upstream), "--listen", "0",
+        "--calibration", File("t.xml")};
+    if (!record.empty()) arguments.insert(arguments.end(), {"--record", record});
+    return std::make_unique<Process>(arguments, folder_ / "run.txt");
+  }
+  static std::unique_ptr<IgtlClient> Connect(std::uint16_t port) {
+    IgtlClientOptions options;
+    options.port = port;
+    auto client = std::make_unique<IgtlClient>(options);
+    client->Start();
+    EXPECT_TRUE(client->WaitConnected(kWait));
+    return client;
+  }
+
+  fs::path folder_;
+};
+
+const auto kKnown = [](const std::string& s) { return s == "OK" || s == "DISTORTED"; };
+const auto kUnknown = [](const std::string& s) { return s == "UNKNOWN"; };
+
+TEST_F(RunCli, ServesResultsGoesUnknownWhenUpstreamDiesRecoversAndRecordsThroughKill9) {
+  auto devices = Devices("0");
+  const std::uint16_t upstreamPort = devices->Port();
+  ASSERT_NE(upstreamPort, 0) << devices->Errors();
+  auto run = Run(upstreamPort, File("rec.igs.mha"));
+  const std::uint16_t port = run->Port();
+  ASSERT_NE(port, 0) << run->Errors();
+  auto client = Connect(port);
+
+  std::set<std::string> names;
+  const std::string first = WaitForStatus(*client, kKnown, &names);
+  ASSERT_FALSE(first.empty()) << run->Errors();
+  EXPECT_NE(first.find("\"DistrustTranslation_mm\": "), std::string::npos) << first;
+  WaitForStatus(*client, kKnown, &names);
+  for (const char* name :
+       {"ShaftToTracker", "TipToTracker", "TipRedundToTracker", "ImageToTracker"}) {
+    EXPECT_EQ(names.count(name), 1u) << name;
+  }
+  EXPECT_EQ(names.count("TipVisionToTracker"), 0u) << "no vision correction is plugged in";
+
+  devices->Kill(SIGKILL);
+  const std::string unknown = WaitForStatus(*client, kUnknown);
+  ASSERT_FALSE(unknown.empty()) << run->Errors();
+  // The first UNKNOWN says how long the streams had been silent: just over the 0.25 s limit.
+  std::smatch silence;
+  ASSERT_TRUE(std::regex_search(unknown, silence, std::regex(R"(silent for ([0-9.]+) s)")))
+      << unknown;
+  EXPECT_LT(std::stod(silence[1]), 0.35) << unknown;
+
+  devices = Devices(std::to_string(upstreamPort));
+  ASSERT_EQ(devices->Port(), upstreamPort) << devices->Errors();
+  EXPECT_FALSE(WaitForStatus(*client, kKnown).empty()) << run->Errors();
+  client->Stop();
+
+  // Record for longer than the header interval, then die without warning.
+  std::this_thread::sleep_for(milliseconds(1500));
+  run->Kill(SIGKILL);
+  const Sequence recorded = ReadSequence(File("rec.igs.mha"));
+  EXPECT_GT(recorded.frameCount(), 20u);  // 40 Hz EM samples, the last second lost at most
+  EXPECT_FALSE(recorded.TransformNames().empty());
+}
+
+// Encoded `message` with one byte of its body changed: the CRC no longer matches.
+std::shared_ptr<const Bytes> WithBadCrc(const Message& message) {
+  Bytes bytes = Encode(message);
+  bytes.back() ^= 0x5a;
+  return std::make_shared<const Bytes>(std::move(bytes));
+}
+
+std::shared_ptr<const Bytes> WithBodySize(const Message& message, std::uint64_t size) {
+  Bytes bytes = Encode(message);
+  for (int i = 0; i < 8; ++i) bytes[42 + i] = std::uint8_t(size >> (8 * (7 - i)));
+  return std::make_shared<const Bytes>(std::move(bytes));
+}
+
+TEST_F(RunCli, MalformedInputFromEitherSideIsSkippedOrClosedNeverACrash) {
+  IgtlServerOptions options;
+  options.port = 0;
+  IgtlServer upstream(options);
+  upstream.Start();
+  auto run = Run(upstream.port());
+  const std::uint16_t port = run->Port();
+  ASSERT_NE(port, 0) << run->Errors();
+  ASSERT_TRUE(
+      upstream.WaitFor([](const IgtlServerStats& s) { return s.connectedClients == 1; }, kWait));
+  auto client = Connect(port);
+  const int garbage = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(port);
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::connect(garbage, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  const std::string noise(300, 'x');
+  EXPECT_EQ(::send(garbage, noise.data(), noise.size(), MSG_NOSIGNAL), 300);
+
+  const TransformMessage good{"ShaftToEmTracker", Rigid3::Identity(), 1.0};
+  Eigen::Matrix4d nan = Eigen::Matrix4d::Identity();
+  nan(0, 3) = std::nan("");
+  StringMessage unknownType{"Thing", 1.0, "x"};
+  Bytes unknown = Encode(unknownType);
+  std::memcpy(unknown.data() + 2, "NOTATYPE\0\0\0\0", 12);
+  ImageMessage image;
+  image.deviceName = "Image";
+  image.width = 4;
+  image.height = 4;
+  image.pixels.assign(16, 7);
+  for (int round = 0; round < 3; ++round) {
+    upstream.Broadcast(WithBadCrc(good));
+    upstream.Broadcast(std::make_shared<const Bytes>(unknown));
+    upstream.Broadcast(WithBodySize(image, 15));  // one pixel short of its size
+    upstream.Broadcast(good);
+  }
+  Bytes nanBytes = Encode(good);
+  // The matrix's first translation float, as the codec lays it out, set to NaN.
+  const float quietNan = std::nanf("");
+  std::memcpy(nanBytes.data() + 58 + 36, &quietNan, 4);
+  upstream.Broadcast(std::make_shared<const Bytes>(nanBytes));
+  upstream.Broadcast(WithBodySize(good, std::uint64_t(1) << 40));  // over the limit: closed
+  // Still serving: the states keep coming (UNKNOWN, the optical bodies never came).
+  EXPECT_FALSE(WaitForStatus(*client, kUnknown).empty()) << run->Errors();
+  ASSERT_TRUE(
+      upstream.WaitFor([](const IgtlServerStats& s) { return s.acceptedClients >= 2; }, kWait))
+      << "run reconnects after the oversized message closed the connection";
+  EXPECT_FALSE(WaitForStatus(*client, kUnknown).empty());
+  run->Kill(SIGTERM);
+  const std::string errors = run->Errors();
+  EXPECT_NE(errors.find("skipped"), std::string::npos) << errors;
+  EXPECT_EQ(errors.find("emtrust: "), std::string::npos) << errors;
+  ::close(garbage);
+  client->Stop();
+  upstream.Stop();
+}
+
+TEST_F(RunCli, BadArgumentsFailWithOneLine) {
+  for (const auto& [arguments, mention] :
+       std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"run", "--upstream", "nohost", "--listen", "0", "--calibration", File("t.xml")},
+            "HOST:PORT"},
+           {{"run", "--upstream", "127.0.0.1:1", "--listen", "0", "--calibration",
+             File("nothing.xml")},
+            "nothing.xml"}}) {
+    Process run(arguments, folder_ / "bad.txt");
+    EXPECT_NE(run.Wait(), 0);
+    const std::string errors = run.Errors();
+    EXPECT_NE(errors.find(mention), std::string::npos) << errors;
+    EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
+  }
+}
+
+}  // namespace
+}  // namespace emtrust
