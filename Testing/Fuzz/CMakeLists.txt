@@ -1,4 +1,4 @@
-# The sequence file fuzzer (libFuzzer + ASan + UBSan) needs clang; the main build may use g++,
+# The sequence file and OpenIGTLink message fuzzers (libFuzzer + ASan + UBSan) need clang; the main build may use g++,
 # so the fuzzer is a small external project compiled with clang, run as the CTest test
 # emtrust_sequence_fuzz. Without clang and libFuzzer the test is left out, saying so.
 find_program(EMTRUST_FUZZ_CXX NAMES clang++ clang++-14 DOC "clang++ for the libFuzzer target")
@@ -55,3 +55,36 @@ add_test(NAME emtrust_sequence_fuzz
                  "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/run" -DRUNS=20000 -DMAX_SECONDS=120
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzzer.cmake")
 set_tests_properties(emtrust_sequence_fuzz PROPERTIES TIMEOUT 300 LABELS fuzz)
+
+# The OpenIGTLink message fuzzer (MessageCodec Decode and MessageFramer), the same way: the
+# codec's sources and the Core files they use, rebuilt with clang and the sanitizers.
+get_target_property(igtlSources emtrust_igtl SOURCES)
+get_target_property(igtlDir emtrust_igtl SOURCE_DIR)
+list(FILTER igtlSources EXCLUDE REGEX "^(IgtlClient|IgtlServer|Socket)\\.cc$")
+list(TRANSFORM igtlSources PREPEND "${igtlDir}/")
+set(igtlFuzzSources ${igtlSources} "${PROJECT_SOURCE_DIR}/Logic/Core/Geometry/InputError.cc"
+                    "${PROJECT_SOURCE_DIR}/Logic/Core/Geometry/RigidTransform.cc"
+                    "${PROJECT_SOURCE_DIR}/Logic/Core/Geometry/TransformName.cc")
+get_target_property(igtlIncludeDirs emtrust::OpenIGTLink INTERFACE_INCLUDE_DIRECTORIES)
+set(igtlFuzzBinaryDir "${CMAKE_CURRENT_BINARY_DIR}/igtl-clang")
+ExternalProject_Add(emtrust_igtl_fuzzer
+  SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/IgtlClangProject"
+  BINARY_DIR "${igtlFuzzBinaryDir}"
+  CMAKE_CACHE_ARGS
+    "-DCMAKE_CXX_COMPILER:FILEPATH=${EMTRUST_FUZZ_CXX}"
+    "-DEigen3_DIR:PATH=${Eigen3_DIR}"
+    "-DEMTRUST_SOURCE_DIR:PATH=${PROJECT_SOURCE_DIR}"
+    "-DEMTRUST_FUZZ_SOURCES:STRING=${igtlFuzzSources}"
+    "-DEMTRUST_IGTL_INCLUDE_DIRS:STRING=${igtlIncludeDirs}"
+    "-DEMTRUST_IGTL_LIBRARY:FILEPATH=${EMTRUST_OPENIGTLINK_LIBRARY}"
+  BUILD_COMMAND "${CMAKE_COMMAND}" --build "${igtlFuzzBinaryDir}" --parallel 2
+  BUILD_ALWAYS ON
+  INSTALL_COMMAND ""
+  BUILD_BYPRODUCTS "${igtlFuzzBinaryDir}/IgtlMessageFuzzer" "${igtlFuzzBinaryDir}/IgtlSeedCorpus")
+
+add_test(NAME emtrust_igtl_fuzz
+         COMMAND "${CMAKE_COMMAND}" "-DFUZZER=${igtlFuzzBinaryDir}/IgtlMessageFuzzer"
+                 "-DSEEDER=${igtlFuzzBinaryDir}/IgtlSeedCorpus"
+                 "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/igtl-run" -DRUNS=50000 -DMAX_SECONDS=120
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzzer.cmake")
+set_tests_properties(emtrust_igtl_fuzz PROPERTIES TIMEOUT 300 LABELS fuzz)

@@ -1,0 +1,45 @@
+// libFuzzer target for OpenIGTLink message decoding: the input bytes are a stream as a socket
+// delivers it. MessageFramer cuts it (in two chunks, split where the first byte says) and
+// decodes every message; Decode also gets the whole input as one message. Errors are values
+// here, so anything thrown, a crash or a sanitizer report is a bug. What decodes must encode
+// and decode again to the same kind of message.
+#include <cstddef>
+#include <cstdint>
+
+#include "Core/Geometry/InputError.h"
+#include "IGTL/MessageCodec.h"
+#include "IGTL/MessageFramer.h"
+
+namespace {
+
+void CheckRoundTrip(const emtrust::Message& message) {
+  emtrust::Bytes again;
+  try {
+    again = emtrust::Encode(message);
+  } catch (const emtrust::InputError&) {
+    return;  // e.g. a decoded STATUS whose text the encoder's own checks refuse
+  }
+  const emtrust::DecodeResult back = emtrust::Decode(again);
+  if (!back.ok() || back.message().index() != message.index()) __builtin_trap();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  emtrust::DecodeLimits limits;
+  limits.maxBodyBytes = 1 << 16;
+  const emtrust::DecodeResult whole = emtrust::Decode(data, size, limits);
+  if (whole.ok()) CheckRoundTrip(whole.message());
+
+  emtrust::MessageFramer framer(limits);
+  const std::size_t split = size == 0 ? 0 : data[0] % (size + 1);
+  framer.Append(data, split);
+  while (auto result = framer.Next()) {
+    if (result->ok()) CheckRoundTrip(result->message());
+  }
+  framer.Append(data + split, size - split);
+  while (auto result = framer.Next()) {
+    if (result->ok()) CheckRoundTrip(result->message());
+  }
+  return 0;
+}
