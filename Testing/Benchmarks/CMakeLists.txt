@@ -67,3 +67,10 @@ emtrust_add_benchmark(emtrust_ultrasound_calibration_benchmark
   SOURCES
     UltrasoundCalibrationBenchmark.cc
   DEPENDS emtrust_calibration emtrust_synthetic)
+
+# The online pipeline per tracking sample and per overlaid video frame; baselines: the bare
+# DistrustMonitor per sample, a memcpy of the frame.
+emtrust_add_benchmark(emtrust_online_pipeline_benchmark
+  SOURCES
+    OnlinePipelineBenchmark.cc
+  DEPENDS emtrust_online_rig)
