@@ -3,8 +3,6 @@
 // a PlusServer-style OpenIGTLink server over a recording or the live simulator
 // (ARCHITECTURE §4-5).
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -19,6 +17,7 @@
 #include "IO/Sequence/SequenceReader.h"
 #include "Simulation/Live/SimulatorSource.h"
 #include "Simulation/World/WorldConfigFile.h"
+#include "StopSignal.h"
 
 namespace emtrust::cli {
 namespace {
@@ -32,19 +31,6 @@ struct DevicesArguments {
   std::string scenario = "freehand";
   std::uint64_t seed = 1;
 };
-
-// Set from the signal handler; lock-free, so safe there.
-std::atomic<bool> stopRequested{false};
-
-void RequestStop(int) { stopRequested = true; }
-
-void InstallStopHandlers() {
-  struct sigaction action {};
-  action.sa_handler = RequestStop;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 // The simulator when the config describes it (a Device of Type="EMTrustSimulator") and no
 // recording is given.

@@ -80,3 +80,10 @@ emtrust_add_benchmark(emtrust_vision_correction_benchmark
   SOURCES
     VisionCorrectionBenchmark.cc
   DEPENDS emtrust_vision_correction emtrust_tip_scene)
+
+# The online pipeline per tracking sample and per overlaid video frame; baselines: the bare
+# DistrustMonitor per sample, a memcpy of the frame.
+emtrust_add_benchmark(emtrust_online_pipeline_benchmark
+  SOURCES
+    OnlinePipelineBenchmark.cc
+  DEPENDS emtrust_online_rig)

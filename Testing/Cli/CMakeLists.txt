@@ -38,3 +38,13 @@ target_compile_definitions(emtrust_ultrasound_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
   EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
 add_dependencies(emtrust_ultrasound_cli_test emtrust)
+
+# `emtrust run` between `emtrust devices` (killed, restarted) or a malformed upstream and
+# downstream clients; its recording after kill -9.
+emtrust_add_test(emtrust_run_cli_test
+  SOURCES
+    RunCliTest.cc
+  DEPENDS emtrust_igtl emtrust_sequence)
+target_compile_definitions(emtrust_run_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_run_cli_test emtrust)
