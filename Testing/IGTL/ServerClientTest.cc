@@ -4,7 +4,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "IGTL/IgtlClient.h"
@@ -93,6 +96,62 @@ TEST(IgtlServerClient, TenClientsEachReceiveAThousandTransformsAndTheImagesInOrd
     }
     EXPECT_EQ(client->stats().droppedMessages, 0u);
     EXPECT_EQ(client->stats().decodeErrors, 0u);
+  }
+  EXPECT_EQ(server.stats().droppedMessages, 0u);
+}
+
+// The load: 250 Hz tracking and 25 fps 720x576 RGB video, paced in real time for 2 s, to
+// 10 clients that each drain on their own thread as a host would. Keeping up means that no queue
+// on either side overflows (the server's holds 256 messages per client, about a second of this
+// stream) and that every client ends with every message, in order.
+TEST(IgtlServerClient, TenClientsKeepUpWith250HzTrackingAnd25FpsVideo) {
+  constexpr int kTransforms = 500, kTransformsPerFrame = 10;
+  constexpr int kFrames = kTransforms / kTransformsPerFrame;
+  IgtlServer server(AnyPort(256));
+  server.Start();
+  std::vector<std::unique_ptr<IgtlClient>> clients;
+  for (int c = 0; c < 10; ++c) {
+    clients.push_back(std::make_unique<IgtlClient>(ClientOf(server)));
+    clients.back()->Start();
+  }
+  ASSERT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 10; }, kWait));
+  std::vector<int> transforms(10, 0), frames(10, 0), outOfOrder(10, 0);
+  std::vector<std::thread> drains;
+  for (int c = 0; c < 10; ++c) {
+    drains.emplace_back([&, c] {
+      while (transforms[c] < kTransforms || frames[c] < kFrames) {
+        const auto message = clients[c]->Pop(kWait);
+        if (!message) return;
+        if (const auto* t = std::get_if<TransformMessage>(&*message)) {
+          outOfOrder[c] += std::abs(t->transform.translation().x() - transforms[c]) > 1e-3;
+          ++transforms[c];
+        } else {
+          const auto& image = std::get<ImageMessage>(*message);
+          outOfOrder[c] += image.pixels[0] != static_cast<std::uint8_t>(frames[c]);
+          ++frames[c];
+        }
+      }
+    });
+  }
+  ImageMessage video = Frame(720, 576, 0);
+  video.format = PixelFormat::kRgb8;
+  video.pixels.resize(720 * 576 * 3);
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < kTransforms; ++i) {
+    std::this_thread::sleep_until(start + std::chrono::microseconds(4000 * i));  // 250 Hz
+    server.Broadcast(Numbered(i));
+    if (i % kTransformsPerFrame == 0) {
+      std::fill(video.pixels.begin(), video.pixels.end(),
+                static_cast<std::uint8_t>(i / kTransformsPerFrame));
+      server.Broadcast(video);
+    }
+  }
+  for (std::thread& drain : drains) drain.join();
+  for (int c = 0; c < 10; ++c) {
+    EXPECT_EQ(transforms[c], kTransforms) << "client " << c;
+    EXPECT_EQ(frames[c], kFrames) << "client " << c;
+    EXPECT_EQ(outOfOrder[c], 0) << "client " << c;
+    EXPECT_EQ(clients[c]->stats().droppedMessages, 0u) << "client " << c;
   }
   EXPECT_EQ(server.stats().droppedMessages, 0u);
 }
