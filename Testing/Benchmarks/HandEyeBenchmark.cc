@@ -9,8 +9,8 @@
 #include <iostream>
 #include <opencv2/calib3d.hpp>
 
-#include "Support/HandEyeAccuracy.h"
 #include "Core/Calibration/HandEyeCalibration.h"
+#include "Support/HandEyeAccuracy.h"
 #include "Support/SyntheticSetup.h"
 
 namespace emtrust {
