@@ -22,6 +22,7 @@ add_dependencies(emtrust_temporal_cli_test emtrust)
 emtrust_add_test(emtrust_devices_cli_test
   SOURCES
     DevicesCliTest.cc
+    ChildProcess.cc
   DEPENDS emtrust_igtl emtrust_sequence emtrust_devices_testdata)
 target_compile_definitions(emtrust_devices_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
@@ -44,6 +45,7 @@ add_dependencies(emtrust_ultrasound_cli_test emtrust)
 emtrust_add_test(emtrust_run_cli_test
   SOURCES
     RunCliTest.cc
+    ChildProcess.cc
   DEPENDS emtrust_igtl emtrust_sequence)
 target_compile_definitions(emtrust_run_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")

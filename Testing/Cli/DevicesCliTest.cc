@@ -4,7 +4,6 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,11 +17,10 @@
 #include <set>
 #include <thread>
 
+#include "ChildProcess.h"
 #include "DeviceTestData.h"
 #include "IGTL/IgtlClient.h"
 #include "IO/Sequence/SequenceWriter.h"
-
-extern char** environ;
 
 namespace emtrust {
 namespace {
@@ -30,11 +28,6 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 constexpr milliseconds kWait{10000};
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 class DevicesCli : public ::testing::Test {
  protected:
@@ -44,57 +37,25 @@ class DevicesCli : public ::testing::Test {
     WriteSequence((folder_ / "small.igs.mha").string(), testing::SmallRecording(5));
   }
   void TearDown() override {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
+    process_.reset();
     fs::remove_all(folder_);
   }
   std::string File(const std::string& name) const { return (folder_ / name).string(); }
 
-  // Starts the binary with `arguments`, standard error into a file.
+  // Starts `emtrust devices` with `arguments`, standard error into a file.
   void Start(const std::vector<std::string>& arguments) {
-    std::vector<std::string> words = {EMTRUST_EXECUTABLE, "devices"};
+    std::vector<std::string> words = {"devices"};
     words.insert(words.end(), arguments.begin(), arguments.end());
-    std::vector<char*> argv;
-    for (auto& w : words) argv.push_back(w.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 2, File("stderr.txt").c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ASSERT_EQ(posix_spawn(&pid_, EMTRUST_EXECUTABLE, &actions, nullptr, argv.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&actions);
+    process_ = std::make_unique<testing::ChildProcess>(words, folder_ / "stderr.txt", kWait);
+    ASSERT_TRUE(process_->started());
   }
-  // The port from "listening on 127.0.0.1:PORT", 0 after the bound.
-  std::uint16_t WaitForPort() const {
-    const std::regex listening(R"(listening on 127\.0\.0\.1:(\d+))");
-    const auto deadline = std::chrono::steady_clock::now() + kWait;
-    while (std::chrono::steady_clock::now() < deadline) {
-      std::smatch match;
-      const std::string text = ReadAll(folder_ / "stderr.txt");
-      if (std::regex_search(text, match, listening)) return std::uint16_t(std::stoi(match[1]));
-      std::this_thread::sleep_for(milliseconds(10));
-    }
-    return 0;
-  }
-  // Waits for the exit status, -1 when it does not come within the bound.
-  int WaitForExit() {
-    const auto deadline = std::chrono::steady_clock::now() + kWait;
-    while (std::chrono::steady_clock::now() < deadline) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(milliseconds(10));
-    }
-    return -1;
-  }
-  std::string Errors() const { return ReadAll(folder_ / "stderr.txt"); }
+  std::uint16_t WaitForPort() const { return process_->Port(); }
+  int WaitForExit() { return process_->Wait(); }
+  bool Signal(int signal) const { return process_->Signal(signal); }
+  std::string Errors() const { return process_->Errors(); }
 
   fs::path folder_;
-  pid_t pid_ = -1;
+  std::unique_ptr<testing::ChildProcess> process_;
 };
 
 int RawConnect(std::uint16_t port) {
@@ -143,7 +104,7 @@ TEST_F(DevicesCli, ServesAReplayToAGoodClientDespiteBadOnesAndStopsOnSigterm) {
   EXPECT_EQ(Receive(good, all), all);
   EXPECT_EQ(good.stats().decodeErrors, 0u);
 
-  ASSERT_EQ(::kill(pid_, SIGTERM), 0);
+  ASSERT_TRUE(Signal(SIGTERM));
   EXPECT_EQ(WaitForExit(), 0) << Errors();
   EXPECT_NE(Errors().find("stopped after"), std::string::npos) << Errors();
   good.Stop();
@@ -164,7 +125,7 @@ TEST_F(DevicesCli, ServesTheConfiguredNamesAndComputedTransforms) {
   const std::set<std::string> served = {"ProbeToTracker", "ProbeToReference", "StylusToTracker",
                                         "Image_Reference"};
   EXPECT_EQ(Receive(client, served), served);
-  ASSERT_EQ(::kill(pid_, SIGINT), 0);
+  ASSERT_TRUE(Signal(SIGINT));
   EXPECT_EQ(WaitForExit(), 0) << Errors();
   client.Stop();
 }
@@ -251,7 +212,7 @@ TEST_F(DevicesCli, ServesTheLiveSimulatorEveryDeviceAtItsRate) {
   EXPECT_EQ(arrivals["Video_Video"].height, 576);
   EXPECT_EQ(arrivals["Video_Video"].format, PixelFormat::kRgb8);
   EXPECT_EQ(client.stats().decodeErrors, 0u);
-  ASSERT_EQ(::kill(pid_, SIGTERM), 0);
+  ASSERT_TRUE(Signal(SIGTERM));
   EXPECT_EQ(WaitForExit(), 0) << Errors();
   client.Stop();
 }

@@ -6,7 +6,6 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,11 +17,10 @@
 #include <set>
 #include <thread>
 
+#include "ChildProcess.h"
 #include "IGTL/IgtlClient.h"
 #include "IGTL/IgtlServer.h"
 #include "IO/Sequence/SequenceReader.h"
-
-extern char** environ;
 
 namespace emtrust {
 namespace {
@@ -31,67 +29,7 @@ namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 constexpr milliseconds kWait{20000};
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-// One child process of the `emtrust` binary, its standard error in a file.
-class Process {
- public:
-  Process(const std::vector<std::string>& arguments, fs::path errors) : errors_(std::move(errors)) {
-    std::vector<std::string> words = {EMTRUST_EXECUTABLE};
-    words.insert(words.end(), arguments.begin(), arguments.end());
-    std::vector<char*> argv;
-    for (auto& w : words) argv.push_back(w.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 2, errors_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
-    if (posix_spawn(&pid_, EMTRUST_EXECUTABLE, &actions, nullptr, argv.data(), environ) != 0) {
-      pid_ = -1;
-    }
-    posix_spawn_file_actions_destroy(&actions);
-  }
-  ~Process() { Kill(SIGKILL); }
-  void Kill(int signal) {
-    if (pid_ <= 0) return;
-    ::kill(pid_, signal);
-    ::waitpid(pid_, nullptr, 0);
-    pid_ = -1;
-  }
-  // Exit status, -1 when it does not exit within the bound.
-  int Wait() {
-    const auto deadline = std::chrono::steady_clock::now() + kWait;
-    while (pid_ > 0 && std::chrono::steady_clock::now() < deadline) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(milliseconds(10));
-    }
-    return -1;
-  }
-  // The port of "listening on 127.0.0.1:PORT", 0 after the bound.
-  std::uint16_t Port() const {
-    const std::regex listening(R"(listening on 127\.0\.0\.1:(\d+))");
-    const auto deadline = std::chrono::steady_clock::now() + kWait;
-    while (std::chrono::steady_clock::now() < deadline) {
-      std::smatch match;
-      const std::string text = Errors();
-      if (std::regex_search(text, match, listening)) return std::uint16_t(std::stoi(match[1]));
-      std::this_thread::sleep_for(milliseconds(10));
-    }
-    return 0;
-  }
-  std::string Errors() const { return ReadAll(errors_); }
-
- private:
-  fs::path errors_;
-  pid_t pid_ = -1;
-};
+using Process = testing::ChildProcess;
 
 std::string StateOf(const std::string& json) {
   std::smatch match;
