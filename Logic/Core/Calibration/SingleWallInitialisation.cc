@@ -1,6 +1,6 @@
 #include "Core/Calibration/SingleWallInitialisation.h"
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -103,24 +103,31 @@ std::optional<SingleWallStart> InitialiseSingleWall(
     *reason = "fewer than 16 observations for the linear start";
     return std::nullopt;
   }
-  Eigen::MatrixXd equations(rows, kUnknowns);
-  Eigen::Index row = 0;
+  // The normal matrix AᵀA instead of an SVD of A: its size does not grow with the data, and
+  // the null vector's accuracy (machine epsilon over the relative eigenvalue gap, ~1e-11 here
+  // after scaling) is far finer than any start needs.
+  Eigen::Matrix<double, kUnknowns, kUnknowns> normal =
+      Eigen::Matrix<double, kUnknowns, kUnknowns>::Zero();
   for (const SingleWallObservation& o : observations) {
     const Eigen::Matrix3d rotation = o.tipToReference.linear();
     const Eigen::Vector3d position = o.tipToReference.translation() / scaling.length;
-    equations.row(row++) = EquationRow(rotation, position, o.first_px / scaling.pixel);
-    equations.row(row++) = EquationRow(rotation, position, o.last_px / scaling.pixel);
+    for (const Eigen::Vector2d& pixel : {o.first_px, o.last_px}) {
+      const Eigen::Matrix<double, 1, kUnknowns> row =
+          EquationRow(rotation, position, pixel / scaling.pixel);
+      normal.selfadjointView<Eigen::Lower>().rankUpdate(row.transpose());
+    }
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(equations, Eigen::ComputeThinV);
-  const Eigen::VectorXd& singular = svd.singularValues();
-  const double smallest = singular(kUnknowns - 1), next = singular(kUnknowns - 2);
-  if (!(next > kMinimumNullSpaceGap * smallest) || !(next > 1e-12 * singular(0))) {
-    *reason =
-        "the poses do not determine the calibration (the linear system has a null space "
-        "of more than one dimension): tilt and turn the probe more against the wall";
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kUnknowns, kUnknowns>> eigen(
+      normal.selfadjointView<Eigen::Lower>());
+  // Eigenvalues ascending; singular values of A are their square roots.
+  const Eigen::VectorXd singular = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  const double smallest = singular(0), next = singular(1);
+  if (!(next > kMinimumNullSpaceGap * smallest) || !(next > 1e-12 * singular(kUnknowns - 1))) {
+    *reason = "the poses do not determine the calibration (the linear system has a null space "
+              "of more than one dimension): tilt and turn the probe more against the wall";
     return std::nullopt;
   }
-  return Factorise(svd.matrixV().col(kUnknowns - 1), scaling, reason);
+  return Factorise(eigen.eigenvectors().col(0), scaling, reason);
 }
 
 double MedianWallDistance_mm(const std::vector<SingleWallObservation>& observations,
