@@ -31,8 +31,10 @@ struct OnlineSettings {
   std::optional<CameraModel> camera;
   double staleLimit_s = 0.25;          // a needed stream silent for longer makes the state UNKNOWN
   double staleReportInterval_s = 0.1;  // how often UNKNOWN is repeated while a stream is stale
-  std::string ultrasoundImageName = "Image";  // upstream IMAGE device names
-  std::string videoImageName = "Video";
+  // Upstream IMAGE device names, as PlusServer names an image (<Name>_<EmbeddedTransformToFrame>)
+  // and as every device set in PlusConfig/ serves the B-scan and the laparoscope video.
+  std::string ultrasoundImageName = "Image_Image";
+  std::string videoImageName = "Video_Video";
   OverlayOptions overlay;
 };
 

@@ -27,8 +27,8 @@ struct RunArguments {
   std::string record;
   std::string address = "127.0.0.1";
   double staleLimit_s = 0.25;
-  std::string ultrasoundName = "Image";
-  std::string videoName = "Video";
+  std::string ultrasoundName = OnlineSettings{}.ultrasoundImageName;
+  std::string videoName = OnlineSettings{}.videoImageName;
   std::uint64_t maxBodyBytes = 64u << 20;
 };
 

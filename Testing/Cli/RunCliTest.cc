@@ -175,7 +175,7 @@ TEST_F(RunCli, MalformedInputFromEitherSideIsSkippedOrClosedNeverACrash) {
   Bytes unknown = Encode(unknownType);
   std::memcpy(unknown.data() + 2, "NOTATYPE\0\0\0\0", 12);
   ImageMessage image;
-  image.deviceName = "Image";
+  image.deviceName = "Image_Image";
   image.width = 4;
   image.height = 4;
   image.pixels.assign(16, 7);
