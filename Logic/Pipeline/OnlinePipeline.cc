@@ -15,6 +15,7 @@ constexpr double kNever = -std::numeric_limits<double>::infinity();
 // this (host clock) after its shaft sample is not waited for.
 constexpr double kTipWait_s = 0.02;
 constexpr const char* kLapBodyToTracker = "LapBodyToTracker";
+constexpr const char* kTelescopeToTracker = "TelescopeToTracker";
 constexpr const char* kStreamNames[] = {names::kShaftToEmTracker, names::kShaftBodyToTracker,
                                         names::kEmBodyToTracker};
 
@@ -25,6 +26,7 @@ OnlinePipeline::OnlinePipeline(OnlineSettings settings, SceneSink* sink)
       sink_(sink),
       monitor_(settings_.distrust),
       lapBodyToTracker_(512, settings_.distrust.opticalTimeOffset_s),
+      telescopeToTracker_(512, settings_.distrust.opticalTimeOffset_s),
       selectedTipToTracker_(512, 0.0),
       lastEmTime_s_(kNever),
       lastStaleReport_s_(kNever) {
@@ -55,6 +57,8 @@ void OnlinePipeline::OnTransform(const TransformMessage& message, double now_s) 
     accepted = monitor_.AddEmBodyToTracker(t, message.transform, TransformStatus::kOk);
   } else if (name == kLapBodyToTracker) {
     accepted = lapBodyToTracker_.Add(t, message.transform, TransformStatus::kOk);
+  } else if (name == kTelescopeToTracker) {
+    accepted = telescopeToTracker_.Add(t, message.transform, TransformStatus::kOk);
   } else if (name == names::kShaftToEmTracker || name == names::kTipToEmTracker) {
     OnEmTransform(name == names::kShaftToEmTracker, t + settings_.emTimeOffset_s, message.transform,
                   now_s);

@@ -97,6 +97,7 @@ class OnlinePipeline {
   void OnEmTransform(bool shaft, double time_s, const Rigid3& pose, double now_s);
   void OnUltrasound(const ImageMessage& message);
   void OnVideo(const ImageMessage& message, double now_s);
+  Rigid3 CameraToLapBodyAt(double time_s, const Rigid3& lapBodyToTracker) const;
   void EvaluatePending(double now_s);
   void Publish(const SampleResult& result);
   bool Stale(double now_s, char* reason, std::size_t size) const;
@@ -108,6 +109,7 @@ class OnlinePipeline {
   SceneSink* sink_;
   DistrustMonitor monitor_;
   PoseTrack lapBodyToTracker_;
+  PoseTrack telescopeToTracker_;
   PoseTrack selectedTipToTracker_;  // common time base: the tip shown, per EM sample
   std::optional<BScanOverlay> overlay_;
   VisionCorrection vision_;

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "Pipeline/OnlinePipeline.h"
+#include "Vision/TelescopeRotation.h"
 
 namespace emtrust {
 
@@ -74,6 +75,16 @@ bool OnlinePipeline::CopyVideoFrame(const ImageMessage& message) {
   return true;
 }
 
+// CameraToLapBody at the telescope's turn at `time_s` when the calibration has the Telescope
+// body's reference pose and the body is tracked, else as calibrated.
+Rigid3 OnlinePipeline::CameraToLapBodyAt(double time_s, const Rigid3& lapBodyToTracker) const {
+  if (!settings_.telescopeToLapBody) return *settings_.cameraToLapBody;
+  const AlignedPose telescope = telescopeToTracker_.At(time_s, settings_.distrust.maxPoseGap_s);
+  if (!telescope.ok()) return *settings_.cameraToLapBody;
+  return emtrust::CameraToLapBodyAt({*settings_.cameraToLapBody, *settings_.telescopeToLapBody},
+                                    lapBodyToTracker.inverse() * telescope.pose);
+}
+
 void OnlinePipeline::OnVideo(const ImageMessage& message, double now_s) {
   if (!CopyVideoFrame(message)) {
     ++skippedMessages_;
@@ -82,7 +93,7 @@ void OnlinePipeline::OnVideo(const ImageMessage& message, double now_s) {
   const double time_s = message.timestamp_s + settings_.videoTimeOffset_s;
   const AlignedPose lap = lapBodyToTracker_.At(time_s, settings_.distrust.maxPoseGap_s);
   if (overlay_ && lap.ok()) {
-    const Rigid3 cameraToTracker = lap.pose * *settings_.cameraToLapBody;
+    const Rigid3 cameraToTracker = lap.pose * CameraToLapBodyAt(time_s, lap.pose);
     char reason[sizeof latest_.reason];
     const bool stale = Stale(now_s, reason, sizeof reason);
     TrustState state = stale ? TrustState::kUnknown : bscan_.state;

@@ -20,6 +20,7 @@ OnlineSettings ReadOnlineSettings(const PlusConfiguration& configuration,
         ScaledImagePose::FromMatrix(*calibration.imageToTip, source + ": ImageToTip");
   }
   settings.cameraToLapBody = calibration.cameraToLapBody;
+  settings.telescopeToLapBody = calibration.telescopeToLapBody;
   if (calibration.camera) {
     const CameraIntrinsics& c = *calibration.camera;
     const LensDistortion distortion{c.distortion[0], c.distortion[1], c.distortion[2],

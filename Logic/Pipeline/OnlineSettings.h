@@ -28,6 +28,9 @@ struct OnlineSettings {
   double videoTimeOffset_s = 0.0;
   std::optional<ScaledImagePose> imageToTip;  // without it no ImageToTracker nor overlay
   std::optional<Rigid3> cameraToLapBody;      // without it (or the camera) no overlay
+  // The Telescope body's pose at camera calibration: with it, the camera follows the oblique
+  // telescope's turn (TelescopeRotation.h), read from TelescopeToTracker.
+  std::optional<Rigid3> telescopeToLapBody;
   std::optional<CameraModel> camera;
   double staleLimit_s = 0.25;          // a needed stream silent for longer makes the state UNKNOWN
   double staleReportInterval_s = 0.1;  // how often UNKNOWN is repeated while a stream is stale

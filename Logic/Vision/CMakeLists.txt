@@ -6,6 +6,7 @@ emtrust_add_library(emtrust_vision
     CameraModel.cc
     PointTarget.cc
     ReflectorLine.cc
+    TelescopeRotation.cc
   DEPENDS emtrust_geometry)
 target_compile_options(emtrust_vision PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 
@@ -20,11 +21,10 @@ emtrust_add_library(emtrust_vision_correction
 target_include_directories(emtrust_vision_correction SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_options(emtrust_vision_correction PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 
-# Camera calibration: intrinsics from chessboard or circle-grid views (OpenCV), CameraToLapBody by
-# the project's hand-eye solver, and the telescope's rotation.
+# Camera calibration: intrinsics from chessboard or circle-grid views (OpenCV) and CameraToLapBody
+# by the project's hand-eye solver (the telescope's rotation is in emtrust_vision).
 emtrust_add_library(emtrust_camera_calibration
   SOURCES
     CameraCalibration.cc
-    TelescopeRotation.cc
   DEPENDS emtrust_vision emtrust_calibration ${OpenCV_LIBS})
 target_include_directories(emtrust_camera_calibration SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -170,6 +170,29 @@ TEST_F(OverlayTest, TheBScanIsBlendedWhereTheCameraSeesItAndOutlinedGreenWhenOk)
   EXPECT_EQ(CountColour(overlay, 230, 0, 0), 0);
 }
 
+// The oblique telescope turned by 0.5 rad from its calibration pose: the B-scan is drawn where the
+// turned camera sees it, and a pipeline that kept the calibrated camera would miss it.
+TEST_F(OverlayTest, TheCameraFollowsTheTelescopesTurn) {
+  Rigid3 telescopeAtCalibration = Rigid3::Identity();
+  telescopeAtCalibration.translation() = Eigen::Vector3d(0.0, 30.0, 60.0);
+  rig_.settings.telescopeToLapBody = telescopeAtCalibration;
+  rig_.telescopeTurn.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).matrix();
+  rig_.telescopeTurn.translation() =
+      Eigen::Vector3d(0, -40, 0) - rig_.telescopeTurn.linear() * Eigen::Vector3d(0, -40, 0);
+  const PixelPoint centre = Expected(49.5, 39.5);
+  const std::uint8_t blended = static_cast<std::uint8_t>((40 * 102 + 255 * 154) >> 8);
+  EXPECT_EQ(PixelAt(Render(0.2, 0.2), centre.x_px, centre.y_px)[0], blended);
+
+  OnlineSettings withoutTelescope = rig_.settings;
+  withoutTelescope.telescopeToLapBody.reset();
+  SceneRecord scene;
+  OnlinePipeline pipeline(withoutTelescope, &scene);
+  Feed(pipeline, rig_, 0.0, 0.2);
+  pipeline.OnMessage(rig_.BScan(0.2 - kSample_s), 0.2);
+  pipeline.OnMessage(rig_.VideoFrame(0.2 - kSample_s), 0.2);
+  EXPECT_EQ(PixelAt(scene.images.at("Overlay"), centre.x_px, centre.y_px)[0], 40);
+}
+
 TEST_F(OverlayTest, LensDistortionBendsTheEdgesAsTheCameraModelDoes) {
   // The top edge 30 mm above the optical axis at 60 mm, where the barrel distortion shows.
   rig_.imageToCamera.translation() = Eigen::Vector3d(-20.0, -30.0, 60.0);

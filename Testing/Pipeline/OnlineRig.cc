@@ -1,5 +1,7 @@
 #include "Pipeline/OnlineRig.h"
 
+#include "Vision/TelescopeRotation.h"
+
 namespace emtrust::testing {
 
 namespace {
@@ -44,13 +46,26 @@ std::vector<Message> OnlineRig::TrackingSample(double time_s) const {
   // The EM device stamps its samples late: what it sends now was measured emLatency_s ago.
   const Rigid3 measured = emError * TrueShaftToEmTracker(time_s - emLatency_s);
   const Rigid3 imageToTracker = TrueTipToTracker(time_s) * settings.imageToTip->imageToTip;
+  Rigid3 cameraToLapBody = *settings.cameraToLapBody;
+  Rigid3 telescopeToLapBody = Rigid3::Identity();
+  if (settings.telescopeToLapBody) {
+    telescopeToLapBody = telescopeTurn * *settings.telescopeToLapBody;
+    cameraToLapBody =
+        CameraToLapBodyAt({cameraToLapBody, *settings.telescopeToLapBody}, telescopeToLapBody);
+  }
   const Rigid3 lapBodyToTracker =
-      imageToTracker * imageToCamera.inverse() * settings.cameraToLapBody->inverse();
-  return {TransformMessage{"ShaftBodyToTracker", station.shaftBodyToTracker, time_s},
-          TransformMessage{"EmBodyToTracker", station.emBodyToTracker, time_s},
-          TransformMessage{"LapBodyToTracker", lapBodyToTracker, time_s},
-          TransformMessage{"ShaftToEmTracker", measured, time_s},
-          TransformMessage{"TipToEmTracker", measured * setup.tipToShaft, time_s}};
+      imageToTracker * imageToCamera.inverse() * cameraToLapBody.inverse();
+  std::vector<Message> messages = {
+      TransformMessage{"ShaftBodyToTracker", station.shaftBodyToTracker, time_s},
+      TransformMessage{"EmBodyToTracker", station.emBodyToTracker, time_s},
+      TransformMessage{"LapBodyToTracker", lapBodyToTracker, time_s},
+      TransformMessage{"ShaftToEmTracker", measured, time_s},
+      TransformMessage{"TipToEmTracker", measured * setup.tipToShaft, time_s}};
+  if (settings.telescopeToLapBody) {
+    messages.push_back(
+        TransformMessage{"TelescopeToTracker", lapBodyToTracker * telescopeToLapBody, time_s});
+  }
+  return messages;
 }
 
 ImageMessage OnlineRig::BScan(double time_s, int width, int height, std::uint8_t gray) const {

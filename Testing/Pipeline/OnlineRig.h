@@ -22,6 +22,10 @@ struct OnlineRig {
   double speed_mm_s = 100.0;
   double emLatency_s = 0.0;  // of the EM timestamps (settings.emTimeOffset_s = −latency undoes it)
   Rigid3 emError = Rigid3::Identity();  // applied to both EM sensors, as a field distortion would
+  // With settings.telescopeToLapBody set: the telescope turned from that calibration pose by this
+  // rotation (about the telescope axis), the camera following it (TelescopeRotation.h), and
+  // TelescopeToTracker sent with the tracking.
+  Rigid3 telescopeTurn = Rigid3::Identity();
 
   Rigid3 TrueShaftToEmTracker(double time_s) const;
   Rigid3 TrueTipToTracker(double time_s) const;

@@ -44,6 +44,7 @@ EMTrustCalibration TrueCalibration(const WorldConfig& config, double falseAlarmR
   calibration.tipAxisDirection = axis.direction;
   calibration.imageToTip = config.ultrasound.ImageToTip();
   calibration.cameraToLapBody = config.laparoscope.cameraToLapBody;
+  calibration.telescopeToLapBody = config.laparoscope.telescopeToLapBody;  // the angle-0 reference
   CameraIntrinsics camera;
   camera.width_px = config.laparoscope.width_px;
   camera.height_px = config.laparoscope.height_px;
