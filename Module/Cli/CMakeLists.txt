@@ -20,6 +20,7 @@ target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(emtrust PRIVATE emtrust_devices emtrust_live emtrust_pipeline emtrust_calibration
                                       emtrust_plusconfig emtrust_sequence emtrust_temporal
                                       emtrust_world emtrust_vision emtrust_camera_calibration
+                                      emtrust_vision_correction
                                       opencv_imgcodecs CLI11::CLI11
                                       emtrust_warnings)
 # The simulator's device-set file in the source tree, the default of `emtrust simulate --config`.

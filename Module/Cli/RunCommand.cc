@@ -11,11 +11,13 @@
 #include "Core/Geometry/InputError.h"
 #include "IGTL/IgtlClient.h"
 #include "IGTL/IgtlServer.h"
+#include "IO/Config/CalibrationFile.h"
 #include "IO/Config/PlusConfiguration.h"
 #include "Pipeline/IgtlSceneSink.h"
 #include "Pipeline/MessageRecorder.h"
 #include "Pipeline/OnlinePipeline.h"
 #include "StopSignal.h"
+#include "Vision/VisionCorrection.h"
 
 namespace emtrust::cli {
 namespace {
@@ -107,6 +109,28 @@ OnlineSettings Settings(const RunArguments& arguments) {
   return settings;
 }
 
+// The paper's vision-based correction as the pipeline's hook, when the calibration has what it
+// needs (the tip axis and the camera): run on the frames that arrive while the tip is DISTORTED.
+void PlugVisionCorrection(const RunArguments& arguments, const OnlineSettings& settings,
+                          OnlinePipeline* pipeline) {
+  const EMTrustCalibration calibration =
+      ReadCalibration(PlusConfiguration::Load(arguments.calibration));
+  if (!settings.camera || !calibration.tipAxisBase_mm || !calibration.tipAxisDirection) {
+    std::fprintf(stderr, "emtrust run: no vision-based correction (the calibration lacks the %s)\n",
+                 settings.camera ? "tip axis" : "camera");
+    return;
+  }
+  auto corrector = std::make_shared<VisionCorrector>(*settings.camera, *calibration.tipAxisBase_mm,
+                                                     *calibration.tipAxisDirection);
+  pipeline->SetVisionCorrection([corrector](const VisionFrame& frame) -> std::optional<Rigid3> {
+    if (!frame.latest->hasTip) return std::nullopt;
+    const VisionCorrectionResult& result =
+        corrector->Correct(*frame.frame, frame.cameraToTracker, frame.latest->tipToTracker);
+    if (!result.corrected()) return std::nullopt;
+    return result.tipVisionToTracker;
+  });
+}
+
 void Run(const RunArguments& arguments) {
   IgtlClientOptions upstream;
   ParseUpstream(arguments.upstream, &upstream);
@@ -119,7 +143,9 @@ void Run(const RunArguments& arguments) {
   downstream.limits.maxBodyBytes = arguments.maxBodyBytes;
   IgtlServer server(downstream);
   IgtlSceneSink sink([&server](const Message& message) { server.Broadcast(message); });
-  OnlinePipeline pipeline(Settings(arguments), &sink);
+  const OnlineSettings settings = Settings(arguments);
+  OnlinePipeline pipeline(settings, &sink);
+  PlugVisionCorrection(arguments, settings, &pipeline);
   std::unique_ptr<MessageRecorder> recorder;
   if (!arguments.record.empty()) recorder = std::make_unique<MessageRecorder>(arguments.record);
 
