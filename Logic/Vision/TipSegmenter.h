@@ -9,13 +9,24 @@
 
 namespace emtrust {
 
-// A rectangle of pixels, [x, x + width) × [y, y + height).
-struct PixelRect {
-  int x = 0;
-  int y = 0;
-  int width = 0;
-  int height = 0;
-  bool empty() const { return width <= 0 || height <= 0; }
+// A parallelogram of the undistorted image laid along the predicted tip, resampled into a
+// rectangle: its pixel (s, t), 0 ≤ s < length, 0 ≤ t < width, is the undistorted pixel
+// origin + s · step + t · across (`across` a unit vector, `step` of any direction).
+struct PixelStrip {
+  PixelPoint origin;
+  double stepX = 1.0;
+  double stepY = 0.0;
+  double acrossX = 0.0;
+  double acrossY = 1.0;
+  int length_px = 0;
+  int width_px = 0;
+
+  bool empty() const { return length_px <= 0 || width_px <= 0; }
+  double area_px2() const { return double(length_px) * double(width_px); }
+  PixelPoint At(double s_px, double t_px) const {
+    return PixelPoint{origin.x_px + s_px * stepX + t_px * acrossX,
+                      origin.y_px + s_px * stepY + t_px * acrossY};
+  }
 };
 
 // Edge and line detection parameters ("Line Detection": Canny, then the probabilistic Hough
@@ -31,31 +42,37 @@ struct SegmentationOptions {
   double maxSegmentGap_px = 6.0;
 };
 
-// Line segments of the undistorted laparoscope image inside a region of interest. The
-// undistortion maps of the whole frame are built once; per frame only the region is resampled
-// (cv::remap through the maps' sub-rectangle, which are absolute source coordinates), turned to
-// grey, and fed to Canny and HoughLinesP. Every buffer lives here and is reused, so a stream of
-// frames allocates nothing once the largest region has been seen.
+// Line segments of the undistorted laparoscope image inside a strip along the predicted tip.
+// Per frame only the distorted pixels the strip draws from are turned grey (one channel is then
+// resampled, not three); a map from each strip pixel to its distorted source pixel (the lens
+// model, evaluated exactly) undistorts and straightens the strip in one cv::remap, and Canny
+// and HoughLinesP run on it. Only the strip is processed, not the bounding box of a tip lying
+// across the image, which is several times larger. The buffers are views into storage that only
+// grows, so a stream of frames allocates nothing of ours once the largest strip has been seen.
 class TipSegmenter {
  public:
   explicit TipSegmenter(const CameraModel& camera);
 
   const CameraModel& camera() const { return camera_; }
 
-  // Segments of `roi` (undistorted pixels, clipped to the image) in undistorted pixels of the
-  // whole image. `frame` has the camera's size, bytes red, green, blue.
-  void Segment(const Rgb8Image& frame, const PixelRect& roi, const SegmentationOptions& options,
+  // Segments of `strip` in undistorted pixels of the whole image. `frame` has the camera's size,
+  // bytes red, green, blue. Strip pixels whose source lies outside the frame repeat its border.
+  void Segment(const Rgb8Image& frame, const PixelStrip& strip, const SegmentationOptions& options,
                std::vector<ImageSegment>* segments);
 
-  // The grey undistorted region of the last Segment call and its edges (for figures).
+  // The grey undistorted strip of the last Segment call and its edges (for figures).
   const cv::Mat& lastGrey() const { return grey_; }
   const cv::Mat& lastEdges() const { return edges_; }
 
  private:
+  // Fills map_ with the distorted source pixel of every strip pixel; returns their bounding box
+  // clipped to the frame (empty when the strip draws nothing from it).
+  cv::Rect MapStrip(const PixelStrip& strip);
+
   CameraModel camera_;
-  cv::Mat mapFixed_;     // CV_16SC2: integer source pixel, per undistorted pixel
-  cv::Mat mapFraction_;  // CV_16UC1: its interpolation table index
-  cv::Mat undistorted_;
+  std::vector<unsigned char> mapStorage_, sourceStorage_, greyStorage_, edgeStorage_;
+  cv::Mat map_;     // CV_32FC2: source pixel in the grey source box, per strip pixel
+  cv::Mat source_;  // grey frame pixels inside the box the strip draws from
   cv::Mat grey_;
   cv::Mat edges_;
   std::vector<cv::Vec4i> lines_;

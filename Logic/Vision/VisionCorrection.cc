@@ -46,35 +46,55 @@ VisionCorrector::VisionCorrector(const CameraModel& camera, const Eigen::Vector3
       tipAxisDirection_(tipAxisDirection.normalized()),
       options_(options) {}
 
-// The bounding box, in undistorted pixels, of the tip's straight part widened by its radius
-// and the margin, sampled along the axis (the widening is in millimetres at each point's depth).
-// Empty when no sampled point lies in front of the camera or the box misses the image.
-PixelRect VisionCorrector::RegionOfInterest(const CameraTipAxis& axis) const {
+// The strip of undistorted pixels along the projected axis (a straight line: the pinhole
+// projection of one) of the tip's straight part in view, reaching across it by the tip's radius
+// and the margin at the nearest sampled depth. Along the axis it reaches past the last samples
+// in view by the radius only: an EM error along the axis slides the edges along their own lines,
+// which shortens the segments but does not move them. The strip is sheared so that the edges
+// cross its rows at kEdgeSlope: edges that run along the pixel rows come out of Canny and
+// HoughLinesP as long stairs whose end points tilt the segments by ~0.4° (measured on rendered
+// frames), at ten degrees they do not. Empty when the axis is not in view.
+PixelStrip VisionCorrector::RegionOfInterest(const CameraTipAxis& axis) const {
   const CameraModel& camera = segmenter_.camera();
-  const double reach_mm = 0.5 * options_.selection.tipDiameter_mm + options_.roiMargin_mm;
+  const double radius_mm = 0.5 * options_.selection.tipDiameter_mm;
+  const double focal_px = std::max(camera.fx_px(), camera.fy_px());
   constexpr int kSamples = 16;
-  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
-  bool axisInImage = false;
+  Eigen::Vector2d first, last;
+  double nearest_mm = 1e300;
+  int count = 0;
   for (int k = 0; k <= kSamples; ++k) {
     const Eigen::Vector3d p =
         axis.base_mm + (options_.tipLength_mm * k / kSamples) * axis.direction;
     if (p.z() < options_.minDepth_mm) continue;
-    const PixelPoint centre = camera.UndistortedPixel({p.x() / p.z(), p.y() / p.z()});
-    const double reachU_px = camera.fx_px() * reach_mm / p.z();
-    const double reachV_px = camera.fy_px() * reach_mm / p.z();
-    u0 = std::min(u0, centre.x_px - reachU_px);
-    u1 = std::max(u1, centre.x_px + reachU_px);
-    v0 = std::min(v0, centre.y_px - reachV_px);
-    v1 = std::max(v1, centre.y_px + reachV_px);
-    axisInImage = axisInImage || (centre.x_px >= 0.0 && centre.x_px < camera.width_px() &&
-                                  centre.y_px >= 0.0 && centre.y_px < camera.height_px());
+    const PixelPoint c = camera.UndistortedPixel({p.x() / p.z(), p.y() / p.z()});
+    if (c.x_px < 0.0 || c.x_px >= camera.width_px() || c.y_px < 0.0 ||
+        c.y_px >= camera.height_px()) {
+      continue;
+    }
+    if (count++ == 0) first = Eigen::Vector2d(c.x_px, c.y_px);
+    last = Eigen::Vector2d(c.x_px, c.y_px);
+    nearest_mm = std::min(nearest_mm, p.z());
   }
-  if (!axisInImage) return PixelRect{};
-  const int x0 = std::max(0, int(std::floor(u0)));
-  const int y0 = std::max(0, int(std::floor(v0)));
-  const int x1 = std::min(camera.width_px(), int(std::ceil(u1)) + 1);
-  const int y1 = std::min(camera.height_px(), int(std::ceil(v1)) + 1);
-  return PixelRect{x0, y0, x1 - x0, y1 - y0};
+  if (count == 0) return PixelStrip{};
+  // An axis seen end-on projects to a point: any orientation will do.
+  const Eigen::Vector2d along =
+      (last - first).norm() > 1.0 ? (last - first).normalized() : Eigen::Vector2d::UnitX();
+  const Eigen::Vector2d across(-along.y(), along.x());
+  const double reachAlong_px = focal_px * radius_mm / nearest_mm;
+  const double reachAcross_px = focal_px * (radius_mm + options_.roiMargin_mm) / nearest_mm;
+  constexpr double kEdgeSlope = 0.18;  // tan 10°
+  const double length_px = (last - first).norm() + 2.0 * reachAlong_px;
+  const Eigen::Vector2d step = along - kEdgeSlope * across;
+  const Eigen::Vector2d origin = first - reachAlong_px * along - reachAcross_px * across;
+  PixelStrip strip;
+  strip.origin = PixelPoint{origin.x(), origin.y()};
+  strip.stepX = step.x();
+  strip.stepY = step.y();
+  strip.acrossX = across.x();
+  strip.acrossY = across.y();
+  strip.length_px = int(std::ceil(length_px));
+  strip.width_px = int(std::ceil(2.0 * reachAcross_px + kEdgeSlope * length_px));
+  return strip;
 }
 
 const VisionCorrectionResult& VisionCorrector::Correct(const Rgb8Image& frame,

@@ -17,7 +17,7 @@ struct VisionCorrectionOptions {
   // The region of interest holds the tip as predicted by EM widened by this much on every side
   // (beyond its radius): the lateral EM error the search allows for. The paper's errors in a
   // distorted field average 10 mm; d_thresh (30 mm) is the most that could ever be accepted.
-  double roiMargin_mm = 15.0;
+  double roiMargin_mm = 10.0;
   double minDepth_mm = 5.0;  // axis points nearer the lens than this are not projected
 };
 
@@ -36,7 +36,7 @@ struct VisionCorrectionResult {
   Rigid3 tipVisionToTracker = Rigid3::Identity();  // valid when corrected()
   Rigid3 correctionInCamera = Rigid3::Identity();  // maps the EM pose to the corrected one
   CameraTipAxis measuredAxis;                      // b_C, d_C (eq. 6–7)
-  PixelRect roi;                                   // undistorted pixels
+  PixelStrip roi;                                  // undistorted pixels
   bool corrected() const { return status == VisionCorrectionStatus::kCorrected; }
 };
 
@@ -64,7 +64,7 @@ class VisionCorrector {
   const VisionCorrectionOptions& options() const { return options_; }
 
  private:
-  PixelRect RegionOfInterest(const CameraTipAxis& axis) const;
+  PixelStrip RegionOfInterest(const CameraTipAxis& axis) const;
 
   TipSegmenter segmenter_;
   Eigen::Vector3d tipAxisBase_mm_;
