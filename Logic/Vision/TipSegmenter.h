@@ -11,7 +11,7 @@ namespace emtrust {
 
 // A parallelogram of the undistorted image laid along the predicted tip, resampled into a
 // rectangle: its pixel (s, t), 0 ≤ s < length, 0 ≤ t < width, is the undistorted pixel
-// origin + s · step + t · across (`across` a unit vector, `step` of any direction).
+// origin + s · step + t · across (two vectors, neither of them necessarily a unit).
 struct PixelStrip {
   PixelPoint origin;
   double stepX = 1.0;
@@ -22,7 +22,7 @@ struct PixelStrip {
   int width_px = 0;
 
   bool empty() const { return length_px <= 0 || width_px <= 0; }
-  double area_px2() const { return double(length_px) * double(width_px); }
+  double pixelCount() const { return double(length_px) * double(width_px); }
   PixelPoint At(double s_px, double t_px) const {
     return PixelPoint{origin.x_px + s_px * stepX + t_px * acrossX,
                       origin.y_px + s_px * stepY + t_px * acrossY};

@@ -53,7 +53,8 @@ VisionCorrector::VisionCorrector(const CameraModel& camera, const Eigen::Vector3
 // which shortens the segments but does not move them. The strip is sheared so that the edges
 // cross its rows at kEdgeSlope: edges that run along the pixel rows come out of Canny and
 // HoughLinesP as long stairs whose end points tilt the segments by ~0.4° (measured on rendered
-// frames), at ten degrees they do not. Empty when the axis is not in view.
+// frames), at ten degrees they do not. Its pixels may be coarser than the image's
+// (maxRegionFocal_px). Empty when the axis is not in view.
 PixelStrip VisionCorrector::RegionOfInterest(const CameraTipAxis& axis) const {
   const CameraModel& camera = segmenter_.camera();
   const double radius_mm = 0.5 * options_.selection.tipDiameter_mm;
@@ -83,17 +84,18 @@ PixelStrip VisionCorrector::RegionOfInterest(const CameraTipAxis& axis) const {
   const double reachAlong_px = focal_px * radius_mm / nearest_mm;
   const double reachAcross_px = focal_px * (radius_mm + options_.roiMargin_mm) / nearest_mm;
   constexpr double kEdgeSlope = 0.18;  // tan 10°
+  const double pitch_px = std::max(1.0, focal_px / options_.maxRegionFocal_px);
   const double length_px = (last - first).norm() + 2.0 * reachAlong_px;
-  const Eigen::Vector2d step = along - kEdgeSlope * across;
+  const Eigen::Vector2d step = pitch_px * (along - kEdgeSlope * across);
   const Eigen::Vector2d origin = first - reachAlong_px * along - reachAcross_px * across;
   PixelStrip strip;
   strip.origin = PixelPoint{origin.x(), origin.y()};
   strip.stepX = step.x();
   strip.stepY = step.y();
-  strip.acrossX = across.x();
-  strip.acrossY = across.y();
-  strip.length_px = int(std::ceil(length_px));
-  strip.width_px = int(std::ceil(2.0 * reachAcross_px + kEdgeSlope * length_px));
+  strip.acrossX = pitch_px * across.x();
+  strip.acrossY = pitch_px * across.y();
+  strip.length_px = int(std::ceil(length_px / pitch_px));
+  strip.width_px = int(std::ceil((2.0 * reachAcross_px + kEdgeSlope * length_px) / pitch_px));
   return strip;
 }
 

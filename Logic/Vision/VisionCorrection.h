@@ -14,10 +14,14 @@ struct VisionCorrectionOptions {
   SegmentationOptions segmentation;
   // The straight part of the tip ahead of the base point b, whose edges are looked for.
   double tipLength_mm = 50.0;
-  // The region of interest holds the tip as predicted by EM widened by this much on every side
+  // The region of interest holds the tip as predicted by EM widened by this much on both sides
   // (beyond its radius): the lateral EM error the search allows for. The paper's errors in a
   // distorted field average 10 mm; d_thresh (30 mm) is the most that could ever be accepted.
   double roiMargin_mm = 10.0;
+  // The region is resampled at a pixel pitch that keeps its focal length at most this: the PAL
+  // camera's 515 px already gives a few hundredths of a degree, and an HD frame's ~1400 px
+  // would only multiply the pixels Canny and Hough go through (by ~5).
+  double maxRegionFocal_px = 600.0;
   double minDepth_mm = 5.0;  // axis points nearer the lens than this are not projected
 };
 

@@ -85,7 +85,8 @@ void BM_VisionCorrection(benchmark::State& state) {
   state.counters["frame_ms"] = 1e3 * ours_s;
   state.counters["canny_hough_full_ms"] = 1e3 * baseline_s;
   state.counters["time_ratio_to_full_frame"] = ours_s / baseline_s;
-  state.counters["roi_share"] = result.roi.area_px2() / (camera.width_px() * camera.height_px());
+  state.counters["roi_pixel_share"] =
+      result.roi.pixelCount() / (camera.width_px() * camera.height_px());
   state.counters["corrected"] = result.corrected();
   state.counters["angle_before_deg"] = before.angle_deg;
   state.counters["angle_after_deg"] = after.angle_deg;
