@@ -38,3 +38,25 @@ target_compile_definitions(emtrust_ultrasound_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
   EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
 add_dependencies(emtrust_ultrasound_cli_test emtrust)
+
+# `calibrate tipaxis` on the simulator's tip-axis session (against its true axis) and on bad input.
+emtrust_add_test(emtrust_tipaxis_cli_test
+  SOURCES
+    TipAxisCliTest.cc
+    CommandRun.cc
+  DEPENDS emtrust_plusconfig)
+target_compile_definitions(emtrust_tipaxis_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_tipaxis_cli_test emtrust)
+
+# `calibrate camera` on a folder of rendered chessboard views with known intrinsics and poses.
+emtrust_add_test(emtrust_camera_cli_test
+  SOURCES
+    CameraCliTest.cc
+    CommandRun.cc
+    ../Vision/BoardRenderer.cc
+  DEPENDS emtrust_plusconfig emtrust_camera_calibration opencv_imgcodecs)
+target_include_directories(emtrust_camera_cli_test PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Vision")
+target_compile_definitions(emtrust_camera_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_camera_cli_test emtrust)

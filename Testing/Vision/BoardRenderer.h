@@ -27,4 +27,9 @@ class BoardRenderer {
   std::vector<Eigen::Vector3f> rays_;  // per pixel, per sub-pixel; NaN where none exists
 };
 
+// The k-th of ten views (k = 0 … 9) of the default board (9 × 6 inner corners, 10 mm)
+// 125–152 mm in front of the camera, spread over the default laparoscope's image (k2 needs the
+// corners) and tilted up to ~35° about varied axes: BoardToCamera.
+Rigid3 BoardView(int k);
+
 }  // namespace emtrust::testing

@@ -15,22 +15,7 @@ namespace emtrust {
 namespace {
 
 using testing::BoardRenderer;
-
-// The board (9 × 6 inner corners, 10 mm) 125–152 mm in front of the camera, spread over
-// the image (k2 needs the corners), tilted up to ~35° about varied axes.
-Rigid3 BoardView(int k) {
-  const Eigen::Vector3d axes[] = {{1, 0, 0},        {0, 1, 0},      {1, 1, 0},     {1, -1, 0.3},
-                                  {-1, 0.4, 0},     {0.2, -1, 0.1}, {1, 0.5, 0.5}, {-0.6, -1, 0},
-                                  {0.7, 0.2, -0.4}, {0, 1, 1}};
-  const double angles_deg[] = {30, -32, 25, 35, -28, 30, 20, 33, -25, 22};
-  Rigid3 pose = Rigid3::Identity();
-  pose.linear() =
-      Eigen::AngleAxisd(RadFromDeg(angles_deg[k]), axes[k].normalized()).toRotationMatrix();
-  const Eigen::Vector3d centre(40.0, 25.0, 0.0);  // of the corners, board coordinates
-  pose.translation() = Eigen::Vector3d(22.0 * (k % 3 - 1), 18.0 * (k % 2) - 9.0, 125.0 + 3.0 * k) -
-                       pose.linear() * centre;
-  return pose;
-}
+using testing::BoardView;
 
 class CameraCalibrationTest : public ::testing::Test {
  protected:
