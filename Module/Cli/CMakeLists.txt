@@ -13,7 +13,8 @@ add_executable(emtrust
   TemporalCommand.cc
   UltrasoundCommand.cc
   TipAxisCommand.cc
-  CameraCommand.cc)
+  CameraCommand.cc
+  CameraViews.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(emtrust PRIVATE emtrust_devices emtrust_live emtrust_pipeline emtrust_calibration
                                       emtrust_plusconfig emtrust_sequence emtrust_temporal

@@ -55,7 +55,7 @@ emtrust_add_test(emtrust_camera_cli_test
     CameraCliTest.cc
     CommandRun.cc
     ../Vision/BoardRenderer.cc
-  DEPENDS emtrust_plusconfig emtrust_camera_calibration opencv_imgcodecs)
+  DEPENDS emtrust_plusconfig emtrust_sequence emtrust_camera_calibration opencv_imgcodecs)
 target_include_directories(emtrust_camera_cli_test PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Vision")
 target_compile_definitions(emtrust_camera_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")

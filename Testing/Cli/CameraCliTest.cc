@@ -9,12 +9,14 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "BoardRenderer.h"
 #include "CommandRun.h"
 #include "IO/Config/CalibrationFile.h"
 #include "IO/Config/PlusConfiguration.h"
+#include "IO/Sequence/SequenceWriter.h"
 
 namespace emtrust {
 namespace {
@@ -38,6 +40,10 @@ Rigid3 MakePose(double angle_rad, const Eigen::Vector3d& axis, const Eigen::Vect
 const Rigid3 kCameraToLapBody = MakePose(0.4, {0.2, 1.0, -0.3}, {12.0, -30.0, 250.0});
 const Rigid3 kBoardToTracker = MakePose(0.8, {1.0, 2.0, 0.5}, {100.0, -50.0, -1300.0});
 
+Eigen::Matrix4d LapBodyToTracker(const Rigid3& boardToCamera) {
+  return (kBoardToTracker * boardToCamera.inverse() * kCameraToLapBody.inverse()).matrix();
+}
+
 // FOLDER/view<k>.png and FOLDER/poses.csv for the first `views` of testing::BoardView.
 fs::path WriteBoardFolder(const std::string& name, int views) {
   const fs::path folder = TempPath(name);
@@ -52,8 +58,7 @@ fs::path WriteBoardFolder(const std::string& name, int views) {
     const Rigid3 boardToCamera = testing::BoardView(k);
     const std::string image = "view" + std::to_string(k) + ".png";
     cv::imwrite((folder / image).string(), renderer.Render(CalibrationBoard{}, boardToCamera));
-    const Eigen::Matrix4d lapBodyToTracker =
-        (kBoardToTracker * boardToCamera.inverse() * kCameraToLapBody.inverse()).matrix();
+    const Eigen::Matrix4d lapBodyToTracker = LapBodyToTracker(boardToCamera);
     poses << image;
     char cell[32];
     for (int i = 0; i < 16; ++i) {
@@ -65,13 +70,36 @@ fs::path WriteBoardFolder(const std::string& name, int views) {
   return folder;
 }
 
-TEST(CameraCli, CalibratesRenderedChessboardViews) {
-  const fs::path folder = WriteBoardFolder("views", 10), calibration = TempPath("calib.xml");
-  int exitCode = 0;
-  const std::string out = RunEmtrust(
-      "calibrate camera " + folder.string() + " --calibration " + calibration.string(), &exitCode);
-  ASSERT_EQ(exitCode, 0) << out;
-  std::printf("%s", out.c_str());
+// A laparoscope recording as `emtrust simulate` writes one (RGB frames, LapBodyToTracker per
+// frame), each view held for two frames, with a frame between views whose pose is invalid.
+fs::path WriteBoardRecording(const std::string& name) {
+  const CameraModel camera = CameraModel::DefaultLaparoscope();
+  const testing::BoardRenderer renderer(camera);
+  ImageGeometry geometry;
+  geometry.width = std::size_t(camera.width_px());
+  geometry.height = std::size_t(camera.height_px());
+  geometry.components = 3;
+  Sequence recording(geometry);
+  for (int k = 0; k < 10; ++k) {
+    const Rigid3 boardToCamera = testing::BoardView(k);
+    cv::Mat rgb;
+    cv::cvtColor(renderer.Render(CalibrationBoard{}, boardToCamera), rgb, cv::COLOR_GRAY2RGB);
+    for (int copy = 0; copy < 3; ++copy) {
+      SequenceFrame frame;
+      frame.timestamp_s = 0.04 * double(recording.frameCount());
+      frame.imageStatus = ImageStatus::kOk;
+      frame.transforms.push_back(
+          SequenceTransform{"LapBodyToTracker", LapBodyToTracker(boardToCamera),
+                            copy == 2 ? TransformStatus::kInvalid : TransformStatus::kOk});
+      recording.AddFrame(frame, rgb.data);
+    }
+  }
+  const fs::path path = TempPath(name);
+  WriteSequence(path.string(), recording);
+  return path;
+}
+
+void ExpectTheTruth(const fs::path& calibration) {
   const EMTrustCalibration found = ReadCalibration(PlusConfiguration::Load(calibration.string()));
   ASSERT_TRUE(found.camera && found.cameraToLapBody);
   const CameraModel truth = CameraModel::DefaultLaparoscope();
@@ -86,7 +114,33 @@ TEST(CameraCli, CalibratesRenderedChessboardViews) {
   const Rigid3 error = kCameraToLapBody.inverse() * *found.cameraToLapBody;
   EXPECT_LT(error.translation().norm(), 1.5);
   EXPECT_LT(DegFromRad(RotationAngle(error)), 0.3);
+}
+
+TEST(CameraCli, CalibratesRenderedChessboardViews) {
+  const fs::path folder = WriteBoardFolder("views", 10), calibration = TempPath("calib.xml");
+  int exitCode = 0;
+  const std::string out = RunEmtrust(
+      "calibrate camera " + folder.string() + " --calibration " + calibration.string(), &exitCode);
+  ASSERT_EQ(exitCode, 0) << out;
+  std::printf("%s", out.c_str());
+  ExpectTheTruth(calibration);
   fs::remove_all(folder);
+  fs::remove(calibration);
+}
+
+// Every second frame: each view once, frames with an invalid pose skipped.
+TEST(CameraCli, CalibratesARecordingOfRgbFrames) {
+  const fs::path recording = WriteBoardRecording("board.igs.mha");
+  const fs::path calibration = TempPath("recorded.xml");
+  int exitCode = 0;
+  const std::string out = RunEmtrust("calibrate camera " + recording.string() + " --every 2" +
+                                         " --calibration " + calibration.string() + " --json",
+                                     &exitCode);
+  ASSERT_EQ(exitCode, 0) << out;
+  std::printf("%s", out.c_str());
+  EXPECT_EQ(testing::JsonNumber(out.substr(out.rfind('{')), "Views"), 10) << out;
+  ExpectTheTruth(calibration);
+  fs::remove(recording);
   fs::remove(calibration);
 }
 
