@@ -48,7 +48,8 @@ struct SegmentationOptions {
 // model, evaluated exactly) undistorts and straightens the strip in one cv::remap, and Canny
 // and HoughLinesP run on it. Only the strip is processed, not the bounding box of a tip lying
 // across the image, which is several times larger. The buffers are views into storage that only
-// grows, so a stream of frames allocates nothing of ours once the largest strip has been seen.
+// grows, so a stream of frames allocates nothing of ours once the largest strip has been seen
+// (OpenCV's remap, Canny and HoughLinesP still allocate inside, ~125 times a frame).
 class TipSegmenter {
  public:
   explicit TipSegmenter(const CameraModel& camera);
