@@ -123,8 +123,9 @@ std::optional<SingleWallStart> InitialiseSingleWall(
   const Eigen::VectorXd singular = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
   const double smallest = singular(0), next = singular(1);
   if (!(next > kMinimumNullSpaceGap * smallest) || !(next > 1e-12 * singular(kUnknowns - 1))) {
-    *reason = "the poses do not determine the calibration (the linear system has a null space "
-              "of more than one dimension): tilt and turn the probe more against the wall";
+    *reason =
+        "the poses do not determine the calibration (the linear system has a null space "
+        "of more than one dimension): tilt and turn the probe more against the wall";
     return std::nullopt;
   }
   return Factorise(eigen.eigenvectors().col(0), scaling, reason);
