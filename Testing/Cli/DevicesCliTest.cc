@@ -50,12 +50,28 @@ class DevicesCli : public ::testing::Test {
     ASSERT_TRUE(process_->started());
   }
   std::uint16_t WaitForPort() const { return process_->Port(); }
+  // Starts the server with `arguments` and connects `client_` to it; false (with a failure)
+  // when either does not come up within the bound.
+  bool ServeAndConnect(const std::vector<std::string>& arguments) {
+    Start(arguments);
+    port_ = WaitForPort();
+    EXPECT_NE(port_, 0) << Errors();
+    if (port_ == 0) return false;
+    IgtlClientOptions options;
+    options.port = port_;
+    client_ = std::make_unique<IgtlClient>(options);
+    client_->Start();
+    EXPECT_TRUE(client_->WaitConnected(kWait));
+    return client_->stats().connected;
+  }
   int WaitForExit() { return process_->Wait(); }
   bool Signal(int signal) const { return process_->Signal(signal); }
   std::string Errors() const { return process_->Errors(); }
 
   fs::path folder_;
   std::unique_ptr<testing::ChildProcess> process_;
+  std::uint16_t port_ = 0;
+  std::unique_ptr<IgtlClient> client_;
 };
 
 int RawConnect(std::uint16_t port) {
@@ -79,14 +95,9 @@ std::set<std::string> Receive(IgtlClient& client, const std::set<std::string>& w
 }
 
 TEST_F(DevicesCli, ServesAReplayToAGoodClientDespiteBadOnesAndStopsOnSigterm) {
-  Start({"--replay", File("small.igs.mha"), "--port", "0", "--repeat"});
-  const std::uint16_t port = WaitForPort();
-  ASSERT_NE(port, 0) << Errors();
-  IgtlClientOptions options;
-  options.port = port;
-  IgtlClient good(options);
-  good.Start();
-  ASSERT_TRUE(good.WaitConnected(kWait));
+  ASSERT_TRUE(ServeAndConnect({"--replay", File("small.igs.mha"), "--port", "0", "--repeat"}));
+  IgtlClient& good = *client_;
+  const std::uint16_t port = port_;
   const std::set<std::string> all = {"ProbeToTracker", "ReferenceToTracker", "StylusToTracker",
                                      "Image"};
   EXPECT_EQ(Receive(good, all), all);
@@ -114,14 +125,8 @@ TEST_F(DevicesCli, ServesAReplayToAGoodClientDespiteBadOnesAndStopsOnSigterm) {
 
 TEST_F(DevicesCli, ServesTheConfiguredNamesAndComputedTransforms) {
   std::ofstream(File("set.xml")) << testing::SmallDeviceSet("small.igs.mha");
-  Start({"--config", File("set.xml"), "--port", "0", "--repeat"});
-  const std::uint16_t port = WaitForPort();
-  ASSERT_NE(port, 0) << Errors();
-  IgtlClientOptions options;
-  options.port = port;
-  IgtlClient client(options);
-  client.Start();
-  ASSERT_TRUE(client.WaitConnected(kWait));
+  ASSERT_TRUE(ServeAndConnect({"--config", File("set.xml"), "--port", "0", "--repeat"}));
+  IgtlClient& client = *client_;
   const std::set<std::string> served = {"ProbeToTracker", "ProbeToReference", "StylusToTracker",
                                         "Image_Reference"};
   EXPECT_EQ(Receive(client, served), served);
@@ -183,14 +188,9 @@ std::map<std::string, Arrivals> ReceiveAtLeast(IgtlClient& client,
 }
 
 TEST_F(DevicesCli, ServesTheLiveSimulatorEveryDeviceAtItsRate) {
-  Start({"--config", EMTRUST_SIMULATOR_CONFIG, "--port", "0", "--seed", "3"});
-  const std::uint16_t port = WaitForPort();
-  ASSERT_NE(port, 0) << Errors();
-  IgtlClientOptions options;
-  options.port = port;
-  IgtlClient client(options);
-  client.Start();
-  ASSERT_TRUE(client.WaitConnected(kWait));
+  ASSERT_TRUE(
+      ServeAndConnect({"--config", EMTRUST_SIMULATOR_CONFIG, "--port", "0", "--seed", "3"}));
+  IgtlClient& client = *client_;
   // Rates from the timestamps the server stamps (each sample's own), not from arrival times.
   const std::map<std::string, double> rates_Hz = {
       {"ShaftBodyToTracker", 60.0}, {"EmBodyToTracker", 60.0},  {"LapBodyToTracker", 60.0},
