@@ -10,7 +10,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -111,7 +114,7 @@ TEST_F(RunCli, ServesResultsGoesUnknownWhenUpstreamDiesRecoversAndRecordsThrough
        {"ShaftToTracker", "TipToTracker", "TipRedundToTracker", "ImageToTracker"}) {
     EXPECT_EQ(names.count(name), 1u) << name;
   }
-  EXPECT_EQ(names.count("TipVisionToTracker"), 0u) << "no vision correction is plugged in";
+  EXPECT_EQ(names.count("TipVisionToTracker"), 0u) << "no laparoscope frames come upstream";
 
   devices->Kill(SIGKILL);
   const std::string unknown = WaitForStatus(*client, kUnknown);
@@ -133,6 +136,75 @@ TEST_F(RunCli, ServesResultsGoesUnknownWhenUpstreamDiesRecoversAndRecordsThrough
   const Sequence recorded = ReadSequence(File("rec.igs.mha"));
   EXPECT_GT(recorded.frameCount(), 20u);  // 40 Hz EM samples, the last second lost at most
   EXPECT_FALSE(recorded.TransformNames().empty());
+}
+
+// The distrust values of the first `count` evaluated EM samples `client` receives (statuses
+// whose Distrust is a number), in order; fewer after the bound.
+std::vector<double> CollectDistrust(IgtlClient& client, std::size_t count) {
+  static const std::regex distrust(R"re("Distrust": ([-0-9.eE+]+))re");
+  std::vector<double> values;
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  while (values.size() < count && std::chrono::steady_clock::now() < deadline) {
+    std::optional<Message> message = client.Pop(milliseconds(100));
+    const auto* text = message ? std::get_if<StringMessage>(&*message) : nullptr;
+    std::smatch match;
+    if (text && text->deviceName == "EMTrustStatus" &&
+        std::regex_search(text->text, match, distrust)) {
+      values.push_back(std::stod(match[1]));
+    }
+  }
+  return values;
+}
+
+// The share of `replayed` that equals `live` within `tolerance`, at the best shift of one against
+// the other (the recording starts when `run` connected, a few samples after its first results).
+double BestMatchShare(const std::vector<double>& live, const std::vector<double>& replayed,
+                      double tolerance) {
+  int best = 0;
+  const int n = static_cast<int>(live.size());
+  for (int shift = -n; shift < n; ++shift) {
+    int matches = 0;
+    for (int i = 0; i < static_cast<int>(replayed.size()); ++i) {
+      const int j = i + shift;
+      if (j >= 0 && j < n && std::abs(live[j] - replayed[i]) <= tolerance) ++matches;
+    }
+    best = std::max(best, matches);
+  }
+  return replayed.empty() ? 0.0 : static_cast<double>(best) / replayed.size();
+}
+
+// What `run --record` wrote, replayed by `devices --replay` into another `run`, gives the same
+// distrust sample for sample: the recording keeps every message with its own timestamp, and the
+// replay re-stamps them all by one offset. Equal within 1e-5: the file holds the matrices with
+// the digits PLUS writes.
+TEST_F(RunCli, ARecordingReplaysIntoRunWithTheLiveResults) {
+  auto devices = Devices("0");
+  const std::uint16_t upstreamPort = devices->Port();
+  ASSERT_NE(upstreamPort, 0) << devices->Errors();
+  auto live = Run(upstreamPort, File("live.igs.mha"));
+  const std::uint16_t livePort = live->Port();
+  ASSERT_NE(livePort, 0) << live->Errors();
+  auto liveClient = Connect(livePort);
+  const std::vector<double> liveDistrust = CollectDistrust(*liveClient, 120);
+  ASSERT_EQ(liveDistrust.size(), 120u) << live->Errors();
+  live->Kill(SIGTERM);
+  devices->Kill(SIGKILL);
+
+  auto replay = std::make_unique<Process>(
+      std::vector<std::string>{"devices", "--replay", File("live.igs.mha"), "--port", "0"},
+      folder_ / "replay.txt");
+  const std::uint16_t replayPort = replay->Port();
+  ASSERT_NE(replayPort, 0) << replay->Errors();
+  auto again = Run(replayPort);
+  const std::uint16_t againPort = again->Port();
+  ASSERT_NE(againPort, 0) << again->Errors();
+  auto againClient = Connect(againPort);
+  const std::vector<double> replayed = CollectDistrust(*againClient, 80);
+  ASSERT_GE(replayed.size(), 60u) << again->Errors();
+  const double share = BestMatchShare(liveDistrust, replayed, 1e-5);
+  std::printf("replayed distrust equal to live (1e-5): %.1f %% of %zu samples\n", 100 * share,
+              replayed.size());
+  EXPECT_GE(share, 0.95);
 }
 
 // Encoded `message` with one byte of its body changed: the CRC no longer matches.
