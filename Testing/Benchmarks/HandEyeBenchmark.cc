@@ -10,11 +10,18 @@
 #include <opencv2/calib3d.hpp>
 
 #include "Core/Calibration/HandEyeCalibration.h"
+#include "SecondsPerCall.h"
 #include "Support/HandEyeAccuracy.h"
 #include "Support/SyntheticSetup.h"
 
 namespace emtrust {
 namespace {
+
+// Timed baselines and figures: at least 20 calls and 0.1 s each.
+template <typename Run>
+double SecondsPerCall(const Run& run) {
+  return benchmarks::SecondsPerCall(run, 0.1);
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -22,20 +29,6 @@ std::vector<HandEyeStation> BenchmarkStations(double maxRotation_deg) {
   testing::Random random(80);
   const testing::SyntheticSetup setup = testing::SyntheticSetup::Make(random);
   return setup.Stations(random, 20, RadFromDeg(maxRotation_deg), false);
-}
-
-// Mean seconds per call of `run`, over at least 20 calls and 0.1 s.
-template <typename Run>
-double SecondsPerCall(const Run& run) {
-  int calls = 0;
-  const Clock::time_point start = Clock::now();
-  double elapsed_s = 0.0;
-  while (calls < 20 || elapsed_s < 0.1) {
-    run();
-    ++calls;
-    elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-  }
-  return elapsed_s / calls;
 }
 
 // Times `run` under the benchmark loop, then OpenCV PARK on the same stations, and reports the

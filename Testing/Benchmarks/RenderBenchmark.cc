@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "SampleScenes.h"
+#include "SecondsPerCall.h"
 #include "Simulation/Render/LaparoscopeRenderer.h"
 #include "Simulation/Render/UltrasoundRenderer.h"
 #include "Vision/ImageBufferMat.h"
@@ -17,20 +18,10 @@
 namespace emtrust {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// Mean seconds per call of `run`, over at least 20 calls and 0.2 s.
+// Timed baselines and figures: at least 20 calls and 0.2 s each.
 template <typename Run>
 double SecondsPerCall(const Run& run) {
-  int calls = 0;
-  const Clock::time_point start = Clock::now();
-  double elapsed_s = 0.0;
-  while (calls < 20 || elapsed_s < 0.2) {
-    run();
-    ++calls;
-    elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-  }
-  return elapsed_s / calls;
+  return benchmarks::SecondsPerCall(run, 0.2);
 }
 
 // A full-frame undistortion with the same lens through precomputed fixed-point maps: what a

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <opencv2/imgproc.hpp>
 
+#include "SecondsPerCall.h"
 #include "Simulation/Render/LaparoscopeRenderer.h"
 #include "TipScene.h"
 #include "Vision/ImageBufferMat.h"
@@ -16,19 +17,10 @@
 namespace emtrust {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
+// Timed baselines and figures: at least 20 calls and 0.3 s each.
 template <typename Run>
 double SecondsPerCall(const Run& run) {
-  int calls = 0;
-  const Clock::time_point start = Clock::now();
-  double elapsed_s = 0.0;
-  while (calls < 20 || elapsed_s < 0.3) {
-    run();
-    ++calls;
-    elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-  }
-  return elapsed_s / calls;
+  return benchmarks::SecondsPerCall(run, 0.3);
 }
 
 // The sample tip with the pencil of figure 2 behind it, seen with an EM error of 4 mm across

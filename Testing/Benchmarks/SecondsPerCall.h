@@ -1,0 +1,24 @@
+#pragma once
+
+#include <chrono>
+
+namespace emtrust::benchmarks {
+
+// Mean wall seconds per call of `run`, over at least 20 calls and `minimum_s`: for a baseline
+// timed inside a Google Benchmark case, so that case can report the ratio of the two measured
+// in the same run.
+template <typename Run>
+double SecondsPerCall(const Run& run, double minimum_s) {
+  using Clock = std::chrono::steady_clock;
+  int calls = 0;
+  const Clock::time_point start = Clock::now();
+  double elapsed_s = 0.0;
+  while (calls < 20 || elapsed_s < minimum_s) {
+    run();
+    ++calls;
+    elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  return elapsed_s / calls;
+}
+
+}  // namespace emtrust::benchmarks
