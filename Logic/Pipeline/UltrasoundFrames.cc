@@ -6,6 +6,7 @@
 
 #include "Core/Geometry/InputError.h"
 #include "Core/Temporal/TransformPath.h"
+#include "Core/Tracking/PoseTrack.h"
 
 namespace emtrust {
 namespace {
@@ -79,35 +80,17 @@ UltrasoundFrames Collect(const Sequence& recording, const ProbePose& probePose,
   return frames;
 }
 
-// The valid poses of `path` over a recording, in time order, for interpolation.
-struct TimedPoses {
-  std::vector<double> time_s;
-  std::vector<Rigid3> pose;
-
-  bool At(double t, double maxGap_s, Rigid3* result) const {
-    const auto after = std::lower_bound(time_s.begin(), time_s.end(), t);  // the first ≥ t
-    if (after == time_s.end()) return false;
-    const std::size_t j = static_cast<std::size_t>(after - time_s.begin());
-    if (time_s[j] == t) {
-      *result = pose[j];
-      return true;
-    }
-    if (j == 0 || time_s[j] - time_s[j - 1] > maxGap_s) return false;
-    *result = Interpolate(pose[j - 1], pose[j], (t - time_s[j - 1]) / (time_s[j] - time_s[j - 1]));
-    return true;
-  }
-};
-
-TimedPoses TimedPosesOf(const Sequence& recording, const TransformPath& path) {
-  TimedPoses poses;
+// The poses of `path` over a recording, for alignment as the online logic does it (PoseTrack:
+// SLERP between the valid samples around a time, the nearest within the gap otherwise). Frames
+// where the path is not valid enter as invalid samples, so a time nearest to them gets no pose.
+PoseTrack PoseTrackOf(const Sequence& recording, const TransformPath& path) {
+  PoseTrack track(std::max<std::size_t>(recording.frameCount(), 1));
   for (const SequenceFrame& frame : recording.frames()) {
-    Rigid3 pose;
-    if (!PoseOf(path, frame, &pose)) continue;
-    if (!poses.time_s.empty() && frame.timestamp_s <= poses.time_s.back()) continue;
-    poses.time_s.push_back(frame.timestamp_s);
-    poses.pose.push_back(pose);
+    Rigid3 pose = Rigid3::Identity();
+    const bool valid = PoseOf(path, frame, &pose);
+    track.Add(frame.timestamp_s, pose, valid ? TransformStatus::kOk : TransformStatus::kInvalid);
   }
-  return poses;
+  return track;
 }
 
 }  // namespace
@@ -137,12 +120,14 @@ UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string
                                     const ReflectorLineOptions& lineOptions) {
   RequireGrayscale(recording, source);
   const TransformPath probe = PathOf(*poses.poses, poses.source, probeTransform);
-  const TimedPoses timed = TimedPosesOf(*poses.poses, probe);
+  const PoseTrack track = PoseTrackOf(*poses.poses, probe);
   UltrasoundFrames frames = Collect(
       recording,
       [&](std::size_t k, Rigid3* pose) {
-        return timed.At(recording.frame(k).timestamp_s + poses.poseTimeOffset_s, poses.maxGap_s,
-                        pose);
+        const AlignedPose aligned =
+            track.At(recording.frame(k).timestamp_s + poses.poseTimeOffset_s, poses.maxGap_s);
+        *pose = aligned.pose;
+        return aligned.ok();
       },
       std::nullopt, lineOptions);
   if (probe.steps.size() > 1) frames.probeDerivation = probe.Describe();

@@ -44,9 +44,10 @@ UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string
                                     const ReflectorLineOptions& lineOptions = {});
 
 // Where the poses are in another recording (PLUS's fCal saves the video and the tracker buffer
-// apart): the probe pose of each B-scan is interpolated in `poses` at the B-scan's timestamp
-// plus `poseTimeOffset_s` (SLERP between the nearest valid poses before and after, no more than
-// `maxGap_s` apart); frames outside the tracked span count as without pose.
+// apart): the probe pose of each B-scan is aligned in `poses` at the B-scan's timestamp plus
+// `poseTimeOffset_s` as the online logic aligns optical poses (PoseTrack: SLERP between the
+// valid poses around it when at most `maxGap_s` apart, else the nearest valid one within
+// `maxGap_s`); frames with neither count as without pose.
 struct SeparatePoses {
   const Sequence* poses = nullptr;
   std::string source;

@@ -47,7 +47,7 @@ Sequence TrackerBuffer() {
 TEST(UltrasoundFrames, InterpolatesPosesFromASeparateTrackerBuffer) {
   const Sequence tracker = TrackerBuffer();
   const Sequence scans = BScans({0.15, 0.5, 1.5, 2.0});
-  // 0.15 s + 0.1 s offset = 0.25 s; 1.5 and 2.0 s have no valid pose after them.
+  // 0.15 s + 0.1 s offset = 0.25 s; 1.6 and 2.1 s lie nearest the invalid pose at 2 s.
   const UltrasoundFrames frames =
       UltrasoundFramesOf(scans, "scans", {&tracker, "tracker", 0.1, 2.0}, "ProbeToTracker");
   ASSERT_EQ(frames.wall.size(), 2u);
@@ -63,9 +63,9 @@ TEST(UltrasoundFrames, InterpolatesPosesFromASeparateTrackerBuffer) {
 
 TEST(UltrasoundFrames, PoseGapsWiderThanTheLimitAreNotBridged) {
   const Sequence tracker = TrackerBuffer();
-  const Sequence scans = BScans({0.5});
+  const Sequence scans = BScans({0.5});  // 0.5 s from either pose, which are 1 s apart
   const UltrasoundFrames frames =
-      UltrasoundFramesOf(scans, "scans", {&tracker, "tracker", 0.0, 0.5}, "ProbeToTracker");
+      UltrasoundFramesOf(scans, "scans", {&tracker, "tracker", 0.0, 0.4}, "ProbeToTracker");
   EXPECT_TRUE(frames.wall.empty());
   EXPECT_EQ(frames.withoutPose, 1);
 }
