@@ -44,6 +44,15 @@ IgtlClientOptions ClientOf(const IgtlServer& server) {
   return options;
 }
 
+std::vector<std::unique_ptr<IgtlClient>> StartClients(const IgtlServer& server, int count) {
+  std::vector<std::unique_ptr<IgtlClient>> clients;
+  for (int c = 0; c < count; ++c) {
+    clients.push_back(std::make_unique<IgtlClient>(ClientOf(server)));
+    clients.back()->Start();
+  }
+  return clients;
+}
+
 // A raw loopback socket, for peers that misbehave on purpose.
 int RawConnect(std::uint16_t port, int receiveBuffer = 0) {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -66,11 +75,7 @@ IgtlServerOptions AnyPort(std::size_t queue) {
 TEST(IgtlServerClient, TenClientsEachReceiveAThousandTransformsAndTheImagesInOrder) {
   IgtlServer server(AnyPort(4096));
   server.Start();
-  std::vector<std::unique_ptr<IgtlClient>> clients;
-  for (int c = 0; c < 10; ++c) {
-    clients.push_back(std::make_unique<IgtlClient>(ClientOf(server)));
-    clients.back()->Start();
-  }
+  const std::vector<std::unique_ptr<IgtlClient>> clients = StartClients(server, 10);
   ASSERT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 10; }, kWait));
   for (int i = 0; i < 1000; ++i) {
     server.Broadcast(Numbered(i));
@@ -109,11 +114,7 @@ TEST(IgtlServerClient, TenClientsKeepUpWith250HzTrackingAnd25FpsVideo) {
   constexpr int kFrames = kTransforms / kTransformsPerFrame;
   IgtlServer server(AnyPort(256));
   server.Start();
-  std::vector<std::unique_ptr<IgtlClient>> clients;
-  for (int c = 0; c < 10; ++c) {
-    clients.push_back(std::make_unique<IgtlClient>(ClientOf(server)));
-    clients.back()->Start();
-  }
+  const std::vector<std::unique_ptr<IgtlClient>> clients = StartClients(server, 10);
   ASSERT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 10; }, kWait));
   std::vector<int> transforms(10, 0), frames(10, 0), outOfOrder(10, 0);
   std::vector<std::thread> drains;
