@@ -39,6 +39,36 @@ void PaintDot(Rgb8Image* frame, double x, double y, int width, const OutlineStyl
   }
 }
 
+// The first and last pixel index of [value, ...] and [..., value] within 0..size−1.
+int CeilWithin(double value, int size) {
+  return static_cast<int>(std::clamp(std::ceil(value), 0.0, static_cast<double>(size)));
+}
+int FloorWithin(double value, int size) {
+  return static_cast<int>(std::clamp(std::floor(value), -1.0, static_cast<double>(size - 1)));
+}
+
+// Clips the segment from → to to the rectangle [low, xHigh] × [low, yHigh] (Liang–Barsky):
+// false when it misses it, else the fractions along it where it enters and leaves.
+bool ClipSegment(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double xHigh, double yHigh,
+                 double low, double* enter, double* leave) {
+  const Eigen::Vector2d d = to - from;
+  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double q[4] = {from.x() - low, xHigh - from.x(), from.y() - low, yHigh - from.y()};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0.0) {
+      *enter = std::max(*enter, t);
+    } else {
+      *leave = std::min(*leave, t);
+    }
+  }
+  return *enter <= *leave;
+}
+
 }  // namespace
 
 BScanOverlay::BScanOverlay(const CameraModel& camera, const OverlayOptions& options)
@@ -104,12 +134,11 @@ void BScanOverlay::FillTriangle(const Vertex& a, const Vertex& b, const Vertex& 
   if (!a.valid || !b.valid || !c.valid) return;
   const double area = (b.x_px - a.x_px) * (c.y_px - a.y_px) - (c.x_px - a.x_px) * (b.y_px - a.y_px);
   if (std::abs(area) < 1e-9) return;
-  const int xMin = std::max(0, static_cast<int>(std::ceil(std::min({a.x_px, b.x_px, c.x_px}))));
-  const int xMax =
-      std::min(frame->width - 1, static_cast<int>(std::floor(std::max({a.x_px, b.x_px, c.x_px}))));
-  const int yMin = std::max(0, static_cast<int>(std::ceil(std::min({a.y_px, b.y_px, c.y_px}))));
-  const int yMax =
-      std::min(frame->height - 1, static_cast<int>(std::floor(std::max({a.y_px, b.y_px, c.y_px}))));
+  // Clamped before the conversion: a vertex near the camera plane projects far outside.
+  const int xMin = CeilWithin(std::min({a.x_px, b.x_px, c.x_px}), frame->width);
+  const int xMax = FloorWithin(std::max({a.x_px, b.x_px, c.x_px}), frame->width);
+  const int yMin = CeilWithin(std::min({a.y_px, b.y_px, c.y_px}), frame->height);
+  const int yMax = FloorWithin(std::max({a.y_px, b.y_px, c.y_px}), frame->height);
   const int alpha = static_cast<int>(std::lround(std::clamp(options_.alpha, 0.0, 1.0) * 256.0));
   for (int y = yMin; y <= yMax; ++y) {
     std::uint8_t* row = frame->Row(y);
@@ -141,13 +170,24 @@ void BScanOverlay::DrawOutline(const OutlineStyle& outline, Rgb8Image* frame) {
       travelled_px += length;
       continue;
     }
-    const int steps = std::max(1, static_cast<int>(std::ceil(length * 2.0)));
-    for (int s = 0; s <= steps; ++s) {
-      const double f = static_cast<double>(s) / steps;
-      const double along = travelled_px + f * length;
-      if (outline.dashed && std::fmod(along, 2.0 * options_.dash_px) >= options_.dash_px) continue;
-      PaintDot(frame, from.x_px + f * (to.x_px - from.x_px), from.y_px + f * (to.y_px - from.y_px),
-               options_.outlineWidth_px, outline);
+    // Only the part inside the frame is stepped along: an edge near the camera plane can be
+    // millions of pixels long.
+    double enter = 0.0;
+    double leave = 1.0;
+    const double margin_px = options_.outlineWidth_px;
+    if (ClipSegment({from.x_px, from.y_px}, {to.x_px, to.y_px}, frame->width - 1 + margin_px,
+                    frame->height - 1 + margin_px, -margin_px, &enter, &leave)) {
+      const double inside_px = (leave - enter) * length;
+      const int steps = std::max(1, static_cast<int>(std::ceil(inside_px * 2.0)));
+      for (int s = 0; s <= steps; ++s) {
+        const double f = enter + (leave - enter) * static_cast<double>(s) / steps;
+        const double along = travelled_px + f * length;
+        if (outline.dashed && std::fmod(along, 2.0 * options_.dash_px) >= options_.dash_px) {
+          continue;
+        }
+        PaintDot(frame, from.x_px + f * (to.x_px - from.x_px),
+                 from.y_px + f * (to.y_px - from.y_px), options_.outlineWidth_px, outline);
+      }
     }
     travelled_px += length;
   }

@@ -24,22 +24,30 @@ double RadialFactor(const LensDistortion& d, double r2) {
   return 1.0 + r2 * (d.k1 + r2 * (d.k2 + r2 * d.k3));
 }
 
+constexpr double kMaximumRadius = 10.0;  // 168° half angle: no laparoscope sees wider
+
 // The inverse of the radial distortion is unique only while the distorted radius grows with
-// the undistorted one. Walks outward in small steps until the distorted radius passes the one
-// of the farthest image corner; the tangential terms, two orders smaller, are left out.
-void RequireInvertibleOutToCorners(const LensDistortion& d, double farthestCorner) {
+// the undistorted one. Walks outward in small steps to the first fold, or to kMaximumRadius;
+// the tangential terms, two orders smaller, are left out.
+double MonotonicRadius(const LensDistortion& d) {
   constexpr double kStep = 1e-3;
-  constexpr double kMaximumRadius = 10.0;  // 168° half angle: no laparoscope sees wider
   double previous = 0.0;
   for (double r = kStep; r <= kMaximumRadius; r += kStep) {
     const double distorted = r * RadialFactor(d, r * r);
-    if (distorted <= previous) {
-      throw InputError(kSource, "distortion (k1, k2, k3)",
-                       "a distorted radius growing out to the image corners",
-                       "a fold at normalised radius " + std::to_string(r));
-    }
-    if (distorted >= farthestCorner) return;
+    if (distorted <= previous) return r - kStep;
     previous = distorted;
+  }
+  return kMaximumRadius;
+}
+
+// Returns MonotonicRadius, after checking that the image corners lie inside it.
+double RequireInvertibleOutToCorners(const LensDistortion& d, double farthestCorner) {
+  const double radius = MonotonicRadius(d);
+  if (radius * RadialFactor(d, radius * radius) >= farthestCorner) return radius;
+  if (radius < kMaximumRadius) {
+    throw InputError(kSource, "distortion (k1, k2, k3)",
+                     "a distorted radius growing out to the image corners",
+                     "a fold at normalised radius " + std::to_string(radius));
   }
   throw InputError(kSource, "distortion (k1, k2, k3)", "image corners inside the lens model",
                    "corners beyond normalised radius " + std::to_string(kMaximumRadius));
@@ -75,7 +83,7 @@ CameraModel::CameraModel(int width_px, int height_px, double fx_px, double fy_px
       farthest = std::max(farthest, std::hypot((x - cx_px) / fx_px, (y - cy_px) / fy_px));
     }
   }
-  RequireInvertibleOutToCorners(distortion, farthest);
+  monotonicRadius_ = RequireInvertibleOutToCorners(distortion, farthest);
 }
 
 CameraModel CameraModel::DefaultLaparoscope() {
@@ -96,7 +104,9 @@ CameraModel CameraModel::Scaled(int width_px, int height_px) const {
 
 std::optional<PixelPoint> CameraModel::Project(double x_mm, double y_mm, double z_mm) const {
   if (!(z_mm > 0.0)) return std::nullopt;
-  return Distort(NormalisedPoint{x_mm / z_mm, y_mm / z_mm});
+  const NormalisedPoint point{x_mm / z_mm, y_mm / z_mm};
+  if (!(std::hypot(point.x, point.y) <= monotonicRadius_)) return std::nullopt;
+  return Distort(point);
 }
 
 PixelPoint CameraModel::Distort(const NormalisedPoint& point) const {

@@ -60,7 +60,8 @@ class CameraModel {
   const LensDistortion& distortion() const { return distortion_; }
 
   // The distorted pixel of a point in Camera coordinates (mm); nullopt for a point not in front
-  // of the camera (Z ≤ 0), which has no image.
+  // of the camera (Z ≤ 0), which has no image, or so far to the side that the lens model has
+  // folded over (beyond the radius where the distorted radius stops growing, or 168°).
   std::optional<PixelPoint> Project(double x_mm, double y_mm, double z_mm) const;
 
   // The distorted pixel of a normalised (undistorted) point.
@@ -82,6 +83,7 @@ class CameraModel {
   double cx_px_;
   double cy_px_;
   LensDistortion distortion_;
+  double monotonicRadius_ = 0.0;  // normalised
 };
 
 }  // namespace emtrust

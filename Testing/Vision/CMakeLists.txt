@@ -5,6 +5,7 @@ emtrust_add_library(emtrust_synthetic_bscan
 
 emtrust_add_test(emtrust_vision_test
   SOURCES
+    BScanOverlayTest.cc
     PointTargetTest.cc
     ReflectorLineTest.cc
     ../Support/AllocationCounter.cc

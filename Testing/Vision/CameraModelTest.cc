@@ -128,5 +128,20 @@ TEST(CameraModel, RejectsInvalidParametersNamingThem) {
   EXPECT_EQ(ErrorOf(720, 576, 500, 500, 360, 288, {-0.3, 0.1, 0, 0, 0}), "");
 }
 
+// Beyond the radius where the distorted radius stops growing, the polynomial folds back and
+// would put a point far to the side of the camera into the image (or millions of pixels away):
+// such points have no image.
+TEST(CameraModel, PointsBeyondTheFoldOfTheLensModelHaveNoImage) {
+  // r (1 − 0.1 r²) grows until r = 1/√0.3 = 1.83, to 1.22, beyond the corners (0.92).
+  const CameraModel camera(720, 576, 500, 500, 360, 288, LensDistortion{-0.1, 0, 0, 0, 0});
+  EXPECT_TRUE(camera.Project(1.8, 0.0, 1.0).has_value());
+  EXPECT_FALSE(camera.Project(1.86, 0.0, 1.0).has_value());
+  EXPECT_FALSE(camera.Project(0.0, -1e6, 1e-3).has_value());
+  // Without distortion the model holds out to its 168° limit (normalised radius 10).
+  const CameraModel pinhole(720, 576, 500, 500, 360, 288);
+  EXPECT_TRUE(pinhole.Project(9.9, 0.0, 1.0).has_value());
+  EXPECT_FALSE(pinhole.Project(10.1, 0.0, 1.0).has_value());
+}
+
 }  // namespace
 }  // namespace emtrust
