@@ -10,7 +10,7 @@ find_package(ZLIB REQUIRED)
 # NRRD sequences as multi-component 2D images (measured in Logic/IO/Sequence/README.md).
 
 # OpenCV: the hand-eye baselines of the accuracy tests and benchmarks (and, later, vision).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
 if(EMTRUST_BUILD_TESTING OR EMTRUST_BUILD_BENCHMARKS)
   find_package(GTest REQUIRED)

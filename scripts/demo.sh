@@ -1,39 +1,69 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, then runs the whole offline chain on seeded
-# recordings of the built-in simulator (emtrust simulate) — hand-eye co-calibration, distrust
-# detection on a freehand recording with static and dynamic field distortion from the physical
-# field model, redundancy-based tip correction — and prints a summary.
-# Files stay in $EMTRUST_DEMO_DIR (default ./demo-output).
+# The main job: installs what is missing, builds, then runs the whole online chain headless on the
+# built-in simulator, as it would run against a PlusServer:
+#   1. co-calibration from simulated sessions: hand-eye (optical and EM trackers), tip axis;
+#   2. `emtrust devices`: the simulator as a PlusServer-style device server, running the paper's
+#      protocol live (static and dynamic field distortion) and recording its ground truth;
+#   3. `emtrust run`: the bridge — distrust, state and tip correction for every EM sample, the
+#      B-scan overlaid on the laparoscope video — serving the results over OpenIGTLink;
+#   4. `emtrust report`: a downstream client, as Slicer would be, writing the report folder:
+#      overlay snapshots per state, the distrust plot with threshold and true tip error, and the
+#      paper's Table 1.
+# Files stay in $EMTRUST_DEMO_DIR (default ./demo-output); $EMTRUST_DEMO_SECONDS (default 210,
+# the whole protocol) sets how long the report listens.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${EMTRUST_BUILD_DIR:-$root/build}
 out=${EMTRUST_DEMO_DIR:-$root/demo-output}
+seconds=${EMTRUST_DEMO_SECONDS:-210}
+seed=${EMTRUST_SEED:-1}
 
 "$root/scripts/build.sh"
 mkdir -p "$out"
 emtrust="$build/Module/Cli/emtrust"
+config="$root/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml"
+pids=()
+trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done' EXIT
 
-seed=${EMTRUST_SEED:-1}
-echo "== 1. Simulated hand-eye calibration session (seed $seed): 24 stations, no metal"
-"$emtrust" simulate --scenario handeye-calibration --seed "$seed" --output "$out/handeye.igs.mha" \
-  --truth-calibration "$out/truth.xml"
+# The port a server of ours printed ("listening on 127.0.0.1:PORT") in its log.
+port_of() {
+  for _ in $(seq 100); do
+    port=$(sed -n 's/.*listening on [0-9.]*:\([0-9]*\).*/\1/p' "$1" | head -1)
+    [ -n "$port" ] && { echo "$port"; return; }
+    sleep 0.1
+  done
+  echo "demo: no server port in $1:" >&2; cat "$1" >&2; exit 1
+}
 
-echo "== 2. Hand-eye co-calibration of the optical and EM trackers"
+echo "== 1. Co-calibration on simulated sessions (seed $seed)"
+echo "   hand-eye: 24 held stations, no metal (camera and B-scan calibrations: the simulator's)"
+"$emtrust" simulate --scenario handeye-calibration --seed "$seed" --no-images \
+  --output "$out/handeye.igs.mha" --truth-calibration "$out/calibration.xml"
 "$emtrust" calibrate handeye "$out/handeye.igs.mha" --output "$out/calibration.xml" --json \
   > "$out/calibration.json"
-cat "$out/calibration.json"
+echo "   tip axis: the calibration cylinder turned twice round the tip"
+"$emtrust" simulate --scenario tipaxis-calibration --seed "$seed" --no-images \
+  --output "$out/tipaxis.igs.mha"
+"$emtrust" calibrate tipaxis "$out/tipaxis.igs.mha" --calibration "$out/calibration.xml" --json \
+  > "$out/tipaxis.json"
+cat "$out/calibration.json" "$out/tipaxis.json"
 
-echo "== 3. Simulated freehand session: 60 s, plate and steel rod coming and going, occlusions"
-"$emtrust" simulate --scenario freehand --seed "$((seed + 1))" --output "$out/freehand.igs.mha"
+echo "== 2. Device server: the simulator live, paper's protocol (seed $((seed + 1)))"
+"$emtrust" devices --config "$config" --scenario paper-protocol --seed "$((seed + 1))" --port 0 \
+  --truth "$out/truth.igs.mha" 2> "$out/devices.log" &
+pids+=($!)
+devices_port=$(port_of "$out/devices.log")
 
-echo "== 4. Distrust of every EM sample, redundancy-corrected tip (paper's eq. 3-4)"
-"$emtrust" detect "$out/freehand.igs.mha" --calibration "$out/calibration.xml" \
-  --output "$out/detection.csv" --json > "$out/detection.json"
-cat "$out/detection.json"
+echo "== 3. Bridge: emtrust run --upstream 127.0.0.1:$devices_port"
+"$emtrust" run --upstream "127.0.0.1:$devices_port" --listen 0 \
+  --calibration "$out/calibration.xml" 2> "$out/run.log" &
+pids+=($!)
+run_port=$(port_of "$out/run.log")
 
-echo "== 5. The same with the rigid variant of the correction, which also corrects the lever arm"
-"$emtrust" detect "$out/freehand.igs.mha" --calibration "$out/calibration.xml" \
-  --redundancy-method Rigid --output "$out/detection-rigid.csv" --json > "$out/detection-rigid.json"
-cat "$out/detection-rigid.json"
+echo "== 4. Report client on 127.0.0.1:$run_port for $seconds s"
+"$emtrust" report --connect "127.0.0.1:$run_port" --calibration "$out/calibration.xml" \
+  --truth "$out/truth.igs.mha" --duration "$seconds" --output "$out/report"
 
-echo "== Results are in $out (calibration.xml, detection.csv, freehand.igs.mha, ...)"
+for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
+wait || true
+echo "== Report in $out/report: overlay-*.png, distrust.png, summary.md, results.csv"

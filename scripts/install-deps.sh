@@ -10,7 +10,8 @@ packages=(
   zlib1g-dev libtinyxml2-dev             # Logic/IO: sequence-file payloads, PLUS XML
   libcli11-dev                           # the emtrust command line
   libopenigtlink-dev openigtlink-examples  # Logic/IGTL, and its real-peer test
-  libopencv-dev                          # hand-eye baselines in tests and benchmarks
+  libopencv-dev                          # vision, camera calibration, report images
+  nlohmann-json3-dev                     # JSON of the bridge's status, read by `emtrust report`
   libinsighttoolkit5-dev libgdcm-tools   # ITK's readers, as Slicer's, read our files (test)
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -1,5 +1,5 @@
 // emtrust devices (--config FILE | --replay FILE | both) [--port N] [--address A] [--repeat]
-//                 [--scenario NAME] [--seed N]:
+//                 [--scenario NAME] [--seed N] [--truth FILE]:
 // a PlusServer-style OpenIGTLink server over a recording or the live simulator
 // (ARCHITECTURE §4-5).
 #include <CLI/CLI.hpp>
@@ -14,6 +14,7 @@
 #include "IGTL/Devices/ServePlan.h"
 #include "IGTL/Devices/Streamer.h"
 #include "IGTL/IgtlServer.h"
+#include "IO/Sequence/SequenceAppender.h"
 #include "IO/Sequence/SequenceReader.h"
 #include "Simulation/Live/SimulatorSource.h"
 #include "Simulation/World/WorldConfigFile.h"
@@ -30,6 +31,7 @@ struct DevicesArguments {
   bool repeat = false;
   std::string scenario = "freehand";
   std::uint64_t seed = 1;
+  std::string truth;
 };
 
 // The simulator when the config describes it (a Device of Type="EMTrustSimulator") and no
@@ -85,6 +87,31 @@ std::uint16_t ListeningPort(const DevicesArguments& arguments,
   return kDefaultIgtlPort;
 }
 
+// The simulator's ground truth of every sample that has some, stamped as its messages were
+// sent: the key under which a client finds the truth of what it received (`emtrust report`).
+// Its header is rewritten every second, so a killed server loses at most the last second.
+std::unique_ptr<SequenceAppender> TruthRecorder(const DevicesArguments& arguments,
+                                                const std::optional<PlusServerConfig>& config,
+                                                Streamer* streamer) {
+  if (arguments.truth.empty()) return nullptr;
+  if (!ServesSimulator(arguments, config)) {
+    throw InputError("--truth", "",
+                     "the simulator (--config with a Device of Type EMTrustSimulator)",
+                     arguments.replay.empty() ? arguments.config : arguments.replay);
+  }
+  auto recorder = std::make_unique<SequenceAppender>(arguments.truth, ImageGeometry{});
+  streamer->SetSentSampleSink(
+      [recorder = recorder.get()](const DeviceSample& sample, double sent_s) {
+        if (sample.truthTransforms.empty() && sample.truthFields.empty()) return;
+        SequenceFrame frame;
+        frame.timestamp_s = sent_s;
+        frame.transforms = sample.truthTransforms;
+        frame.fields = sample.truthFields;
+        recorder->Append(frame);
+      });
+  return recorder;
+}
+
 void Run(const DevicesArguments& arguments) {
   std::optional<PlusServerConfig> config;
   if (!arguments.config.empty()) config = LoadPlusServerConfig(arguments.config);
@@ -105,7 +132,9 @@ void Run(const DevicesArguments& arguments) {
   SystemStreamClock clock;
   Streamer streamer(
       *source, plan, [&server](const Message& message) { server.Broadcast(message); }, clock);
+  const std::unique_ptr<SequenceAppender> truth = TruthRecorder(arguments, config, &streamer);
   const StreamStats stats = streamer.Run(stopRequested);
+  if (truth) truth->Close();
   if (stats.sourceEnded) {
     // Like PlusServer after a recording without repeat: connections stay up until stopped.
     std::fprintf(stderr, "emtrust devices: end of %s after %llu frames; Ctrl-C to stop\n",
@@ -154,6 +183,10 @@ void AddDevicesCommand(CLI::App& app) {
       ->capture_default_str();
   devices->add_option("--seed", arguments->seed, "Simulator: seed of the noise and the motion")
       ->capture_default_str();
+  devices->add_option("--truth", arguments->truth,
+                      "Simulator: record the ground truth of every EM sample (TipTrueToTracker, "
+                      "ShaftTrueToTracker, TipError_mm, Distortion) to this .igs.mha, stamped as "
+                      "the sample's messages were sent");
   devices->callback([arguments] {
     if (arguments->config.empty() && arguments->replay.empty()) {
       throw CLI::ValidationError("devices", "give --config FILE, --replay FILE or both");

@@ -9,6 +9,7 @@
 
 #include "Commands.h"
 #include "Core/Geometry/InputError.h"
+#include "HostPort.h"
 #include "IGTL/IgtlClient.h"
 #include "IGTL/IgtlServer.h"
 #include "IO/Config/CalibrationFile.h"
@@ -33,23 +34,6 @@ struct RunArguments {
   std::string videoName = OnlineSettings{}.videoImageName;
   std::uint64_t maxBodyBytes = 64u << 20;
 };
-
-void ParseUpstream(const std::string& text, IgtlClientOptions* options) {
-  const std::size_t colon = text.rfind(':');
-  int port = -1;
-  if (colon != std::string::npos && colon > 0) {
-    try {
-      std::size_t used = 0;
-      port = std::stoi(text.substr(colon + 1), &used);
-      if (used != text.size() - colon - 1) port = -1;
-    } catch (const std::exception&) {
-      port = -1;
-    }
-  }
-  if (port < 1 || port > 65535) throw InputError("--upstream", "", "HOST:PORT", text);
-  options->host = text.substr(0, colon);
-  options->port = static_cast<std::uint16_t>(port);
-}
 
 // Seconds on the epoch scale, as PLUS stamps its messages, but steady: staleness must not jump
 // when the wall clock is set.
@@ -133,7 +117,7 @@ void PlugVisionCorrection(const RunArguments& arguments, const OnlineSettings& s
 
 void Run(const RunArguments& arguments) {
   IgtlClientOptions upstream;
-  ParseUpstream(arguments.upstream, &upstream);
+  ParseHostPort(arguments.upstream, "--upstream", &upstream);
   upstream.limits.maxBodyBytes = arguments.maxBodyBytes;
   // Short retries: the state must recover within a second of the upstream server's return.
   upstream.maxRetryDelay = std::chrono::milliseconds(200);

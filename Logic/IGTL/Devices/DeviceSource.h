@@ -9,6 +9,7 @@
 
 #include "Core/Tracking/TransformStatus.h"
 #include "IGTL/Messages.h"
+#include "IO/Sequence/Sequence.h"
 
 namespace emtrust {
 
@@ -36,6 +37,11 @@ struct DeviceSample {
   double timestamp_s = 0.0;  // on the source's clock; only differences between samples matter
   std::vector<DeviceTransform> transforms;
   std::vector<DeviceImage> images;
+  // What a simulator knows of the sample beyond what it measured (TipTrueToTracker, Distortion,
+  // ...), in the form of a recording's frame; empty for recordings and real devices. Never
+  // served: `emtrust devices --truth` records it beside the stream.
+  std::vector<SequenceTransform> truthTransforms;
+  std::vector<SequenceField> truthFields;
 };
 
 // What feeds `emtrust devices`: a recording (ReplaySource) or a live simulator. The streamer

@@ -26,6 +26,7 @@ StreamStats Streamer::Run(const std::atomic<bool>& stop) {
       sink_(message);
       ++stats.messages;
     }
+    if (sent_) sent_(*sample, due_s);
     ++stats.samples;
   }
   return stats;

@@ -12,6 +12,8 @@ namespace emtrust {
 
 // Where the streamer's messages go: IgtlServer::Broadcast in the server, a vector in tests.
 using MessageSink = std::function<void(const Message&)>;
+// Sees each sample once its messages are out, with the UTC time they were stamped with.
+using SentSampleSink = std::function<void(const DeviceSample&, double sent_s)>;
 
 struct StreamStats {
   std::uint64_t samples = 0;
@@ -28,12 +30,15 @@ class Streamer {
 
   // Streams until the source ends or `stop` is set, on the calling thread.
   StreamStats Run(const std::atomic<bool>& stop);
+  // Optional: e.g. the recorder of the simulator's ground truth.
+  void SetSentSampleSink(SentSampleSink sink) { sent_ = std::move(sink); }
 
  private:
   DeviceSource& source_;
   const ServePlan& plan_;
   MessageSink sink_;
   StreamClock& clock_;
+  SentSampleSink sent_;
 };
 
 }  // namespace emtrust

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "Core/Geometry/MatrixText.h"
 #include "Simulation/World/TrackingSimulation.h"
 
 namespace emtrust::world {
@@ -93,6 +94,14 @@ DeviceSample SimulatorSource::TakeEm(const SampleTime& live) {
   if (measured.cylinder) {
     sample.transforms.push_back(Transform("CylinderToEmTracker", *measured.cylinder));
   }
+  // The ground truth `emtrust simulate` writes into its recordings (TrackingSequence.h).
+  sample.truthTransforms = {
+      {"TipTrueToTracker", measured.tipTrueToTracker.matrix(), TransformStatus::kOk},
+      {"ShaftTrueToTracker", measured.shaftTrueToTracker.matrix(), TransformStatus::kOk}};
+  if (measured.tip.valid) {
+    sample.truthFields.push_back({"TipError_mm", FormatNumber(measured.tipError_mm)});
+  }
+  sample.truthFields.push_back({"Distortion", measured.distortion});
   return sample;
 }
 

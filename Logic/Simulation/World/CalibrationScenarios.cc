@@ -107,6 +107,9 @@ std::unique_ptr<Scenario> MakePaperProtocolScenario(const WorldConfig& config, R
         stations.push_back(station);
       }
     }
+    // Repositioning the transducer, the operator's hand hides the shaft body: online, the
+    // state must go UNKNOWN and come back (not recorded: moves are not).
+    stations.back().visibleWhileLeaving[int(OpticalBody::kShaftBody)] = false;
   }
   return std::make_unique<StationScenario>(std::move(stations), 0.5, false, duration_s);
 }

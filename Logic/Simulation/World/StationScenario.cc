@@ -45,6 +45,7 @@ SceneState StationScenario::At(double time_s) const {
   SceneState scene = Between(stations_[i].scene, stations_[i + 1].scene,
                              std::min(1.0, (since_s - hold_s) / move_s_));
   scene.recording = recordMoves_;
+  scene.visible = stations_[i].visibleWhileLeaving;
   return scene;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -11,6 +12,9 @@ namespace emtrust::world {
 struct Station {
   SceneState scene;
   double hold_s = 1.0;
+  // The optical bodies seen during the move to the next station: a hand or an instrument may
+  // block the line of sight while the operator repositions.
+  std::array<bool, kOpticalBodyCount> visibleWhileLeaving{true, true, true, true, true};
 };
 
 // A session of held stations joined by smooth moves (smoothstep in time, SLERP in rotation).

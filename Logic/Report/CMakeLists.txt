@@ -1,0 +1,15 @@
+# Logic/Report: a downstream client's view of `emtrust run` — the results it received, judged
+# against the simulator's truth, written as a report folder (PNG snapshots and plot, CSV,
+# Markdown and JSON summaries).
+find_package(nlohmann_json 3 REQUIRED)
+emtrust_add_library(emtrust_report
+  SOURCES
+    DistrustPlot.cc
+    ReportFolder.cc
+    ResultLog.cc
+    RunEvaluation.cc
+    TrustStatus.cc
+    TruthTrack.cc
+  DEPENDS emtrust_pipeline emtrust_tracking emtrust_sequence emtrust_igtl
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+target_include_directories(emtrust_report SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

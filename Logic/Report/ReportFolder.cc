@@ -1,0 +1,159 @@
+#include "Report/ReportFolder.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace emtrust {
+namespace {
+
+constexpr TrustState kStates[] = {TrustState::kOk, TrustState::kDistorted, TrustState::kCorrected,
+                                  TrustState::kUnknown};
+
+std::string Lower(std::string text) {
+  for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+void WriteText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+void WriteSnapshots(const std::filesystem::path& folder, const ResultLog& log) {
+  for (const TrustState state : kStates) {
+    const std::optional<OverlaySnapshot>& snapshot = log.snapshot(state);
+    if (!snapshot) continue;
+    const cv::Mat rgb(snapshot->height, snapshot->width, CV_8UC3,
+                      const_cast<std::uint8_t*>(snapshot->rgb.data()));
+    cv::Mat bgr;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    const std::filesystem::path path = folder / ("overlay-" + Lower(ToString(state)) + ".png");
+    if (!cv::imwrite(path.string(), bgr))
+      throw std::runtime_error(path.string() + ": cannot write");
+  }
+}
+
+std::string Cell(double value) {
+  if (!std::isfinite(value)) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", value);
+  return text;
+}
+
+std::string Csv(const RunEvaluation& evaluation, const ResultLog& log) {
+  std::ostringstream csv;
+  csv << "Timestamp_s,State,Distrust,DistrustTranslation_mm,DistrustRotation_deg,TipError_mm,"
+         "ShownTipError_mm,Reason\n";
+  for (std::size_t i = 0; i < evaluation.points.size(); ++i) {
+    const StatusPoint& p = evaluation.points[i];
+    const TrustStatus& s = log.rows()[i].status;
+    std::string reason = s.reason;
+    for (char& c : reason) c = c == '"' ? '\'' : c;
+    char time[32];
+    std::snprintf(time, sizeof time, "%.6f", p.time_s);
+    csv << time << ',' << ToString(p.state) << ',' << Cell(p.distrust) << ','
+        << Cell(s.translation_mm) << ',' << Cell(s.rotation_deg) << ',' << Cell(p.tipError_mm)
+        << ',' << Cell(p.shownError_mm) << ",\"" << reason << "\"\n";
+  }
+  return csv.str();
+}
+
+std::string Percent(long count, const DetectionCounts& counts) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.1f %%", 100.0 * counts.Share(count));
+  return text;
+}
+
+std::string Millimetres(const ErrorStatistics& error) {
+  if (error.count == 0) return "–";
+  char text[16];
+  std::snprintf(text, sizeof text, "%.2f", error.rms());
+  return text;
+}
+
+std::string TableRow(const DetectionRow& row) {
+  const DetectionCounts& c = row.counts;
+  return "| " + row.distortion + " | " + std::to_string(c.total()) + " | " +
+         Percent(c.truePositive, c) + " | " + Percent(c.falsePositive, c) + " | " +
+         Percent(c.trueNegative, c) + " | " + Percent(c.falseNegative, c) + " | " +
+         Millimetres(row.error) + " | " + Millimetres(row.correctedError) + " |\n";
+}
+
+std::string Summary(const RunEvaluation& evaluation, const DistrustPlotLimits& limits) {
+  std::ostringstream md;
+  md << "# EMTrust run report\n\nStatus messages by state:";
+  for (const TrustState state : kStates) {
+    md << ' ' << ToString(state) << ' ' << evaluation.statusCounts[int(state)] << ';';
+  }
+  md << " distrust threshold " << Cell(limits.threshold) << ".\n";
+  if (evaluation.table.rows().empty()) {
+    md << "\nNo ground truth: no detection table.\n";
+    return md.str();
+  }
+  md << "\nEM samples against a true tip error above " << Cell(limits.errorLimit_mm)
+     << " mm (Feuerstein et al. 2008, Table 1); positive = DISTORTED. Tip RMS in mm: raw, and "
+        "as shown (redundancy-corrected when DISTORTED).\n\n"
+     << "| distortion | samples | true positive | false positive | true negative | false "
+        "negative | tip RMS raw | tip RMS shown |\n|---|---|---|---|---|---|---|---|\n";
+  for (const DetectionRow& row : evaluation.table.rows()) md << TableRow(row);
+  md << TableRow(evaluation.table.Overall());
+  md << "\nVision-based correction: " << evaluation.visionAfter.count
+     << " frames corrected; tip RMS " << Millimetres(evaluation.visionBefore) << " mm before, "
+     << Millimetres(evaluation.visionAfter) << " mm after.\n";
+  if (evaluation.samplesWithoutTruth > 0) {
+    md << "\n" << evaluation.samplesWithoutTruth << " samples had no truth (left out).\n";
+  }
+  return md.str();
+}
+
+nlohmann::json Json(const RunEvaluation& evaluation, const DistrustPlotLimits& limits) {
+  nlohmann::json json;
+  json["Threshold"] = limits.threshold;
+  json["ErrorLimit_mm"] = limits.errorLimit_mm;
+  for (const TrustState state : kStates)
+    json["States"][ToString(state)] = evaluation.statusCounts[int(state)];
+  std::vector<DetectionRow> rows = evaluation.table.rows();
+  if (!rows.empty()) rows.push_back(evaluation.table.Overall());
+  for (const DetectionRow& row : rows) {
+    const DetectionCounts& c = row.counts;
+    json["Table"].push_back({{"Distortion", row.distortion},
+                             {"Samples", c.total()},
+                             {"TruePositive", c.Share(c.truePositive)},
+                             {"FalsePositive", c.Share(c.falsePositive)},
+                             {"TrueNegative", c.Share(c.trueNegative)},
+                             {"FalseNegative", c.Share(c.falseNegative)},
+                             {"TipRmsRaw_mm", row.error.rms()},
+                             {"TipRmsShown_mm", row.correctedError.rms()}});
+  }
+  json["VisionCorrectedFrames"] = evaluation.visionAfter.count;
+  if (evaluation.visionAfter.count > 0) {
+    json["VisionTipRmsBefore_mm"] = evaluation.visionBefore.rms();
+    json["VisionTipRmsAfter_mm"] = evaluation.visionAfter.rms();
+  }
+  return json;
+}
+
+}  // namespace
+
+std::string WriteReportFolder(const std::string& folder, const ResultLog& log,
+                              const RunEvaluation& evaluation, const DistrustPlotLimits& limits) {
+  const std::filesystem::path dir(folder);
+  std::filesystem::create_directories(dir);
+  WriteSnapshots(dir, log);
+  WriteDistrustPlot(evaluation, limits, (dir / "distrust.png").string());
+  WriteText(dir / "results.csv", Csv(evaluation, log));
+  const std::string summary = Summary(evaluation, limits);
+  WriteText(dir / "summary.md", summary);
+  WriteText(dir / "summary.json", Json(evaluation, limits).dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace emtrust

@@ -1,0 +1,87 @@
+#include "Report/ResultLog.h"
+
+#include <cmath>
+
+#include "Pipeline/IgtlSceneSink.h"
+#include "Pipeline/OnlinePipeline.h"
+
+namespace emtrust {
+namespace {
+
+// The bridge stamps an update's transforms and status with one time; the OpenIGTLink header's
+// 32.32 fixed point keeps it to a fraction of a nanosecond.
+constexpr double kSameTime_s = 1e-6;
+
+}  // namespace
+
+bool ResultLog::Add(const Message& message, std::string* error) {
+  if (const auto* transform = std::get_if<TransformMessage>(&message)) {
+    Published* published = transform->deviceName == outputs::kTipToTracker         ? &tip_
+                           : transform->deviceName == outputs::kTipRedundToTracker ? &redundant_
+                           : transform->deviceName == outputs::kTipVisionToTracker ? &vision_
+                                                                                   : nullptr;
+    if (published != nullptr) {
+      published->time_s = transform->timestamp_s;
+      published->position_mm = transform->transform.translation();
+    }
+    return true;
+  }
+  if (const auto* text = std::get_if<StringMessage>(&message)) {
+    if (text->deviceName != kStatusDeviceName) return true;
+    const std::optional<TrustStatus> status = ParseTrustStatus(text->text, error);
+    if (status) OnStatus(*status);
+    return status.has_value();
+  }
+  if (const auto* image = std::get_if<ImageMessage>(&message)) {
+    return image->deviceName != outputs::kOverlay || OnOverlay(*image, error);
+  }
+  return true;
+}
+
+std::optional<Eigen::Vector3d> ResultLog::At(const Published& published, double time_s) const {
+  if (std::abs(published.time_s - time_s) > kSameTime_s) return std::nullopt;
+  return published.position_mm;
+}
+
+void ResultLog::OnStatus(const TrustStatus& status) {
+  ResultRow row;
+  row.status = status;
+  const double t = status.time_s;
+  row.tip_mm = At(tip_, t);
+  switch (status.state) {
+    case TrustState::kOk:
+      row.shownTip_mm = row.tip_mm;
+      break;
+    case TrustState::kDistorted:
+      row.shownTip_mm = At(redundant_, t);
+      break;
+    case TrustState::kCorrected:
+      row.shownTip_mm = At(vision_, t);
+      break;
+    case TrustState::kUnknown:
+      break;
+  }
+  if (status.state != TrustState::kCorrected && status.state != sampleState_) {
+    sampleState_ = status.state;
+    sampleStateSince_s_ = t;
+  }
+  rows_.push_back(std::move(row));
+}
+
+bool ResultLog::OnOverlay(const ImageMessage& image, std::string* error) {
+  const std::size_t bytes = std::size_t(image.width) * std::size_t(image.height) * 3;
+  if (image.format != PixelFormat::kRgb8 || image.pixels.size() != bytes) {
+    *error = "IMAGE Overlay: expected RGB pixels, width × height × 3 bytes";
+    return false;
+  }
+  ++overlays_;
+  const bool corrected = !rows_.empty() && rows_.back().status.state == TrustState::kCorrected &&
+                         std::abs(rows_.back().status.time_s - image.timestamp_s) <= kSameTime_s;
+  const TrustState state = corrected ? TrustState::kCorrected : sampleState_;
+  std::optional<OverlaySnapshot>& snapshot = snapshots_[int(state)];
+  if (snapshot || (!corrected && image.timestamp_s - sampleStateSince_s_ < settle_s_)) return true;
+  snapshot = OverlaySnapshot{state, image.timestamp_s, image.width, image.height, image.pixels};
+  return true;
+}
+
+}  // namespace emtrust

@@ -1,0 +1,54 @@
+#include "Report/RunEvaluation.h"
+
+#include <cmath>
+#include <limits>
+
+namespace emtrust {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double ErrorOf(const std::optional<Eigen::Vector3d>& tip_mm,
+               const std::optional<Eigen::Vector3d>& truth_mm) {
+  return tip_mm && truth_mm ? (*tip_mm - *truth_mm).norm() : kNaN;
+}
+
+}  // namespace
+
+RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* truth,
+                          double errorLimit_mm) {
+  RunEvaluation evaluation{DetectionTable(errorLimit_mm), {}, 0, {}, {}, {}};
+  double lastSampleError_mm = kNaN;
+  for (const ResultRow& row : rows) {
+    const TrustStatus& status = row.status;
+    ++evaluation.statusCounts[int(status.state)];
+    std::optional<Eigen::Vector3d> true_mm;
+    const TruthSample* sample = nullptr;
+    if (truth != nullptr && status.state == TrustState::kCorrected) {
+      true_mm = truth->TipAt(status.time_s);
+    } else if (truth != nullptr && (sample = truth->SampleAt(status.time_s)) != nullptr) {
+      true_mm = sample->tipTrue_mm;
+    }
+    StatusPoint point{status.time_s, status.state, status.distrust, ErrorOf(row.tip_mm, true_mm),
+                      ErrorOf(row.shownTip_mm, true_mm)};
+    evaluation.points.push_back(point);
+    if (status.state == TrustState::kCorrected) {
+      if (true_mm && row.shownTip_mm && !std::isnan(lastSampleError_mm)) {
+        evaluation.visionBefore.Add(lastSampleError_mm);
+        evaluation.visionAfter.Add(point.shownError_mm);
+      }
+      continue;
+    }
+    lastSampleError_mm = point.tipError_mm;
+    if (status.state == TrustState::kUnknown || !row.tip_mm || !row.shownTip_mm) continue;
+    if (sample == nullptr) {
+      ++evaluation.samplesWithoutTruth;
+      continue;
+    }
+    evaluation.table.Add(sample->distortion, status.state == TrustState::kDistorted,
+                         point.tipError_mm, point.shownError_mm);
+  }
+  return evaluation;
+}
+
+}  // namespace emtrust
