@@ -37,6 +37,11 @@ bool UnpackWithCrc(const Body& body, IgtlMessagePointer& message) {
 // Sets name and timestamp, packs, and copies the packed bytes out.
 Bytes PackToBytes(igtl::MessageBase* message, const std::string& deviceName, double timestamp_s);
 
+// Fills the first kIgtlHeaderSize bytes of `message` (version 1, the CRC of the body after them),
+// for codecs that lay out their body themselves rather than through an igtl message's Pack().
+void WriteMessageHeader(const char* type, const std::string& deviceName, double timestamp_s,
+                        Bytes* message);
+
 // Throws InputError unless `name` fits a 20-character name field.
 void RequireFieldName(const std::string& name, const char* type, const char* field);
 

@@ -1,19 +1,19 @@
-#include <igtlImageMessage.h>
 #include <igtl_image.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "Core/Geometry/InputError.h"
 #include "IGTL/CodecDetail.h"
+#include "IGTL/Crc64.h"
 
-// Origin convention. igtl::ImageMessage keeps one 4x4 matrix: SetMatrix() takes unit direction
-// vectors of the i, j, k pixel axes in columns 0-2 and the origin in column 3 (SetOrigin() sets
-// only that column), and SetSpacing() the pixel size; packing multiplies the directions by the
-// spacing, unpacking divides it out again. The OpenIGTLink IMAGE origin is the centre of the
-// image, not its first pixel: PlusServer sends, and Slicer's OpenIGTLinkIF expects, the first
-// pixel's centre shifted by (size − 1) / 2 pixels along each axis. Our ImageMessage keeps the
-// first pixel's centre as origin, so the codec adds that half extent on encode and removes it on
-// decode; a depth of one pixel shifts nothing along k.
+// Origin convention. The IMAGE header's matrix holds the unit direction vectors of the i, j, k
+// pixel axes scaled by the pixel size, and an origin (igtl_image_set_matrix / get_matrix take
+// them apart). That origin is the centre of the image, not its first pixel: PlusServer sends,
+// and Slicer's OpenIGTLinkIF expects, the first pixel's centre shifted by (size − 1) / 2 pixels
+// along each axis. Our ImageMessage keeps the first pixel's centre as origin, so the codec adds
+// that half extent on encode and removes it on decode; a depth of one pixel shifts nothing
+// along k.
 
 namespace emtrust::codec_detail {
 
@@ -41,29 +41,26 @@ void RequireEncodable(const ImageMessage& image) {
 
 // The image header fields this codec supports: 8-bit unsigned, 1 or 3 components, one slice,
 // no sub-volume. Returns an empty field name when all hold.
-std::string UnsupportedLayout(igtl::ImageMessage* wire, std::string* expected, std::string* got) {
-  int size[3];
-  int subSize[3];
-  int subOffset[3];
-  wire->GetDimensions(size);
-  wire->GetSubVolume(subSize, subOffset);
-  if (wire->GetScalarType() != igtl::ImageMessage::TYPE_UINT8) {
+std::string UnsupportedLayout(const igtl_image_header& header, std::string* expected,
+                              std::string* got) {
+  if (header.scalar_type != IGTL_IMAGE_STYPE_TYPE_UINT8) {
     *expected = "3 (uint8)";
-    *got = std::to_string(wire->GetScalarType());
+    *got = std::to_string(header.scalar_type);
     return "scalar type";
   }
-  if (wire->GetNumComponents() != 1 && wire->GetNumComponents() != 3) {
+  if (header.num_components != 1 && header.num_components != 3) {
     *expected = "1 (grayscale) or 3 (RGB)";
-    *got = std::to_string(wire->GetNumComponents());
+    *got = std::to_string(header.num_components);
     return "components";
   }
+  const auto* size = header.size;
   if (size[0] < 1 || size[1] < 1 || size[2] != 1) {
     *expected = "a 2D image (width x height x 1)";
     *got = std::to_string(size[0]) + "x" + std::to_string(size[1]) + "x" + std::to_string(size[2]);
     return "dimensions";
   }
   for (int a = 0; a < 3; ++a) {
-    if (subSize[a] != size[a] || subOffset[a] != 0) {
+    if (header.subvol_size[a] != size[a] || header.subvol_offset[a] != 0) {
       *expected = "the whole image";
       *got = "a sub-volume";
       return "sub-volume";
@@ -72,29 +69,43 @@ std::string UnsupportedLayout(igtl::ImageMessage* wire, std::string* expected, s
   return {};
 }
 
+// The pixel frame's orientation and the image centre as the header's matrix holds them.
+Eigen::Matrix4d CentreToReference(igtl_image_header* header, Eigen::Vector3d* spacing_mm) {
+  float spacing[3], origin[3], i[3], j[3], k[3];
+  igtl_image_get_matrix(spacing, origin, i, j, k, header);
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    matrix.row(r) << i[r], j[r], k[r], origin[r];
+  }
+  *spacing_mm = Eigen::Vector3f(spacing[0], spacing[1], spacing[2]).cast<double>();
+  return matrix;
+}
+
 }  // namespace
 
+// The IMAGE body is laid out here with OpenIGTLink's C layer (igtl_image_header and its byte
+// order and matrix routines) rather than through igtl::ImageMessage, whose Unpack and Pack copy
+// the pixels twice and sum them with the library's byte-wise CRC: a 1080p frame is 6 MB a
+// second at 25 fps, each way. The bytes are the same (CodecTest checks them against the class).
 DecodeResult DecodeImage(const Body& body, const DecodeLimits& limits) {
-  // igtl::ImageMessage reads its 72-byte image header without looking at the body size.
   if (body.size < IGTL_IMAGE_HEADER_SIZE) {
     return ContentError(body, "body size", "at least " + ByteCount(IGTL_IMAGE_HEADER_SIZE),
                         ByteCount(body.size));
   }
-  igtl::ImageMessage::Pointer wire = igtl::ImageMessage::New();
-  if (!UnpackWithCrc(body, wire)) return CrcError(body);
+  if (Crc64(body.data, body.size) != body.info.bodyCrc) return CrcError(body);
+  igtl_image_header header;
+  std::memcpy(&header, body.data, IGTL_IMAGE_HEADER_SIZE);
+  igtl_image_convert_byte_order(&header);
   std::string expected;
   std::string got;
-  if (const std::string field = UnsupportedLayout(wire.GetPointer(), &expected, &got);
-      !field.empty()) {
+  if (const std::string field = UnsupportedLayout(header, &expected, &got); !field.empty()) {
     return ContentError(body, field, expected, got);
   }
   ImageMessage image;
-  int size[3];
-  wire->GetDimensions(size);
-  image.width = size[0];
-  image.height = size[1];
-  image.format = wire->GetNumComponents() == 3 ? PixelFormat::kRgb8 : PixelFormat::kGray8;
-  // The pixel data must fill the rest of the body exactly; the library never checks.
+  image.width = header.size[0];
+  image.height = header.size[1];
+  image.format = header.num_components == 3 ? PixelFormat::kRgb8 : PixelFormat::kGray8;
+  // The pixel data must fill the rest of the body exactly.
   const std::size_t pixelBytes =
       static_cast<std::size_t>(image.width) * image.height * ComponentCount(image.format);
   if (body.size - IGTL_IMAGE_HEADER_SIZE != pixelBytes) {
@@ -104,17 +115,9 @@ DecodeResult DecodeImage(const Body& body, const DecodeLimits& limits) {
                             std::to_string(ComponentCount(image.format)),
                         ByteCount(body.size - IGTL_IMAGE_HEADER_SIZE));
   }
-  float spacing[3];
-  wire->GetSpacing(spacing);
-  image.spacing_mm = Eigen::Vector3f(spacing[0], spacing[1], spacing[2]).cast<double>();
+  const Eigen::Matrix4d centreToReference = CentreToReference(&header, &image.spacing_mm);
   if (!image.spacing_mm.allFinite() || (image.spacing_mm.array() <= 0.0).any()) {
     return ContentError(body, "spacing", "positive finite millimetres", "a zero or NaN axis");
-  }
-  igtl::Matrix4x4 m;
-  wire->GetMatrix(m);
-  Eigen::Matrix4d centreToReference;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) centreToReference(r, c) = m[r][c];
   }
   RigidCheck check;
   Rigid3 rigid;
@@ -127,7 +130,7 @@ DecodeResult DecodeImage(const Body& body, const DecodeLimits& limits) {
   image.imageToReference = rigid;
   image.imageToReference.translation() -=
       rigid.linear() * HalfExtent_mm(image.width, image.height, image.spacing_mm);
-  const auto* pixels = static_cast<const std::uint8_t*>(wire->GetScalarPointer());
+  const std::uint8_t* pixels = body.data + IGTL_IMAGE_HEADER_SIZE;
   image.pixels.assign(pixels, pixels + pixelBytes);
   image.deviceName = body.info.deviceName;
   image.timestamp_s = body.timestamp_s;
@@ -136,27 +139,32 @@ DecodeResult DecodeImage(const Body& body, const DecodeLimits& limits) {
 
 Bytes EncodeImage(const ImageMessage& image) {
   RequireEncodable(image);
-  igtl::ImageMessage::Pointer wire = igtl::ImageMessage::New();
-  wire->SetDimensions(image.width, image.height, 1);
-  wire->SetSpacing(static_cast<float>(image.spacing_mm.x()),
-                   static_cast<float>(image.spacing_mm.y()),
-                   static_cast<float>(image.spacing_mm.z()));
-  wire->SetScalarTypeToUint8();
-  wire->SetNumComponents(ComponentCount(image.format));
+  igtl_image_header header{};
+  header.version = IGTL_IMAGE_HEADER_VERSION;
+  header.num_components = static_cast<igtl_uint8>(ComponentCount(image.format));
+  header.scalar_type = IGTL_IMAGE_STYPE_TYPE_UINT8;
+  header.endian = IGTL_IMAGE_ENDIAN_BIG;
+  header.coord = IGTL_IMAGE_COORD_RAS;
+  const igtl_uint16 size[3] = {static_cast<igtl_uint16>(image.width),
+                               static_cast<igtl_uint16>(image.height), 1};
+  for (int a = 0; a < 3; ++a) header.size[a] = header.subvol_size[a] = size[a];
   const Eigen::Vector3d centre =
       image.imageToReference * HalfExtent_mm(image.width, image.height, image.spacing_mm);
-  igtl::Matrix4x4 m;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      const double value =
-          c < 3 ? (r < 3 ? image.imageToReference.linear()(r, c) : 0.0) : (r < 3 ? centre(r) : 1.0);
-      m[r][c] = static_cast<float>(value);
-    }
+  float spacing[3], origin[3], axes[3][3];
+  for (int r = 0; r < 3; ++r) {
+    spacing[r] = static_cast<float>(image.spacing_mm(r));
+    origin[r] = static_cast<float>(centre(r));
+    for (int c = 0; c < 3; ++c)
+      axes[c][r] = static_cast<float>(image.imageToReference.linear()(r, c));
   }
-  wire->SetMatrix(m);
-  wire->AllocateScalars();
-  std::memcpy(wire->GetScalarPointer(), image.pixels.data(), image.pixels.size());
-  return PackToBytes(wire.GetPointer(), image.deviceName, image.timestamp_s);
+  igtl_image_set_matrix(spacing, origin, axes[0], axes[1], axes[2], &header);
+  igtl_image_convert_byte_order(&header);
+  Bytes message(kIgtlHeaderSize + IGTL_IMAGE_HEADER_SIZE + image.pixels.size());
+  std::memcpy(message.data() + kIgtlHeaderSize, &header, IGTL_IMAGE_HEADER_SIZE);
+  std::memcpy(message.data() + kIgtlHeaderSize + IGTL_IMAGE_HEADER_SIZE, image.pixels.data(),
+              image.pixels.size());
+  WriteMessageHeader("IMAGE", image.deviceName, image.timestamp_s, &message);
+  return message;
 }
 
 }  // namespace emtrust::codec_detail

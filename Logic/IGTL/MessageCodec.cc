@@ -3,11 +3,13 @@
 #include <igtlTimeStamp.h>
 #include <igtl_header.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "Core/Geometry/InputError.h"
 #include "Core/Geometry/TransformName.h"
 #include "IGTL/CodecDetail.h"
+#include "IGTL/Crc64.h"
 
 namespace emtrust {
 namespace codec_detail {
@@ -33,6 +35,23 @@ Bytes PackToBytes(igtl::MessageBase* message, const std::string& deviceName, dou
   message->Pack();
   const auto* packed = static_cast<const std::uint8_t*>(message->GetPackPointer());
   return Bytes(packed, packed + message->GetPackSize());
+}
+
+void WriteMessageHeader(const char* type, const std::string& deviceName, double timestamp_s,
+                        Bytes* message) {
+  igtl_header header{};
+  header.version = IGTL_HEADER_VERSION;
+  // NUL-padded, and not NUL-terminated when the name fills its field.
+  std::memcpy(header.name, type, std::min(std::strlen(type), sizeof header.name));
+  std::memcpy(header.device_name, deviceName.data(),
+              std::min(deviceName.size(), sizeof header.device_name));
+  igtl::TimeStamp::Pointer stamp = igtl::TimeStamp::New();
+  stamp->SetTime(timestamp_s);
+  header.timestamp = stamp->GetTimeStampUint64();
+  header.body_size = message->size() - kIgtlHeaderSize;
+  header.crc = Crc64(message->data() + kIgtlHeaderSize, header.body_size);
+  igtl_header_convert_byte_order(&header);
+  std::memcpy(message->data(), &header, kIgtlHeaderSize);
 }
 
 void RequireFieldName(const std::string& name, const char* type, const char* field) {
@@ -79,6 +98,7 @@ std::variant<MessageHeaderInfo, DecodeError> DecodeHeader(const std::uint8_t* by
   info.deviceType = FixedField(raw.name, IGTL_HEADER_TYPE_SIZE);
   info.deviceName = FixedField(raw.device_name, IGTL_HEADER_NAME_SIZE);
   info.bodyBytes = raw.body_size;
+  info.bodyCrc = raw.crc;
   if (info.deviceType.empty() || !IsPrintable(info.deviceType) || !IsPrintable(info.deviceName)) {
     return HeaderError(DecodeErrorKind::kBadHeader, {}, "device type and name",
                        "printable ASCII text", "control characters (not an OpenIGTLink header)");

@@ -31,6 +31,7 @@ struct MessageHeaderInfo {
   std::string deviceType;
   std::string deviceName;
   std::uint64_t bodyBytes = 0;
+  std::uint64_t bodyCrc = 0;  // as the header gives it
 };
 
 // Reads a header from the first kIgtlHeaderSize bytes of `bytes` (which must hold that many).

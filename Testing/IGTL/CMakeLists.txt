@@ -1,7 +1,7 @@
 add_subdirectory(Devices)
 
 emtrust_add_test(emtrust_igtl_codec_test
-  SOURCES CodecTest.cc
+  SOURCES CodecTest.cc ImageWireTest.cc
   DEPENDS emtrust_igtl emtrust::OpenIGTLink)
 
 emtrust_add_test(emtrust_igtl_network_test
