@@ -159,10 +159,12 @@ Bytes EncodeImage(const ImageMessage& image) {
   }
   igtl_image_set_matrix(spacing, origin, axes[0], axes[1], axes[2], &header);
   igtl_image_convert_byte_order(&header);
-  Bytes message(kIgtlHeaderSize + IGTL_IMAGE_HEADER_SIZE + image.pixels.size());
-  std::memcpy(message.data() + kIgtlHeaderSize, &header, IGTL_IMAGE_HEADER_SIZE);
-  std::memcpy(message.data() + kIgtlHeaderSize + IGTL_IMAGE_HEADER_SIZE, image.pixels.data(),
-              image.pixels.size());
+  Bytes message;
+  message.reserve(kIgtlHeaderSize + IGTL_IMAGE_HEADER_SIZE + image.pixels.size());
+  message.resize(kIgtlHeaderSize);
+  const auto* headerBytes = reinterpret_cast<const std::uint8_t*>(&header);
+  message.insert(message.end(), headerBytes, headerBytes + IGTL_IMAGE_HEADER_SIZE);
+  message.insert(message.end(), image.pixels.begin(), image.pixels.end());
   WriteMessageHeader("IMAGE", image.deviceName, image.timestamp_s, &message);
   return message;
 }

@@ -87,3 +87,10 @@ emtrust_add_benchmark(emtrust_online_pipeline_benchmark
   SOURCES
     OnlinePipelineBenchmark.cc
   DEPENDS emtrust_online_rig)
+
+# The IMAGE codec on RGB laparoscope frames; baselines: igtl::ImageMessage's pack and unpack, and
+# the library's crc64, on the same frame.
+emtrust_add_benchmark(emtrust_image_codec_benchmark
+  SOURCES
+    ImageCodecBenchmark.cc
+  DEPENDS emtrust_igtl emtrust_igtl_library_image)

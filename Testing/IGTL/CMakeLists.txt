@@ -1,8 +1,14 @@
 add_subdirectory(Devices)
 
+# igtl::ImageMessage's own packing: the reference of the IMAGE codec's test and benchmark.
+emtrust_add_library(emtrust_igtl_library_image
+  SOURCES LibraryImage.cc
+  DEPENDS emtrust_igtl emtrust::OpenIGTLink)
+target_include_directories(emtrust_igtl_library_image PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+
 emtrust_add_test(emtrust_igtl_codec_test
   SOURCES CodecTest.cc ImageWireTest.cc
-  DEPENDS emtrust_igtl emtrust::OpenIGTLink)
+  DEPENDS emtrust_igtl emtrust_igtl_library_image emtrust::OpenIGTLink)
 
 emtrust_add_test(emtrust_igtl_network_test
   SOURCES ServerClientTest.cc

@@ -1,17 +1,19 @@
 // The IMAGE codec lays out its bytes with OpenIGTLink's C layer and its own CRC (ImageCodec.cc);
 // here both are held to the library's C++ message class and byte-wise crc64.
 #include <gtest/gtest.h>
-#include <igtlImageMessage.h>
-#include <igtlTimeStamp.h>
 #include <igtl_util.h>
 
 #include <random>
 
 #include "IGTL/Crc64.h"
 #include "IGTL/MessageCodec.h"
+#include "LibraryImage.h"
 
 namespace emtrust {
 namespace {
+
+using testing::PackedByTheLibrary;
+using testing::PixelsUnpackedByTheLibrary;
 
 Bytes RandomBytes(std::size_t size, std::mt19937_64& random) {
   Bytes bytes(size);
@@ -52,37 +54,6 @@ ImageMessage RandomImage(PixelFormat format, int width, int height, std::mt19937
   return image;
 }
 
-// The same image through igtl::ImageMessage, as the codec packed it before and as PLUS does.
-Bytes PackedByTheLibrary(const ImageMessage& image) {
-  igtl::ImageMessage::Pointer wire = igtl::ImageMessage::New();
-  wire->SetDimensions(image.width, image.height, 1);
-  wire->SetSpacing(float(image.spacing_mm.x()), float(image.spacing_mm.y()),
-                   float(image.spacing_mm.z()));
-  wire->SetScalarTypeToUint8();
-  wire->SetNumComponents(ComponentCount(image.format));
-  const Eigen::Vector3d centre =
-      image.imageToReference * Eigen::Vector3d(0.5 * (image.width - 1) * image.spacing_mm.x(),
-                                               0.5 * (image.height - 1) * image.spacing_mm.y(),
-                                               0.0);
-  igtl::Matrix4x4 m;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      m[r][c] = float(c < 3 ? (r < 3 ? image.imageToReference.linear()(r, c) : 0.0)
-                            : (r < 3 ? centre(r) : 1.0));
-    }
-  }
-  wire->SetMatrix(m);
-  wire->AllocateScalars();
-  std::memcpy(wire->GetScalarPointer(), image.pixels.data(), image.pixels.size());
-  wire->SetDeviceName(image.deviceName.c_str());
-  igtl::TimeStamp::Pointer stamp = igtl::TimeStamp::New();
-  stamp->SetTime(image.timestamp_s);
-  wire->SetTimeStamp(stamp);
-  wire->Pack();
-  const auto* packed = static_cast<const std::uint8_t*>(wire->GetPackPointer());
-  return Bytes(packed, packed + wire->GetPackSize());
-}
-
 TEST(ImageWire, EncodedBytesAreTheLibrarysOwn) {
   std::mt19937_64 random(7);
   for (const PixelFormat format : {PixelFormat::kGray8, PixelFormat::kRgb8}) {
@@ -101,6 +72,7 @@ TEST(ImageWire, WhatTheLibraryPacksDecodesToTheImage) {
   ASSERT_TRUE(result.ok()) << result.error().Describe();
   const auto& decoded = std::get<ImageMessage>(result.message());
   EXPECT_EQ(decoded.pixels, image.pixels);
+  EXPECT_EQ(PixelsUnpackedByTheLibrary(Encode(image)), image.pixels);
   EXPECT_EQ(decoded.width, 33);
   EXPECT_NEAR(decoded.timestamp_s, image.timestamp_s, 1e-6);
   EXPECT_TRUE(decoded.spacing_mm.isApprox(image.spacing_mm, 1e-6));

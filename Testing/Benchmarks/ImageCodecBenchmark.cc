@@ -1,0 +1,84 @@
+// The IMAGE codec on laparoscope frames (RGB, 720x576 and 1920x1080), which the bridge decodes
+// and encodes 25 times a second each. Baselines, measured in the same run on the same frame:
+// OpenIGTLink's igtl::ImageMessage packing and unpacking it (with its CRC), and the library's
+// byte-wise crc64 for the sum alone.
+#include <benchmark/benchmark.h>
+#include <igtl_util.h>
+
+#include <chrono>
+
+#include "IGTL/Crc64.h"
+#include "IGTL/MessageCodec.h"
+#include "LibraryImage.h"
+#include "SecondsPerCall.h"
+
+namespace emtrust {
+namespace {
+
+ImageMessage Frame(int width, int height) {
+  ImageMessage image;
+  image.deviceName = "Video_Video";
+  image.timestamp_s = 1797299534.25;
+  image.format = PixelFormat::kRgb8;
+  image.width = width;
+  image.height = height;
+  image.pixels.resize(std::size_t(width) * height * 3);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = std::uint8_t(i * 131);
+  return image;
+}
+
+void Report(benchmark::State& state, double baseline_s, std::size_t bytes) {
+  state.counters["baseline_ms"] = baseline_s * 1e3;
+  state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(bytes));
+}
+
+void BM_Crc64(benchmark::State& state) {
+  ImageMessage image = Frame(int(state.range(0)), int(state.range(1)));
+  std::uint8_t* data = image.pixels.data();
+  const std::size_t size = image.pixels.size();
+  const double baseline_s =
+      benchmarks::SecondsPerCall([&] { benchmark::DoNotOptimize(crc64(data, size, 0)); }, 0.2);
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) benchmark::DoNotOptimize(Crc64(data, size));
+  const double ours_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+      double(state.iterations());
+  state.counters["vs_igtl_crc64"] = ours_s / baseline_s;
+  Report(state, baseline_s, size);
+}
+
+void BM_EncodeImage(benchmark::State& state) {
+  const ImageMessage image = Frame(int(state.range(0)), int(state.range(1)));
+  const double baseline_s = benchmarks::SecondsPerCall(
+      [&] { benchmark::DoNotOptimize(testing::PackedByTheLibrary(image)); }, 0.2);
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) benchmark::DoNotOptimize(Encode(image));
+  const double ours_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+      double(state.iterations());
+  state.counters["vs_igtl_pack"] = ours_s / baseline_s;
+  Report(state, baseline_s, image.pixels.size());
+}
+
+void BM_DecodeImage(benchmark::State& state) {
+  const ImageMessage image = Frame(int(state.range(0)), int(state.range(1)));
+  const Bytes bytes = Encode(image);
+  const double baseline_s = benchmarks::SecondsPerCall(
+      [&] { benchmark::DoNotOptimize(testing::PixelsUnpackedByTheLibrary(bytes)); }, 0.2);
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) benchmark::DoNotOptimize(Decode(bytes.data(), bytes.size()));
+  const double ours_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+      double(state.iterations());
+  state.counters["vs_igtl_unpack"] = ours_s / baseline_s;
+  Report(state, baseline_s, image.pixels.size());
+}
+
+BENCHMARK(BM_Crc64)->Args({720, 576})->Args({1920, 1080})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EncodeImage)->Args({720, 576})->Args({1920, 1080})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DecodeImage)->Args({720, 576})->Args({1920, 1080})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace emtrust
+
+BENCHMARK_MAIN();
