@@ -99,10 +99,11 @@ void OnlinePipeline::EvaluatePending(double now_s) {
     latest_.state = TrustState::kUnknown;
     std::memcpy(latest_.reason, reason, sizeof reason);
   }
-  if (latest_.hasTip && latest_.state != TrustState::kUnknown) {
-    const bool raw = latest_.state == TrustState::kOk;
+  // An UNKNOWN sample with a tip places the B-scan by the raw tip, outlined as unverified.
+  if (latest_.hasTip) {
+    const bool corrected = latest_.state == TrustState::kDistorted;
     selectedTipToTracker_.Add(sample.time_s,
-                              raw ? latest_.tipToTracker : latest_.tipRedundToTracker,
+                              corrected ? latest_.tipRedundToTracker : latest_.tipToTracker,
                               TransformStatus::kOk);
   }
   Publish(latest_);

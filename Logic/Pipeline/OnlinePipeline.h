@@ -48,10 +48,12 @@ using VisionCorrection = std::function<std::optional<Rigid3>(const VisionFrame&)
 //    sample is evaluated (DistrustMonitor: optical poses interpolated at its time, distrust,
 //    state, redundancy correction) and published with ShaftToTracker, TipToTracker,
 //    TipRedundToTracker, ImageToTracker (from the selected tip: raw when OK, corrected when
-//    DISTORTED) and the distrust scalars, then its state.
+//    DISTORTED) and the distrust scalars, then its state; an UNKNOWN sample only with its state.
 //  - IMAGE `ultrasoundImageName` (8-bit grey) is published as `Ultrasound` with ImageToTracker
 //    at its own time; IMAGE `videoImageName` (grey or RGB) as `Overlay`, the latest B-scan drawn
-//    into it through the camera, outlined in the colour of its state.
+//    into it through the camera, outlined in the colour of its state. While UNKNOWN for want of
+//    the shaft body, the B-scan is placed by the raw tip and outlined grey and dashed: shown,
+//    not verified.
 //  - Tick() reports UNKNOWN every staleReportInterval_s while a needed stream (the shaft sensor
 //    or either optical body) has been silent for longer than staleLimit_s by the host's clock.
 // After the first frames of each size, nothing is allocated per sample or frame.

@@ -150,5 +150,22 @@ TEST_F(DistrustMonitorTest, InvalidTipGivesNoCorrectionButKeepsTheDistrust) {
   EXPECT_FALSE(result.hasTip);
 }
 
+// The shaft body hidden: no distrust, UNKNOWN — but the EM tip through the transmitter body is
+// known, so a host can still show the B-scan there as not verified; it is not "corrected".
+TEST_F(DistrustMonitorTest, WithoutTheShaftBodyTheSampleIsUnknownButItsRawTipIsKnown) {
+  DistrustMonitor monitor(settings_);
+  FeedOptical(monitor, 0.0, TransformStatus::kInvalid);
+  SampleResult result;
+  monitor.Evaluate(0.0, station_.shaftToEmTracker, TransformStatus::kOk, &tipToEmTracker_,
+                   TransformStatus::kOk, &result);
+  EXPECT_EQ(result.state, TrustState::kUnknown);
+  EXPECT_NE(std::string(result.reason).find("ShaftBodyToTracker"), std::string::npos)
+      << result.reason;
+  ASSERT_TRUE(result.hasTip);
+  const Rigid3 expected = station_.emBodyToTracker * settings_.emTrackerToEmBody * tipToEmTracker_;
+  EXPECT_LT((result.tipToTracker.matrix() - expected.matrix()).norm(), 1e-9);
+  EXPECT_LT((result.tipRedundToTracker.matrix() - expected.matrix()).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace emtrust

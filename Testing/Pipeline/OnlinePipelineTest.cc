@@ -216,6 +216,27 @@ TEST_F(OverlayTest, DistortedIsRedAndStaleIsGreyDashed) {
   EXPECT_EQ(CountColour(stale, 230, 0, 0), 0);
 }
 
+// The shaft body hidden (a hand in the line of sight): no distrust, so UNKNOWN, but the B-scan
+// is still drawn where the raw EM tip puts it, grey and dashed — shown, not verified.
+TEST_F(OverlayTest, WithTheShaftBodyHiddenTheBScanIsDrawnByTheRawTipGreyDashed) {
+  pipeline_ = std::make_unique<OnlinePipeline>(rig_.settings, &scene_);
+  Feed(*pipeline_, rig_, 0.0, 0.1);
+  for (double t = 0.1; t < 0.2; t += kSample_s) {
+    for (const Message& m : rig_.TrackingSample(t)) {
+      if (DeviceName(m) != "ShaftBodyToTracker") pipeline_->OnMessage(m, t);
+    }
+  }
+  pipeline_->OnMessage(rig_.BScan(0.2 - kSample_s), 0.2);
+  pipeline_->OnMessage(rig_.VideoFrame(0.2 - kSample_s), 0.2);
+  EXPECT_EQ(scene_.states.back().state, TrustState::kUnknown);
+  const SceneRecord::Image& overlay = scene_.images.at("Overlay");
+  const PixelPoint centre = Expected(49.5, 39.5);
+  const std::uint8_t blended = static_cast<std::uint8_t>((40 * 102 + 255 * 154) >> 8);
+  EXPECT_EQ(PixelAt(overlay, centre.x_px, centre.y_px)[0], blended);
+  EXPECT_GT(CountColour(overlay, 160, 160, 160), 200);
+  EXPECT_EQ(CountColour(overlay, 0, 200, 0), 0);
+}
+
 TEST_F(OverlayTest, TheVisionHookYieldsTipVisionToTrackerAndAYellowCorrectedOutline) {
   rig_.emError.translation() = Eigen::Vector3d(0.0, 0.0, 3.0);
   const Rigid3 visionTip = rig_.TrueTipToTracker(0.2 - kSample_s);

@@ -71,12 +71,23 @@ void DistrustMonitor::Evaluate(double time_s, const Rigid3& shaftToEmTracker,
   }
   Rigid3 shaftBodyToTracker;
   Rigid3 emBodyToTracker;
-  if (!LookUp(shaftBodyToTracker_, "ShaftBodyToTracker", time_s, &shaftBodyToTracker, result) ||
-      !LookUp(emBodyToTracker_, "EmBodyToTracker", time_s, &emBodyToTracker, result)) {
+  const bool shaftBodyKnown =
+      LookUp(shaftBodyToTracker_, "ShaftBodyToTracker", time_s, &shaftBodyToTracker, result);
+  SampleResult unused;  // keeps the shaft body's reason when both are missing
+  if (!LookUp(emBodyToTracker_, "EmBodyToTracker", time_s, &emBodyToTracker,
+              shaftBodyKnown ? result : &unused)) {
     return;
   }
   const Rigid3 emTrackerToTracker = emBodyToTracker * settings_.emTrackerToEmBody;
   result->shaftToTracker = emTrackerToTracker * shaftToEmTracker;
+  if (tipToEmTracker != nullptr && IsValid(tipStatus)) {
+    result->hasTip = true;
+    result->tipToTracker = emTrackerToTracker * *tipToEmTracker;
+    result->tipRedundToTracker = result->tipToTracker;
+  }
+  // Without the shaft body the sample stays UNKNOWN, but its raw tip is known: a host may show
+  // it, marked as not verified.
+  if (!shaftBodyKnown) return;
   result->shaftCalibratedToTracker = shaftBodyToTracker * settings_.shaftToShaftBody;
   // eq. 1 written with the two Shaft-to-Tracker chains: T_δ = (EM chain)⁻¹ · (optical chain).
   result->distrust =
@@ -84,9 +95,7 @@ void DistrustMonitor::Evaluate(double time_s, const Rigid3& shaftToEmTracker,
                      settings_.rotationWeight_mmPerDeg);
   result->state =
       result->distrust.value > settings_.threshold ? TrustState::kDistorted : TrustState::kOk;
-  if (tipToEmTracker != nullptr && IsValid(tipStatus)) {
-    result->hasTip = true;
-    result->tipToTracker = emTrackerToTracker * *tipToEmTracker;
+  if (result->hasTip) {
     result->tipRedundToTracker =
         CorrectTipByRedundancy(result->shaftCalibratedToTracker, result->shaftToTracker,
                                result->tipToTracker, settings_.redundancyMethod);

@@ -29,6 +29,8 @@ struct SampleResult {
   Distrust distrust;                                     // valid unless UNKNOWN
   Rigid3 shaftToTracker = Rigid3::Identity();            // EM chain
   Rigid3 shaftCalibratedToTracker = Rigid3::Identity();  // optical chain (ShaftBody · X)
+  // The tip sensor's sample was valid and the transmitter body known; also when UNKNOWN for
+  // want of the shaft body, with the redundancy-corrected tip then equal to the raw one.
   bool hasTip = false;
   Rigid3 tipToTracker = Rigid3::Identity();        // EM chain, raw
   Rigid3 tipRedundToTracker = Rigid3::Identity();  // redundancy-corrected
