@@ -165,8 +165,13 @@ void DrawLegend(cv::Mat& canvas, const Axes& axes, const DistrustPlotLimits& lim
 
 }  // namespace
 
-void WriteDistrustPlot(const RunEvaluation& evaluation, const DistrustPlotLimits& limits,
+void WriteDistrustPlot(const RunEvaluation& unsorted, const DistrustPlotLimits& limits,
                        const std::string& path) {
+  // Statuses come in the order they were sent; those for silence carry the host's clock, which
+  // may run a little ahead of the samples' own time.
+  RunEvaluation evaluation = unsorted;
+  std::stable_sort(evaluation.points.begin(), evaluation.points.end(),
+                   [](const StatusPoint& a, const StatusPoint& b) { return a.time_s < b.time_s; });
   cv::Mat canvas(640, 1600, CV_8UC3, cv::Scalar(255, 255, 255));
   if (!evaluation.points.empty()) {
     const Axes axes = MakeAxes(evaluation, limits);

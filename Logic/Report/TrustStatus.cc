@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 namespace emtrust {
@@ -27,9 +28,13 @@ bool ReadNumber(const Json& object, const char* key, double* value, std::string*
 }  // namespace
 
 bool ParseTrustState(std::string_view text, TrustState* state) {
-  for (const TrustState s :
-       {TrustState::kOk, TrustState::kDistorted, TrustState::kCorrected, TrustState::kUnknown}) {
-    if (text == ToString(s)) {
+  // Spelled here rather than through ToString, so that the fuzz target needs no tracking code.
+  constexpr std::pair<const char*, TrustState> kNames[] = {{"OK", TrustState::kOk},
+                                                           {"DISTORTED", TrustState::kDistorted},
+                                                           {"CORRECTED", TrustState::kCorrected},
+                                                           {"UNKNOWN", TrustState::kUnknown}};
+  for (const auto& [name, s] : kNames) {
+    if (text == name) {
       *state = s;
       return true;
     }

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "Core/Tracking/DistrustMonitor.h"
+#include "Core/Tracking/TrustState.h"
 
 namespace emtrust {
 

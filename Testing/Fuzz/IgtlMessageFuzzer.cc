@@ -2,17 +2,26 @@
 // delivers it. MessageFramer cuts it (in two chunks, split where the first byte says) and
 // decodes every message; Decode also gets the whole input as one message. Errors are values
 // here, so anything thrown, a crash or a sanitizer report is a bug. What decodes must encode
-// and decode again to the same kind of message.
+// and decode again to the same kind of message. The text of every STRING, and the input itself,
+// go through the EMTrustStatus parser of `emtrust report`.
 #include <cstddef>
 #include <cstdint>
 
 #include "Core/Geometry/InputError.h"
 #include "IGTL/MessageCodec.h"
 #include "IGTL/MessageFramer.h"
+#include "Report/TrustStatus.h"
 
 namespace {
 
+void ParseStatus(std::string_view text) {
+  std::string error;
+  const std::optional<emtrust::TrustStatus> status = emtrust::ParseTrustStatus(text, &error);
+  if (!status && error.empty()) __builtin_trap();  // a refusal must say why
+}
+
 void CheckRoundTrip(const emtrust::Message& message) {
+  if (const auto* text = std::get_if<emtrust::StringMessage>(&message)) ParseStatus(text->text);
   emtrust::Bytes again;
   try {
     again = emtrust::Encode(message);
@@ -26,6 +35,7 @@ void CheckRoundTrip(const emtrust::Message& message) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  ParseStatus(std::string_view(reinterpret_cast<const char*>(data), size));
   emtrust::DecodeLimits limits;
   limits.maxBodyBytes = 1 << 16;
   const emtrust::DecodeResult whole = emtrust::Decode(data, size, limits);

@@ -38,7 +38,10 @@ int main(int argc, char** argv) {
       emtrust::Encode(emtrust::TransformMessage{"ShaftToEmTracker", pose, 12.5}),
       emtrust::Encode(gray),
       emtrust::Encode(rgb),
-      emtrust::Encode(emtrust::StringMessage{"EMTrustStatus", 1.0, "{\"State\": \"OK\"}"}),
+      emtrust::Encode(emtrust::StringMessage{
+          "EMTrustStatus", 1.0,
+          "{\"Timestamp\": 1.0, \"State\": \"DISTORTED\", \"Distrust\": 6.2, "
+          "\"DistrustTranslation_mm\": 2.1, \"DistrustRotation_deg\": null, \"Reason\": \"\"}"}),
       emtrust::Encode(emtrust::StatusMessage{"Tracker", 2.0, 1, 0, "", "fine"}),
   };
   emtrust::Bytes stream;

@@ -3,12 +3,9 @@
 #include "Core/Tracking/Distrust.h"
 #include "Core/Tracking/PoseTrack.h"
 #include "Core/Tracking/RedundancyCorrection.h"
+#include "Core/Tracking/TrustState.h"
 
 namespace emtrust {
-
-// Trust in one EM sample (ARCHITECTURE §1; CORRECTED is set by the vision-based correction).
-enum class TrustState { kOk, kDistorted, kCorrected, kUnknown };
-const char* ToString(TrustState state);  // "OK", "DISTORTED", "CORRECTED", "UNKNOWN"
 
 // What the monitor needs from a calibration file.
 struct DistrustSettings {
