@@ -87,3 +87,20 @@ emtrust_add_benchmark(emtrust_online_pipeline_benchmark
   SOURCES
     OnlinePipelineBenchmark.cc
   DEPENDS emtrust_online_rig)
+
+# The `emtrust run` bridge as a child process between an upstream server and a downstream client on
+# loopback: latency per tracking sample and video frame, memory growth over a long run, recovery
+# after the upstream's return. Baselines: the same messages straight from the upstream server to a
+# client (one hop); a bare client with run's retry options reconnecting.
+emtrust_add_benchmark(emtrust_bridge_benchmark
+  SOURCES
+    BridgeBenchmark.cc
+    BridgeRecoveryBenchmark.cc
+    BridgeSetup.cc
+    BridgeTraffic.cc
+    ../Cli/ChildProcess.cc
+  DEPENDS emtrust_online_rig emtrust_igtl emtrust_plusconfig)
+target_include_directories(emtrust_bridge_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cli")
+target_compile_definitions(emtrust_bridge_benchmark PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_bridge_benchmark emtrust)

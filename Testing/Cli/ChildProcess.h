@@ -22,6 +22,8 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   bool started() const { return pid_ > 0; }
+  // The process id while it runs (for /proc/PID/status), −1 once reaped or when not started.
+  pid_t pid() const { return pid_; }
   // Sends `signal` (SIGTERM, SIGINT; 9 = SIGKILL) and reaps the process.
   void Kill(int signal);
   // Sends `signal` without waiting; false when the process is gone.

@@ -1,0 +1,133 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+#include "IGTL/IgtlClient.h"
+#include "IGTL/IgtlServer.h"
+#include "Pipeline/OnlineRig.h"
+
+namespace emtrust::benchmarks {
+
+// The traffic of one latency measurement, through `emtrust run` or straight from the upstream
+// server to a client: a schedule of tracking samples, B-scans and video frames, each stamped
+// uniquely, sent by an in-process IgtlServer as PlusServer would, and a downstream client whose
+// thread notes when the result of each one arrives.
+
+using Clock = std::chrono::steady_clock;
+
+// Upstream stamps are kEpoch_s + the event's time: far from the bridge's own epoch clock, so that
+// the UNKNOWN statuses it stamps with its host clock never match an event.
+inline constexpr double kEpoch_s = 1000.0;
+inline constexpr double kTrackingPeriod_s = 0.004;  // 250 Hz
+
+enum class EventKind { kTracking, kBScan, kVideo };
+
+struct Event {
+  double time_s = 0.0;  // since the start of the schedule
+  EventKind kind = EventKind::kTracking;
+};
+
+struct Schedule {
+  std::vector<Event> events;  // in time order
+  int videoWidth = 720;
+  int videoHeight = 576;
+  double warmup_s = 0.0;  // events before this are sent, not counted (first frames allocate)
+};
+
+struct VideoStream {
+  int width = 720;
+  int height = 576;
+  double framesPerSecond = 25.0;
+};
+
+// Tracking at 250 Hz for `duration_s`; with `video`, 820×616 B-scans at 30 Hz and its frames
+// between the tracking samples.
+Schedule RealTimeSchedule(double duration_s, std::optional<VideoStream> video = std::nullopt);
+// `samples` tracking samples on the 250 Hz grid with `frames` B-scans and video frames spread
+// evenly among them, for sending as fast as the receiver keeps up.
+Schedule LongSchedule(int samples, int frames);
+
+// Which downstream message carries the result of a tracking sample, and of a video frame.
+struct ResultNames {
+  std::string tracking;  // STRING EMTrustStatus (bridge) or TRANSFORM TipToEmTracker (direct)
+  std::string video;     // IMAGE Overlay (bridge) or Video_Video (direct)
+};
+
+// Encodes and broadcasts the schedule's events, poses from the rig the calibration was made of.
+class UpstreamSender {
+ public:
+  UpstreamSender(const testing::OnlineRig& rig, const Schedule& schedule);
+  // Sends event `index`; returns the time just before the broadcast of the message that
+  // completes it (for tracking: TipToEmTracker, the last of the sample's five).
+  Clock::time_point Send(std::size_t index, IgtlServer& server);
+
+ private:
+  static std::shared_ptr<const Bytes> Restamped(const Bytes& encoded, double stamp_s);
+
+  const testing::OnlineRig& rig_;
+  const Schedule& schedule_;
+  // Images encoded once, their header stamp replaced per send (the CRC covers the body only):
+  // encoding a 1920×1080 frame costs this process 36 ms, which PlusServer, on its own machine,
+  // does not take from the bridge.
+  Bytes bscan_;
+  Bytes frame_;
+};
+
+// A downstream client whose thread notes, per event, when its result was popped.
+class ResultCollector {
+ public:
+  ResultCollector(std::uint16_t port, ResultNames names, const Schedule& schedule);
+  ~ResultCollector() { Stop(); }
+  ResultCollector(const ResultCollector&) = delete;
+  ResultCollector& operator=(const ResultCollector&) = delete;
+
+  bool WaitConnected() const { return client_.WaitConnected(std::chrono::seconds(20)); }
+  std::size_t matched() const { return matched_; }
+  // Waits, bounded by `timeout`, until `count` results have arrived; whether they did.
+  bool WaitMatched(std::size_t count, Clock::duration timeout) const;
+  // Joins the thread; arrivals() is complete after it.
+  void Stop();
+  // Per event; Clock::time_point{} for a result that never arrived.
+  const std::vector<Clock::time_point>& arrivals() const { return arrivals_; }
+  IgtlClientStats stats() const { return client_.stats(); }
+
+ private:
+  void Run();
+  void Note(const Message& message, Clock::time_point at);
+
+  ResultNames names_;
+  std::unordered_map<long long, std::size_t> eventOfStamp_us_;
+  std::vector<Clock::time_point> arrivals_;
+  IgtlClient client_;
+  std::atomic<std::size_t> matched_{0};
+  std::atomic<bool> stopping_{false};
+  std::thread thread_;
+};
+
+// Sends every event at its time after now; the send times.
+std::vector<Clock::time_point> SendPaced(const Schedule& schedule, UpstreamSender& sender,
+                                         IgtlServer& server);
+
+struct Percentiles {
+  double p50_us = 0.0;
+  double p99_us = 0.0;
+  std::size_t dropped = 0;  // counted events whose result never arrived
+};
+
+// Arrival − send of the counted events of `kind`.
+Percentiles LatencyOf(const Schedule& schedule, EventKind kind,
+                      const std::vector<Clock::time_point>& sent,
+                      const std::vector<Clock::time_point>& arrivals);
+
+// Events of `kind` after the warm-up.
+std::size_t CountedEvents(const Schedule& schedule, EventKind kind);
+
+}  // namespace emtrust::benchmarks
