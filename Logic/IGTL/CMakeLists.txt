@@ -3,6 +3,7 @@ include(EMTrustOpenIGTLink)
 
 emtrust_add_library(emtrust_igtl
   SOURCES
+    BufferPool.cc
     Crc64.cc
     DecodeError.cc
     IgtlClient.cc

@@ -54,6 +54,8 @@ DecodeResult DecodeStatus(const Body& body);
 
 Bytes EncodeTransform(const TransformMessage& message);
 Bytes EncodeImage(const ImageMessage& message);
+void EncodeImageInto(const ImageMessage& image, const std::uint8_t* pixels, std::size_t pixelBytes,
+                     Bytes* message);
 Bytes EncodeString(const StringMessage& message);
 Bytes EncodeStatus(const StatusMessage& message);
 

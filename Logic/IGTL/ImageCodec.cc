@@ -23,7 +23,7 @@ Eigen::Vector3d HalfExtent_mm(int width, int height, const Eigen::Vector3d& spac
   return {0.5 * (width - 1) * spacing_mm.x(), 0.5 * (height - 1) * spacing_mm.y(), 0.0};
 }
 
-void RequireEncodable(const ImageMessage& image) {
+void RequireEncodable(const ImageMessage& image, std::size_t pixelBytes) {
   const std::string source = "IGTL IMAGE '" + image.deviceName + "'";
   if (image.width < 1 || image.width > 65535 || image.height < 1 || image.height > 65535) {
     throw InputError(source, "size", "1 to 65535 pixels per side",
@@ -31,8 +31,8 @@ void RequireEncodable(const ImageMessage& image) {
   }
   const std::size_t expected =
       static_cast<std::size_t>(image.width) * image.height * ComponentCount(image.format);
-  if (image.pixels.size() != expected) {
-    throw InputError(source, "pixels", ByteCount(expected), ByteCount(image.pixels.size()));
+  if (pixelBytes != expected) {
+    throw InputError(source, "pixels", ByteCount(expected), ByteCount(pixelBytes));
   }
   if (!image.spacing_mm.allFinite() || (image.spacing_mm.array() <= 0.0).any()) {
     throw InputError(source, "spacing", "positive finite millimetres", "another value");
@@ -137,8 +137,9 @@ DecodeResult DecodeImage(const Body& body, const DecodeLimits& limits) {
   return Message(std::move(image));
 }
 
-Bytes EncodeImage(const ImageMessage& image) {
-  RequireEncodable(image);
+void EncodeImageInto(const ImageMessage& image, const std::uint8_t* pixels, std::size_t pixelBytes,
+                     Bytes* message) {
+  RequireEncodable(image, pixelBytes);
   igtl_image_header header{};
   header.version = IGTL_IMAGE_HEADER_VERSION;
   header.num_components = static_cast<igtl_uint8>(ComponentCount(image.format));
@@ -159,13 +160,18 @@ Bytes EncodeImage(const ImageMessage& image) {
   }
   igtl_image_set_matrix(spacing, origin, axes[0], axes[1], axes[2], &header);
   igtl_image_convert_byte_order(&header);
-  Bytes message;
-  message.reserve(kIgtlHeaderSize + IGTL_IMAGE_HEADER_SIZE + image.pixels.size());
-  message.resize(kIgtlHeaderSize);
+  message->clear();
+  message->reserve(kIgtlHeaderSize + IGTL_IMAGE_HEADER_SIZE + pixelBytes);
+  message->resize(kIgtlHeaderSize);
   const auto* headerBytes = reinterpret_cast<const std::uint8_t*>(&header);
-  message.insert(message.end(), headerBytes, headerBytes + IGTL_IMAGE_HEADER_SIZE);
-  message.insert(message.end(), image.pixels.begin(), image.pixels.end());
-  WriteMessageHeader("IMAGE", image.deviceName, image.timestamp_s, &message);
+  message->insert(message->end(), headerBytes, headerBytes + IGTL_IMAGE_HEADER_SIZE);
+  message->insert(message->end(), pixels, pixels + pixelBytes);
+  WriteMessageHeader("IMAGE", image.deviceName, image.timestamp_s, message);
+}
+
+Bytes EncodeImage(const ImageMessage& image) {
+  Bytes message;
+  codec_detail::EncodeImageInto(image, image.pixels.data(), image.pixels.size(), &message);
   return message;
 }
 

@@ -163,6 +163,12 @@ DecodeResult Decode(const std::uint8_t* bytes, std::size_t size, const DecodeLim
   return DecodeBody(body, limits);
 }
 
+void EncodeImageInto(const ImageMessage& image, const std::uint8_t* pixels, std::size_t pixelBytes,
+                     Bytes* message) {
+  RequireWireName(image.deviceName, "IGTL IMAGE");
+  codec_detail::EncodeImageInto(image, pixels, pixelBytes, message);
+}
+
 Bytes Encode(const Message& message) {
   struct Encoder {
     Bytes operator()(const TransformMessage& m) const { return codec_detail::EncodeTransform(m); }

@@ -52,4 +52,9 @@ inline DecodeResult Decode(const Bytes& bytes, const DecodeLimits& limits = {}) 
 // configuration, not network input.
 Bytes Encode(const Message& message);
 
+// Encodes an IMAGE whose `pixelBytes` pixels are borrowed from `pixels` (`image.pixels` is not
+// read) into `message`, reusing its capacity: a frame goes on the wire with one copy.
+void EncodeImageInto(const ImageMessage& image, const std::uint8_t* pixels, std::size_t pixelBytes,
+                     Bytes* message);
+
 }  // namespace emtrust

@@ -59,8 +59,10 @@ std::string TrustStatusJson(double time_s, TrustState state, double distrust, do
   return json;
 }
 
-IgtlSceneSink::IgtlSceneSink(std::function<void(const Message&)> send) : send_(std::move(send)) {
-  ClearScalars();
+IgtlSceneSink::IgtlSceneSink(Sender send) : send_(std::move(send)) { ClearScalars(); }
+
+void IgtlSceneSink::Publish(const Message& message) {
+  send_(std::make_shared<const Bytes>(Encode(message)));
 }
 
 void IgtlSceneSink::ClearScalars() {
@@ -68,7 +70,7 @@ void IgtlSceneSink::ClearScalars() {
 }
 
 void IgtlSceneSink::SetTransform(std::string_view name, const Rigid3& transform, double time_s) {
-  send_(TransformMessage{std::string(name), transform, time_s});
+  Publish(TransformMessage{std::string(name), transform, time_s});
 }
 
 void IgtlSceneSink::SetScalar(std::string_view name, double value, double) {
@@ -78,25 +80,25 @@ void IgtlSceneSink::SetScalar(std::string_view name, double value, double) {
 }
 
 void IgtlSceneSink::SetState(TrustState state, std::string_view reason, double time_s) {
-  send_(StringMessage{
+  Publish(StringMessage{
       kStatusDeviceName, time_s,
       TrustStatusJson(time_s, state, distrust_, translation_mm_, rotation_deg_, reason)});
   ClearScalars();
 }
 
 void IgtlSceneSink::SetImage(std::string_view name, const SceneImage& image) {
-  ImageMessage message;
-  message.deviceName = std::string(name);
-  message.timestamp_s = image.time_s;
-  message.format = image.format;
-  message.width = image.width;
-  message.height = image.height;
-  message.spacing_mm = image.spacing_mm;
-  message.imageToReference = image.imageToTracker;
+  imageFields_.deviceName.assign(name);
+  imageFields_.timestamp_s = image.time_s;
+  imageFields_.format = image.format;
+  imageFields_.width = image.width;
+  imageFields_.height = image.height;
+  imageFields_.spacing_mm = image.spacing_mm;
+  imageFields_.imageToReference = image.imageToTracker;
   const std::size_t bytes =
       static_cast<std::size_t>(image.width) * image.height * ComponentCount(image.format);
-  message.pixels.assign(image.pixels, image.pixels + bytes);
-  send_(message);
+  const std::shared_ptr<Bytes> encoded = images_->Take();
+  EncodeImageInto(imageFields_, image.pixels, bytes, encoded.get());
+  send_(encoded);
 }
 
 }  // namespace emtrust

@@ -1,8 +1,11 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 
+#include "IGTL/BufferPool.h"
+#include "IGTL/MessageCodec.h"
 #include "IGTL/Messages.h"
 #include "Pipeline/SceneSink.h"
 
@@ -17,11 +20,13 @@ std::string TrustStatusJson(double time_s, TrustState state, double distrust, do
 inline constexpr const char* kStatusDeviceName = "EMTrustStatus";
 
 // The scene as OpenIGTLink messages: transforms as TRANSFORM, images as IMAGE, and each update's
-// scalars and state as one STRING `EMTrustStatus`. `send` gets every message (e.g. the server's
-// Broadcast).
+// scalars and state as one STRING `EMTrustStatus`. `send` gets every message encoded (e.g. the
+// server's Broadcast). Images are encoded straight from the pipeline's pixels into buffers that
+// come back for the next frame once sent.
 class IgtlSceneSink : public SceneSink {
  public:
-  explicit IgtlSceneSink(std::function<void(const Message&)> send);
+  using Sender = std::function<void(std::shared_ptr<const Bytes>)>;
+  explicit IgtlSceneSink(Sender send);
 
   void SetTransform(std::string_view name, const Rigid3& transform, double time_s) override;
   void SetScalar(std::string_view name, double value, double time_s) override;
@@ -31,7 +36,11 @@ class IgtlSceneSink : public SceneSink {
  private:
   void ClearScalars();
 
-  std::function<void(const Message&)> send_;
+  void Publish(const Message& message);
+
+  Sender send_;
+  std::shared_ptr<BufferPool> images_ = BufferPool::Create();
+  ImageMessage imageFields_;  // the header fields of the image being sent; no pixels
   double distrust_;
   double translation_mm_;
   double rotation_deg_;

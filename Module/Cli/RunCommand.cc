@@ -126,7 +126,8 @@ void Run(const RunArguments& arguments) {
   downstream.port = static_cast<std::uint16_t>(arguments.listen);
   downstream.limits.maxBodyBytes = arguments.maxBodyBytes;
   IgtlServer server(downstream);
-  IgtlSceneSink sink([&server](const Message& message) { server.Broadcast(message); });
+  IgtlSceneSink sink(
+      [&server](std::shared_ptr<const Bytes> message) { server.Broadcast(std::move(message)); });
   const OnlineSettings settings = Settings(arguments);
   OnlinePipeline pipeline(settings, &sink);
   PlugVisionCorrection(arguments, settings, &pipeline);

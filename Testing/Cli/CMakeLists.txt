@@ -72,3 +72,16 @@ target_include_directories(emtrust_camera_cli_test PRIVATE "${PROJECT_SOURCE_DIR
 target_compile_definitions(emtrust_camera_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_camera_cli_test emtrust)
+
+# The main job's chain: devices (simulator, truth) → run → report, and report's refusals.
+find_package(nlohmann_json 3 REQUIRED)
+emtrust_add_test(emtrust_report_cli_test
+  SOURCES
+    ReportCliTest.cc
+    ChildProcess.cc
+  DEPENDS emtrust_sequence nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+target_include_directories(emtrust_report_cli_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(emtrust_report_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
+  EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
+add_dependencies(emtrust_report_cli_test emtrust)

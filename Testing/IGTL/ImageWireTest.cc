@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "IGTL/BufferPool.h"
 #include "IGTL/Crc64.h"
 #include "IGTL/MessageCodec.h"
 #include "LibraryImage.h"
@@ -77,6 +78,28 @@ TEST(ImageWire, WhatTheLibraryPacksDecodesToTheImage) {
   EXPECT_NEAR(decoded.timestamp_s, image.timestamp_s, 1e-6);
   EXPECT_TRUE(decoded.spacing_mm.isApprox(image.spacing_mm, 1e-6));
   EXPECT_TRUE(decoded.imageToReference.matrix().isApprox(image.imageToReference.matrix(), 1e-5));
+}
+
+TEST(BufferPool, AReleasedBufferIsTakenAgainWithItsCapacity) {
+  const std::shared_ptr<BufferPool> pool = BufferPool::Create(1);
+  std::shared_ptr<Bytes> first = pool->Take();
+  first->resize(1 << 20);
+  const std::uint8_t* data = first->data();
+  std::shared_ptr<Bytes> second = pool->Take();
+  EXPECT_NE(second.get(), first.get()) << "a buffer in use is never handed out twice";
+  first.reset();
+  second.reset();  // beyond maxKept: freed
+  const std::shared_ptr<Bytes> again = pool->Take();
+  EXPECT_TRUE(again->empty());
+  EXPECT_GE(again->capacity(), std::size_t(1) << 20);
+  EXPECT_EQ(again->data(), data);
+}
+
+TEST(BufferPool, ABufferMayOutliveItsPool) {
+  std::shared_ptr<Bytes> buffer = BufferPool::Create()->Take();
+  buffer->assign(10, 1);
+  buffer.reset();  // the pool is gone: freed, not returned
+  SUCCEED();
 }
 
 }  // namespace

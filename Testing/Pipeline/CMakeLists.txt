@@ -13,6 +13,7 @@ target_include_directories(emtrust_online_rig PUBLIC "${PROJECT_SOURCE_DIR}/Test
 
 emtrust_add_test(emtrust_online_pipeline_test
   SOURCES
+    IgtlSceneSinkTest.cc
     OnlinePipelineTest.cc
     OnlinePipelineAllocationTest.cc
     ../Support/AllocationCounter.cc

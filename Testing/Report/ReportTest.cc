@@ -1,0 +1,231 @@
+// The report of a bridge run, piece by piece: the status JSON read back, the log of what the
+// bridge published, the simulator's truth on the bridge's time base, Table 1 against it, and the
+// folder written.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "Core/Geometry/InputError.h"
+#include "Pipeline/IgtlSceneSink.h"
+#include "Pipeline/OnlinePipeline.h"
+#include "Report/ReportFolder.h"
+
+namespace emtrust {
+namespace {
+
+TEST(TrustStatus, WhatTheBridgeWritesReadsBack) {
+  std::string error;
+  const std::optional<TrustStatus> status = ParseTrustStatus(
+      TrustStatusJson(1797299534.25, TrustState::kDistorted, 6.5, 2.25, 0.5, "a \"quoted\"\n"),
+      &error);
+  ASSERT_TRUE(status) << error;
+  EXPECT_NEAR(status->time_s, 1797299534.25, 1e-6);
+  EXPECT_EQ(status->state, TrustState::kDistorted);
+  EXPECT_EQ(status->distrust, 6.5);
+  EXPECT_EQ(status->translation_mm, 2.25);
+  EXPECT_EQ(status->rotation_deg, 0.5);
+  EXPECT_EQ(status->reason, "a \"quoted\"\n");
+  const std::optional<TrustStatus> unknown =
+      ParseTrustStatus(TrustStatusJson(2.0, TrustState::kUnknown, NAN, NAN, NAN, "silent"), &error);
+  ASSERT_TRUE(unknown) << error;
+  EXPECT_TRUE(std::isnan(unknown->distrust));
+}
+
+TEST(TrustStatus, WhatIsNotAStatusIsRefusedNamingTheField) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"", "one JSON object"},
+      {"[1, 2]", "one JSON object"},
+      {R"({"State": "OK", "Distrust": 1, "DistrustTranslation_mm": 1, "DistrustRotation_deg": 1})",
+       "Timestamp"},
+      {R"({"Timestamp": "now", "State": "OK"})", "Timestamp"},
+      {R"({"Timestamp": 1, "State": "FINE", "Distrust": 1, "DistrustTranslation_mm": 1,
+           "DistrustRotation_deg": 1})",
+       "State"},
+      {R"({"Timestamp": 1, "State": "OK", "Distrust": "high", "DistrustTranslation_mm": 1,
+           "DistrustRotation_deg": 1})",
+       "Distrust"},
+  };
+  for (const auto& [text, field] : cases) {
+    std::string error;
+    EXPECT_FALSE(ParseTrustStatus(text, &error)) << text;
+    EXPECT_NE(error.find(field), std::string::npos) << text << " → " << error;
+  }
+}
+
+// The messages of one update, as a downstream client receives them.
+struct Bridge {
+  ResultLog log;
+  void Transform(const char* name, double time_s, const Eigen::Vector3d& position_mm) {
+    Rigid3 pose = Rigid3::Identity();
+    pose.translation() = position_mm;
+    Add(TransformMessage{name, pose, time_s});
+  }
+  void Status(double time_s, TrustState state) {
+    Add(StringMessage{kStatusDeviceName, time_s,
+                      TrustStatusJson(time_s, state, 1.0, 1.0, 0.0, "")});
+  }
+  void Overlay(double time_s, std::uint8_t value) {
+    ImageMessage image;
+    image.deviceName = outputs::kOverlay;
+    image.timestamp_s = time_s;
+    image.format = PixelFormat::kRgb8;
+    image.width = 4;
+    image.height = 2;
+    image.pixels.assign(24, value);
+    Add(image);
+  }
+  void Add(const Message& message) {
+    std::string error;
+    EXPECT_TRUE(log.Add(message, &error)) << error;
+  }
+};
+
+TEST(ResultLog, EachStatusKeepsTheTipItsUpdateShows) {
+  Bridge bridge;
+  bridge.Transform(outputs::kTipToTracker, 1.0, {1, 0, 0});
+  bridge.Transform(outputs::kTipRedundToTracker, 1.0, {2, 0, 0});
+  bridge.Status(1.0, TrustState::kOk);
+  bridge.Transform(outputs::kTipToTracker, 1.025, {3, 0, 0});
+  bridge.Transform(outputs::kTipRedundToTracker, 1.025, {4, 0, 0});
+  bridge.Status(1.025, TrustState::kDistorted);
+  bridge.Transform(outputs::kTipVisionToTracker, 1.03, {5, 0, 0});
+  bridge.Status(1.03, TrustState::kCorrected);
+  bridge.Status(1.05, TrustState::kUnknown);
+  const std::vector<ResultRow>& rows = bridge.log.rows();
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].shownTip_mm->x(), 1.0) << "OK shows the raw tip";
+  EXPECT_EQ(rows[1].tip_mm->x(), 3.0);
+  EXPECT_EQ(rows[1].shownTip_mm->x(), 4.0) << "DISTORTED shows the redundancy-corrected tip";
+  EXPECT_EQ(rows[2].shownTip_mm->x(), 5.0) << "CORRECTED shows the vision tip";
+  EXPECT_FALSE(rows[3].tip_mm) << "UNKNOWN came without transforms; an older one is not it";
+  EXPECT_FALSE(rows[3].shownTip_mm);
+}
+
+TEST(ResultLog, AnOverlayIsKeptForAStateOnlyOnceTheStateHasSettled) {
+  Bridge bridge;
+  bridge.Status(1.0, TrustState::kOk);
+  bridge.Overlay(1.1, 10);  // 0.1 s into OK: a transition may still show
+  EXPECT_FALSE(bridge.log.snapshot(TrustState::kOk));
+  bridge.Status(1.2, TrustState::kOk);
+  bridge.Overlay(1.25, 20);
+  ASSERT_TRUE(bridge.log.snapshot(TrustState::kOk));
+  EXPECT_EQ(bridge.log.snapshot(TrustState::kOk)->rgb[0], 20);
+  bridge.Overlay(1.5, 30);
+  EXPECT_EQ(bridge.log.snapshot(TrustState::kOk)->rgb[0], 20) << "the first settled one stays";
+  bridge.Status(1.6, TrustState::kCorrected);
+  bridge.Overlay(1.6, 40);  // the frame the correction announced
+  ASSERT_TRUE(bridge.log.snapshot(TrustState::kCorrected));
+  EXPECT_EQ(bridge.log.snapshot(TrustState::kCorrected)->rgb[0], 40);
+  EXPECT_EQ(bridge.log.overlays(), 4u);
+}
+
+TEST(ResultLog, AGreyOverlayOrABadStatusIsRefusedWithItsName) {
+  ResultLog log;
+  std::string error;
+  ImageMessage grey;
+  grey.deviceName = outputs::kOverlay;
+  grey.width = grey.height = 2;
+  grey.pixels.assign(4, 0);
+  EXPECT_FALSE(log.Add(grey, &error));
+  EXPECT_NE(error.find("Overlay"), std::string::npos) << error;
+  EXPECT_FALSE(log.Add(StringMessage{kStatusDeviceName, 0.0, "{"}, &error));
+  EXPECT_NE(error.find("EMTrustStatus"), std::string::npos) << error;
+  EXPECT_TRUE(log.Add(StringMessage{"SomethingElse", 0.0, "{"}, &error)) << "not ours: ignored";
+}
+
+Sequence TruthOf(const std::vector<std::pair<double, const char*>>& samples) {
+  Sequence truth;
+  for (const auto& [time_s, distortion] : samples) {
+    SequenceFrame frame;
+    frame.timestamp_s = time_s;
+    Eigen::Matrix4d tip = Eigen::Matrix4d::Identity();
+    tip(0, 3) = 100.0 * time_s;
+    frame.transforms.push_back({"TipTrueToTracker", tip, TransformStatus::kOk});
+    frame.fields.push_back({"Distortion", distortion});
+    truth.AddFrame(std::move(frame));
+  }
+  return truth;
+}
+
+TEST(TruthTrack, SamplesAreFoundAtTheirTimePlusTheEmOffsetAndInterpolatedBetween) {
+  const TruthTrack track(TruthOf({{10.0, "none"}, {10.025, "static"}}), -0.035, "truth");
+  ASSERT_NE(track.SampleAt(9.965), nullptr);
+  EXPECT_EQ(track.SampleAt(9.99)->distortion, "static");
+  EXPECT_EQ(track.SampleAt(9.98), nullptr);
+  EXPECT_NEAR(track.TipAt(9.9775)->x(), 1001.25, 1e-9);
+  EXPECT_FALSE(track.TipAt(9.9));
+  EXPECT_FALSE(track.TipAt(10.0));
+}
+
+TEST(TruthTrack, AFrameWithoutTheTrueTipNamesTheFileAndTheTransform) {
+  Sequence truth = TruthOf({{1.0, "none"}});
+  truth.AddFrame(SequenceFrame{});
+  try {
+    TruthTrack(truth, 0.0, "truth.igs.mha");
+    FAIL() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("truth.igs.mha"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("TipTrueToTracker"), std::string::npos);
+  }
+}
+
+// Four samples, one of each outcome at the paper's 2 mm, and two that do not count.
+TEST(RunEvaluation, TableOneCountsEachOutcomeAgainstTheTruth) {
+  const TruthTrack track(
+      TruthOf({{1.0, "none"}, {2.0, "none"}, {3.0, "static"}, {4.0, "static"}, {5.0, "static"}}),
+      0.0, "truth");
+  Bridge bridge;
+  const auto sample = [&](double t, double error_mm, TrustState state) {
+    bridge.Transform(outputs::kTipToTracker, t, {100.0 * t + error_mm, 0, 0});
+    bridge.Transform(outputs::kTipRedundToTracker, t, {100.0 * t + 0.5, 0, 0});
+    bridge.Status(t, state);
+  };
+  sample(1.0, 1.0, TrustState::kOk);         // true negative
+  sample(2.0, 3.0, TrustState::kOk);         // false negative
+  sample(3.0, 3.0, TrustState::kDistorted);  // true positive
+  sample(4.0, 1.0, TrustState::kDistorted);  // false positive
+  sample(5.0, 9.0, TrustState::kUnknown);    // in no cell
+  sample(6.0, 1.0, TrustState::kOk);         // no truth
+  const RunEvaluation evaluation = EvaluateRun(bridge.log.rows(), &track);
+  const DetectionRow overall = evaluation.table.Overall();
+  EXPECT_EQ(overall.counts.truePositive, 1);
+  EXPECT_EQ(overall.counts.falsePositive, 1);
+  EXPECT_EQ(overall.counts.trueNegative, 1);
+  EXPECT_EQ(overall.counts.falseNegative, 1);
+  EXPECT_EQ(evaluation.samplesWithoutTruth, 1);
+  EXPECT_EQ(evaluation.statusCounts[int(TrustState::kUnknown)], 1);
+  ASSERT_EQ(evaluation.table.rows().size(), 2u);
+  EXPECT_EQ(evaluation.table.rows()[1].distortion, "static");
+  // Shown: raw when OK (1 and 3 mm), corrected when DISTORTED (0.5 mm twice).
+  EXPECT_NEAR(overall.correctedError.rms(), std::sqrt((1.0 + 9.0 + 0.25 + 0.25) / 4.0), 1e-9);
+  EXPECT_NEAR(overall.error.rms(), std::sqrt((1.0 + 9.0 + 9.0 + 1.0) / 4.0), 1e-9);
+}
+
+TEST(ReportFolder, HoldsTheSnapshotsThePlotTheCsvAndTheSummaries) {
+  Bridge bridge;
+  bridge.Status(1.0, TrustState::kOk);
+  bridge.Status(1.5, TrustState::kOk);
+  bridge.Overlay(1.5, 77);
+  const RunEvaluation evaluation = EvaluateRun(bridge.log.rows(), nullptr);
+  const std::filesystem::path folder =
+      std::filesystem::path(::testing::TempDir()) / ("emtrust_report_" + std::to_string(getpid()));
+  const std::string summary =
+      WriteReportFolder(folder.string(), bridge.log, evaluation, DistrustPlotLimits{5.0, 2.0});
+  EXPECT_NE(summary.find("OK 2"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("No ground truth"), std::string::npos) << summary;
+  const cv::Mat ok = cv::imread((folder / "overlay-ok.png").string());
+  ASSERT_EQ(ok.cols, 4);
+  EXPECT_EQ(ok.at<cv::Vec3b>(0, 0)[0], 77);
+  EXPECT_FALSE(std::filesystem::exists(folder / "overlay-distorted.png"));
+  EXPECT_EQ(cv::imread((folder / "distrust.png").string()).cols, 1600);
+  for (const char* name : {"results.csv", "summary.md", "summary.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(folder / name)) << name;
+  }
+  std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace emtrust
