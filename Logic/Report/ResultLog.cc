@@ -61,7 +61,7 @@ void ResultLog::OnStatus(const TrustStatus& status) {
     case TrustState::kUnknown:
       break;
   }
-  if (status.state != TrustState::kCorrected && status.state != sampleState_) {
+  if (status.state != TrustState::kCorrected && sampleState_ != status.state) {
     sampleState_ = status.state;
     sampleStateSince_s_ = t;
   }
@@ -77,7 +77,8 @@ bool ResultLog::OnOverlay(const ImageMessage& image, std::string* error) {
   ++overlays_;
   const bool corrected = !rows_.empty() && rows_.back().status.state == TrustState::kCorrected &&
                          std::abs(rows_.back().status.time_s - image.timestamp_s) <= kSameTime_s;
-  const TrustState state = corrected ? TrustState::kCorrected : sampleState_;
+  if (!corrected && !sampleState_) return true;  // no status yet: its state is not known
+  const TrustState state = corrected ? TrustState::kCorrected : *sampleState_;
   std::optional<OverlaySnapshot>& snapshot = snapshots_[int(state)];
   if (snapshot || (!corrected && image.timestamp_s - sampleStateSince_s_ < settle_s_)) return true;
   snapshot = OverlaySnapshot{state, image.timestamp_s, image.width, image.height, image.pixels};

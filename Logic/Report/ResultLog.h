@@ -62,7 +62,7 @@ class ResultLog {
   double settle_s_;
   Published tip_, redundant_, vision_;
   std::vector<ResultRow> rows_;
-  TrustState sampleState_ = TrustState::kUnknown;  // of the latest EM sample
+  std::optional<TrustState> sampleState_;  // of the latest EM sample; none before the first
   double sampleStateSince_s_ = 0.0;
   std::array<std::optional<OverlaySnapshot>, 4> snapshots_;
   std::uint64_t overlays_ = 0;

@@ -106,6 +106,10 @@ TEST(ResultLog, EachStatusKeepsTheTipItsUpdateShows) {
 
 TEST(ResultLog, AnOverlayIsKeptForAStateOnlyOnceTheStateHasSettled) {
   Bridge bridge;
+  bridge.Overlay(0.9, 5);  // before any status: drawn in a state not known here
+  for (const TrustState s : {TrustState::kOk, TrustState::kUnknown}) {
+    EXPECT_FALSE(bridge.log.snapshot(s));
+  }
   bridge.Status(1.0, TrustState::kOk);
   bridge.Overlay(1.1, 10);  // 0.1 s into OK: a transition may still show
   EXPECT_FALSE(bridge.log.snapshot(TrustState::kOk));
@@ -119,7 +123,7 @@ TEST(ResultLog, AnOverlayIsKeptForAStateOnlyOnceTheStateHasSettled) {
   bridge.Overlay(1.6, 40);  // the frame the correction announced
   ASSERT_TRUE(bridge.log.snapshot(TrustState::kCorrected));
   EXPECT_EQ(bridge.log.snapshot(TrustState::kCorrected)->rgb[0], 40);
-  EXPECT_EQ(bridge.log.overlays(), 4u);
+  EXPECT_EQ(bridge.log.overlays(), 5u);
 }
 
 TEST(ResultLog, AGreyOverlayOrABadStatusIsRefusedWithItsName) {
