@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <limits>
-#include <utility>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 namespace emtrust {
 namespace {

@@ -1,9 +1,9 @@
-#include "Vision/BScanOverlay.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
+
+#include "Vision/BScanOverlay.h"
 
 namespace emtrust {
 namespace {
@@ -30,8 +30,8 @@ struct Drawing {
   }
   void Draw(const Rigid3& imageToCamera) {
     BScanOverlay overlay(CameraModel::DefaultLaparoscope());
-    overlay.Draw(GrayView{bscan.data(), 200, 100}, Eigen::Vector2d(0.2, 0.2), imageToCamera,
-                 kGreen, &frame);
+    overlay.Draw(GrayView{bscan.data(), 200, 100}, Eigen::Vector2d(0.2, 0.2), imageToCamera, kGreen,
+                 &frame);
   }
 };
 
