@@ -107,8 +107,8 @@ void BM_TrackingLatency(benchmark::State& state) {
 BENCHMARK(BM_TrackingLatency)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Video at Args' size and frame rate with B-scans at 30 Hz and tracking at 250 Hz: the frames'
-// latency, and the tracking's among the frames. 1080p at 10 fps as well: at 25 fps the codec
-// alone (OpenIGTLink's pack and CRC) needs more than a frame period on this machine.
+// latency, and the tracking's among the frames. 1080p at 10 fps as well, a rate below
+// saturation for machines slower than this one.
 void BM_VideoLatency(benchmark::State& state) {
   const VideoStream video{int(state.range(0)), int(state.range(1)), double(state.range(2))};
   // 250 frames after the warm-up

@@ -75,8 +75,8 @@ class UpstreamSender {
   const testing::OnlineRig& rig_;
   const Schedule& schedule_;
   // Images encoded once, their header stamp replaced per send (the CRC covers the body only):
-  // encoding a 1920×1080 frame costs this process 36 ms, which PlusServer, on its own machine,
-  // does not take from the bridge.
+  // encoding frames would take this process's time from the bridge on the same two cores, which
+  // PlusServer, on its own machine, does not.
   Bytes bscan_;
   Bytes frame_;
 };
