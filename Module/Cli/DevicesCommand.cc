@@ -125,14 +125,15 @@ void Run(const DevicesArguments& arguments) {
   options.address = arguments.address;
   options.port = ListeningPort(arguments, config);
   IgtlServer server(options);
+  SystemStreamClock clock;
+  Streamer streamer(
+      *source, plan, [&server](const Message& message) { server.Broadcast(message); }, clock);
+  // Before listening: a refused --truth must not look like a server that started.
+  const std::unique_ptr<SequenceAppender> truth = TruthRecorder(arguments, config, &streamer);
   InstallStopHandlers();
   server.Start();
   std::fprintf(stderr, "emtrust devices: listening on %s:%u\n", options.address.c_str(),
                unsigned(server.port()));
-  SystemStreamClock clock;
-  Streamer streamer(
-      *source, plan, [&server](const Message& message) { server.Broadcast(message); }, clock);
-  const std::unique_ptr<SequenceAppender> truth = TruthRecorder(arguments, config, &streamer);
   const StreamStats stats = streamer.Run(stopRequested);
   if (truth) truth->Close();
   if (stats.sourceEnded) {

@@ -80,6 +80,7 @@ TEST_F(ReportCli, TruthIsRefusedForARecordingWhichHasNone) {
       {"devices", "--replay", File("h.igs.mha"), "--port", "0", "--truth", File("truth.igs.mha")},
       folder_ / "devices.txt");
   EXPECT_EQ(devices.Wait(), 1);
+  EXPECT_EQ(devices.Errors().find("listening"), std::string::npos) << "refused before listening";
   EXPECT_NE(devices.Errors().find("--truth"), std::string::npos) << devices.Errors();
   EXPECT_NE(devices.Errors().find("simulator"), std::string::npos) << devices.Errors();
 }
