@@ -8,9 +8,10 @@
 namespace emtrust {
 namespace {
 
-// The bridge stamps an update's transforms and status with one time; the OpenIGTLink header's
-// 32.32 fixed point keeps it to a fraction of a nanosecond.
-constexpr double kSameTime_s = 1e-6;
+// The bridge stamps an update's transforms and status with one time: the OpenIGTLink header's
+// 32.32 fixed point keeps it to a fraction of a nanosecond, the status's JSON to a microsecond.
+// Samples and frames are milliseconds apart.
+constexpr double kSameTime_s = 1e-4;
 
 }  // namespace
 

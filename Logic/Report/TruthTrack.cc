@@ -8,7 +8,9 @@
 namespace emtrust {
 namespace {
 
-constexpr double kSameTime_s = 1e-6;
+// A status's time is its sample's send stamp plus the EM offset to a microsecond (its JSON keeps
+// six decimals); EM samples are 25 ms apart.
+constexpr double kSameTime_s = 1e-4;
 
 }  // namespace
 

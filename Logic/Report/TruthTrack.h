@@ -24,7 +24,7 @@ class TruthTrack {
   // Throws InputError naming `source` for a frame without a valid TipTrueToTracker.
   TruthTrack(const Sequence& truth, double emTimeOffset_s, const std::string& source);
 
-  // The sample published at `time_s` (within a microsecond), or nullptr.
+  // The sample published at `time_s` (within 0.1 ms), or nullptr.
   const TruthSample* SampleAt(double time_s) const;
   // The true tip at any time between two samples at most `maxGap_s` apart, linearly
   // interpolated; nullopt outside.

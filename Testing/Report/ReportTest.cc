@@ -156,7 +156,7 @@ Sequence TruthOf(const std::vector<std::pair<double, const char*>>& samples) {
 
 TEST(TruthTrack, SamplesAreFoundAtTheirTimePlusTheEmOffsetAndInterpolatedBetween) {
   const TruthTrack track(TruthOf({{10.0, "none"}, {10.025, "static"}}), -0.035, "truth");
-  ASSERT_NE(track.SampleAt(9.965), nullptr);
+  ASSERT_NE(track.SampleAt(9.965 + 5e-7), nullptr) << "the JSON keeps six decimals";
   EXPECT_EQ(track.SampleAt(9.99)->distortion, "static");
   EXPECT_EQ(track.SampleAt(9.98), nullptr);
   EXPECT_NEAR(track.TipAt(9.9775)->x(), 1001.25, 1e-9);
