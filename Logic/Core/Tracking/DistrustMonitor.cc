@@ -34,24 +34,25 @@ bool DistrustMonitor::AddEmBodyToTracker(double time_s, const Rigid3& pose,
 }
 
 bool DistrustMonitor::LookUp(const PoseTrack& track, const char* name, double time_s, Rigid3* pose,
-                             SampleResult* result) const {
+                             char* reason) const {
   const AlignedPose aligned = track.At(time_s, settings_.maxPoseGap_s);
   if (aligned.ok()) {
     *pose = aligned.pose;
     return true;
   }
+  if (reason == nullptr) return false;
+  constexpr std::size_t kSize = sizeof(SampleResult::reason);
   switch (aligned.status) {
     case AlignStatus::kNoData:
-      std::snprintf(result->reason, sizeof result->reason, "%s not received yet", name);
+      std::snprintf(reason, kSize, "%s not received yet", name);
       break;
     case AlignStatus::kInvalid:
-      std::snprintf(result->reason, sizeof result->reason, "%s is %s", name,
+      std::snprintf(reason, kSize, "%s is %s", name,
                     std::string_view(ToString(aligned.sampleStatus)).data());
       break;
     default:
-      std::snprintf(result->reason, sizeof result->reason,
-                    "%s is %.3f s from the EM sample (limit %.3f s)", name, aligned.gap_s,
-                    settings_.maxPoseGap_s);
+      std::snprintf(reason, kSize, "%s is %.3f s from the EM sample (limit %.3f s)", name,
+                    aligned.gap_s, settings_.maxPoseGap_s);
       break;
   }
   return false;
@@ -71,11 +72,11 @@ void DistrustMonitor::Evaluate(double time_s, const Rigid3& shaftToEmTracker,
   }
   Rigid3 shaftBodyToTracker;
   Rigid3 emBodyToTracker;
-  const bool shaftBodyKnown =
-      LookUp(shaftBodyToTracker_, "ShaftBodyToTracker", time_s, &shaftBodyToTracker, result);
-  SampleResult unused;  // keeps the shaft body's reason when both are missing
+  const bool shaftBodyKnown = LookUp(shaftBodyToTracker_, "ShaftBodyToTracker", time_s,
+                                     &shaftBodyToTracker, result->reason);
+  // When both are missing, the reason stays the shaft body's.
   if (!LookUp(emBodyToTracker_, "EmBodyToTracker", time_s, &emBodyToTracker,
-              shaftBodyKnown ? result : &unused)) {
+              shaftBodyKnown ? result->reason : nullptr)) {
     return;
   }
   const Rigid3 emTrackerToTracker = emBodyToTracker * settings_.emTrackerToEmBody;

@@ -53,8 +53,10 @@ class DistrustMonitor {
   const DistrustSettings& settings() const { return settings_; }
 
  private:
+  // The pose at `time_s`; false, with why in `reason` (SampleResult::reason; may be null) when
+  // there is none.
   bool LookUp(const PoseTrack& track, const char* name, double time_s, Rigid3* pose,
-              SampleResult* result) const;
+              char* reason) const;
 
   DistrustSettings settings_;
   PoseTrack shaftBodyToTracker_;
