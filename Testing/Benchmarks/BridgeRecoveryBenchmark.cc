@@ -13,6 +13,7 @@
 #include "BridgeSetup.h"
 #include "BridgeTraffic.h"
 #include "Pipeline/IgtlSceneSink.h"
+#include "Report/TrustStatus.h"
 
 namespace emtrust::benchmarks {
 namespace {
@@ -25,12 +26,11 @@ double Milliseconds(Clock::duration d) {
   return std::chrono::duration<double, std::milli>(d).count();
 }
 
-std::string StateOf(const StringMessage& status) {
-  const std::string key = "\"State\": \"";
-  const std::size_t start = status.text.find(key);
-  if (start == std::string::npos) return "";
-  const std::size_t begin = start + key.size();
-  return status.text.substr(begin, status.text.find('"', begin) - begin);
+// The state of an EMTrustStatus, read as `emtrust report` reads it; empty when it is not one.
+std::string StateOf(const StringMessage& message) {
+  std::string error;
+  const std::optional<TrustStatus> status = ParseTrustStatus(message.text, &error);
+  return status ? ToString(status->state) : "";
 }
 
 bool IsUnknown(const std::string& state) { return state == "UNKNOWN"; }

@@ -106,7 +106,7 @@ emtrust_add_benchmark(emtrust_bridge_benchmark
     BridgeSetup.cc
     BridgeTraffic.cc
     ../Cli/ChildProcess.cc
-  DEPENDS emtrust_online_rig emtrust_igtl emtrust_plusconfig)
+  DEPENDS emtrust_online_rig emtrust_igtl emtrust_plusconfig emtrust_report)
 target_include_directories(emtrust_bridge_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cli")
 target_compile_definitions(emtrust_bridge_benchmark PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")

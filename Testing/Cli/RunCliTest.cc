@@ -24,6 +24,7 @@
 #include "IGTL/IgtlClient.h"
 #include "IGTL/IgtlServer.h"
 #include "IO/Sequence/SequenceReader.h"
+#include "Report/TrustStatus.h"
 
 namespace emtrust {
 namespace {
@@ -34,10 +35,11 @@ constexpr milliseconds kWait{20000};
 
 using Process = testing::ChildProcess;
 
+// The state of an EMTrustStatus text, read as `emtrust report` reads it; empty when it is not one.
 std::string StateOf(const std::string& json) {
-  std::smatch match;
-  static const std::regex state(R"re("State": "([A-Z]+)")re");
-  return std::regex_search(json, match, state) ? match[1].str() : "";
+  std::string error;
+  const std::optional<TrustStatus> status = ParseTrustStatus(json, &error);
+  return status ? ToString(status->state) : "";
 }
 
 // Pops until a status whose state satisfies `wanted` arrives; its text, or empty after the bound.
@@ -143,17 +145,15 @@ TEST_F(RunCli, ServesResultsGoesUnknownWhenUpstreamDiesRecoversAndRecordsThrough
 // The distrust values of the first `count` evaluated EM samples `client` receives (statuses
 // whose Distrust is a number), in order; fewer after the bound.
 std::vector<double> CollectDistrust(IgtlClient& client, std::size_t count) {
-  static const std::regex distrust(R"re("Distrust": ([-0-9.eE+]+))re");
   std::vector<double> values;
   const auto deadline = std::chrono::steady_clock::now() + kWait;
+  std::string error;
   while (values.size() < count && std::chrono::steady_clock::now() < deadline) {
     std::optional<Message> message = client.Pop(milliseconds(100));
     const auto* text = message ? std::get_if<StringMessage>(&*message) : nullptr;
-    std::smatch match;
-    if (text && text->deviceName == "EMTrustStatus" &&
-        std::regex_search(text->text, match, distrust)) {
-      values.push_back(std::stod(match[1]));
-    }
+    if (!text || text->deviceName != "EMTrustStatus") continue;
+    const std::optional<TrustStatus> status = ParseTrustStatus(text->text, &error);
+    if (status && !std::isnan(status->distrust)) values.push_back(status->distrust);
   }
   return values;
 }
