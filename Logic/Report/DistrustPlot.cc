@@ -54,9 +54,8 @@ double UpperValue(std::vector<double> values, double atLeast) {
   return std::max(atLeast, 1.15 * *k);
 }
 
-Axes MakeAxes(const RunEvaluation& evaluation, const DistrustPlotLimits& limits) {
+Axes MakeAxes(const std::vector<StatusPoint>& points, const DistrustPlotLimits& limits) {
   Axes axes;
-  const std::vector<StatusPoint>& points = evaluation.points;
   axes.t0_s = points.front().time_s;
   axes.t1_s = std::max(points.back().time_s, axes.t0_s + 1.0);
   std::vector<double> distrust, error;
@@ -165,32 +164,32 @@ void DrawLegend(cv::Mat& canvas, const Axes& axes, const DistrustPlotLimits& lim
 
 }  // namespace
 
-void WriteDistrustPlot(const RunEvaluation& unsorted, const DistrustPlotLimits& limits,
+void WriteDistrustPlot(const RunEvaluation& evaluation, const DistrustPlotLimits& limits,
                        const std::string& path) {
   // Statuses come in the order they were sent; those for silence carry the host's clock, which
   // may run a little ahead of the samples' own time.
-  RunEvaluation evaluation = unsorted;
-  std::stable_sort(evaluation.points.begin(), evaluation.points.end(),
+  std::vector<StatusPoint> points = evaluation.points;
+  std::stable_sort(points.begin(), points.end(),
                    [](const StatusPoint& a, const StatusPoint& b) { return a.time_s < b.time_s; });
   cv::Mat canvas(640, 1600, CV_8UC3, cv::Scalar(255, 255, 255));
-  if (!evaluation.points.empty()) {
-    const Axes axes = MakeAxes(evaluation, limits);
-    const bool withError =
-        std::any_of(evaluation.points.begin(), evaluation.points.end(),
-                    [](const StatusPoint& p) { return std::isfinite(p.tipError_mm); });
+  if (!points.empty()) {
+    const Axes axes = MakeAxes(points, limits);
+    const bool withError = std::any_of(points.begin(), points.end(), [](const StatusPoint& p) {
+      return std::isfinite(p.tipError_mm);
+    });
     DrawFrame(canvas, axes, withError);
-    DrawStateStrip(canvas, axes, evaluation.points);
+    DrawStateStrip(canvas, axes, points);
     const cv::Rect& a = axes.area;
     if (withError) {
       const int limitY = axes.Y(limits.errorLimit_mm, axes.maxError_mm);
       DrawDashed(canvas, {a.x, limitY}, {a.x + a.width, limitY}, kErrorColour);
       DrawSeries(
-          canvas, axes, evaluation.points, [](const StatusPoint& p) { return p.tipError_mm; },
+          canvas, axes, points, [](const StatusPoint& p) { return p.tipError_mm; },
           axes.maxError_mm, kErrorColour);
     }
     DrawSeries(
-        canvas, axes, evaluation.points, [](const StatusPoint& p) { return p.distrust; },
-        axes.maxDistrust, kDistrustColour);
+        canvas, axes, points, [](const StatusPoint& p) { return p.distrust; }, axes.maxDistrust,
+        kDistrustColour);
     const int thresholdY = axes.Y(limits.threshold, axes.maxDistrust);
     cv::line(canvas, {a.x, thresholdY}, {a.x + a.width, thresholdY}, kThresholdColour, 2,
              cv::LINE_AA);

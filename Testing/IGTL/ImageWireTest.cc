@@ -95,11 +95,16 @@ TEST(BufferPool, AReleasedBufferIsTakenAgainWithItsCapacity) {
   EXPECT_EQ(again->data(), data);
 }
 
-TEST(BufferPool, ABufferMayOutliveItsPool) {
-  std::shared_ptr<Bytes> buffer = BufferPool::Create()->Take();
+// A buffer in a server's queue must not keep its pool (and the sink that owns it) alive; released
+// after the pool is gone, it is simply freed.
+TEST(BufferPool, ABufferDoesNotKeepItsPoolAlive) {
+  std::shared_ptr<BufferPool> pool = BufferPool::Create();
+  const std::weak_ptr<BufferPool> watch = pool;
+  std::shared_ptr<Bytes> buffer = pool->Take();
   buffer->assign(10, 1);
-  buffer.reset();  // the pool is gone: freed, not returned
-  SUCCEED();
+  pool.reset();
+  EXPECT_TRUE(watch.expired());
+  buffer.reset();
 }
 
 }  // namespace

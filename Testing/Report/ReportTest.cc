@@ -224,7 +224,21 @@ TEST(ReportFolder, HoldsTheSnapshotsThePlotTheCsvAndTheSummaries) {
   ASSERT_EQ(ok.cols, 4);
   EXPECT_EQ(ok.at<cv::Vec3b>(0, 0)[0], 77);
   EXPECT_FALSE(std::filesystem::exists(folder / "overlay-distorted.png"));
-  EXPECT_EQ(cv::imread((folder / "distrust.png").string()).cols, 1600);
+  const cv::Mat plot = cv::imread((folder / "distrust.png").string());
+  ASSERT_EQ(plot.cols, 1600);
+  // Inside the plot area (below the legend): the threshold across it (red, BGR 40 40 220) and
+  // the two statuses' distrust between them (blue, 190 90 0, antialiased), not an empty frame.
+  int threshold = 0;
+  int distrust = 0;
+  for (int y = 60; y < 520; ++y) {
+    for (int x = 90; x < 1510; ++x) {
+      const cv::Vec3b pixel = plot.at<cv::Vec3b>(y, x);
+      threshold += pixel == cv::Vec3b(40, 40, 220);
+      distrust += pixel[0] > 150 && pixel[1] < 160 && pixel[2] < 100;
+    }
+  }
+  EXPECT_GT(threshold, 1400);
+  EXPECT_GT(distrust, 500) << "a line from t = 1.0 s to 1.5 s, half the plot's 1420 px";
   for (const char* name : {"results.csv", "summary.md", "summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(folder / name)) << name;
   }
