@@ -27,7 +27,18 @@ ImageMessage Frame(int width, int height) {
   return image;
 }
 
-void Report(benchmark::State& state, double baseline_s, std::size_t bytes) {
+// Times `ours` in the benchmark's loop and `baseline` beside it, and reports their ratio as
+// `counter` with the bytes of the frame processed per second.
+template <typename Ours, typename Baseline>
+void AgainstBaseline(benchmark::State& state, const char* counter, std::size_t bytes,
+                     const Ours& ours, const Baseline& baseline) {
+  const double baseline_s = benchmarks::SecondsPerCall(baseline, 0.2);
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) ours();
+  const double ours_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+      double(state.iterations());
+  state.counters[counter] = ours_s / baseline_s;
   state.counters["baseline_ms"] = baseline_s * 1e3;
   state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(bytes));
 }
@@ -36,42 +47,32 @@ void BM_Crc64(benchmark::State& state) {
   ImageMessage image = Frame(int(state.range(0)), int(state.range(1)));
   std::uint8_t* data = image.pixels.data();
   const std::size_t size = image.pixels.size();
-  const double baseline_s =
-      benchmarks::SecondsPerCall([&] { benchmark::DoNotOptimize(crc64(data, size, 0)); }, 0.2);
-  const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) benchmark::DoNotOptimize(Crc64(data, size));
-  const double ours_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
-      double(state.iterations());
-  state.counters["vs_igtl_crc64"] = ours_s / baseline_s;
-  Report(state, baseline_s, size);
+  AgainstBaseline(
+      state, "vs_igtl_crc64", size, [&] { benchmark::DoNotOptimize(Crc64(data, size)); },
+      [&] { benchmark::DoNotOptimize(crc64(data, size, 0)); });
 }
 
+// Into a reused buffer, as the bridge sends its frames (IgtlSceneSink): a fresh 6 MB buffer per
+// 1080p frame would cost its page faults each time.
 void BM_EncodeImage(benchmark::State& state) {
   const ImageMessage image = Frame(int(state.range(0)), int(state.range(1)));
-  const double baseline_s = benchmarks::SecondsPerCall(
-      [&] { benchmark::DoNotOptimize(testing::PackedByTheLibrary(image)); }, 0.2);
-  const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) benchmark::DoNotOptimize(Encode(image));
-  const double ours_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
-      double(state.iterations());
-  state.counters["vs_igtl_pack"] = ours_s / baseline_s;
-  Report(state, baseline_s, image.pixels.size());
+  Bytes message;
+  AgainstBaseline(
+      state, "vs_igtl_pack", image.pixels.size(),
+      [&] {
+        EncodeImageInto(image, image.pixels.data(), image.pixels.size(), &message);
+        benchmark::DoNotOptimize(message.data());
+      },
+      [&] { benchmark::DoNotOptimize(testing::PackedByTheLibrary(image)); });
 }
 
 void BM_DecodeImage(benchmark::State& state) {
   const ImageMessage image = Frame(int(state.range(0)), int(state.range(1)));
   const Bytes bytes = Encode(image);
-  const double baseline_s = benchmarks::SecondsPerCall(
-      [&] { benchmark::DoNotOptimize(testing::PixelsUnpackedByTheLibrary(bytes)); }, 0.2);
-  const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) benchmark::DoNotOptimize(Decode(bytes.data(), bytes.size()));
-  const double ours_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
-      double(state.iterations());
-  state.counters["vs_igtl_unpack"] = ours_s / baseline_s;
-  Report(state, baseline_s, image.pixels.size());
+  AgainstBaseline(
+      state, "vs_igtl_unpack", image.pixels.size(),
+      [&] { benchmark::DoNotOptimize(Decode(bytes.data(), bytes.size())); },
+      [&] { benchmark::DoNotOptimize(testing::PixelsUnpackedByTheLibrary(bytes)); });
 }
 
 BENCHMARK(BM_Crc64)->Args({720, 576})->Args({1920, 1080})->Unit(benchmark::kMillisecond);
