@@ -19,3 +19,14 @@ endif()
 if(EMTRUST_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+
+# The host side (Widgets/, the EMTrustHost application): Qt5 and VTK 9 with its Qt support, from
+# Debian. Only Widgets, Module/Host and their tests see them; Logic never does.
+option(EMTRUST_BUILD_HOST "Build the Qt/VTK widgets and the EMTrustHost application" ON)
+if(EMTRUST_BUILD_HOST)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
+  find_package(VTK 9 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonTransforms FiltersSources FiltersCore ImagingCore
+    InteractionStyle RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
+    GUISupportQt)
+endif()

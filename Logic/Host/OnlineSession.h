@@ -1,0 +1,131 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "Core/Tracking/RedundancyCorrection.h"
+#include "IGTL/Messages.h"
+#include "IO/Config/PlusConfiguration.h"
+
+namespace emtrust {
+
+class SceneModel;
+class HandEyeCapture;
+
+// Where the session's messages come from.
+struct UpstreamSpec {
+  enum class Kind { kIgtl, kSimulator };
+  Kind kind = Kind::kIgtl;
+  // kIgtl: a PlusServer or `emtrust devices`.
+  std::string host = "127.0.0.1";
+  std::uint16_t port = kDefaultIgtlPort;
+  // kSimulator: the built-in simulator in this process (no socket), as `emtrust devices` serves
+  // it; `config` is its device-set file (the project's simulator set when empty).
+  std::string scenario = "paper-protocol";
+  std::uint64_t seed = 1;
+  std::string config;
+  int videoWidth_px = 0;  // 0: the device set's size
+  int videoHeight_px = 0;
+
+  std::string Describe() const;  // "127.0.0.1:18944" or "simulator paper-protocol, seed 1"
+};
+
+// What of the pipeline a user may change while it runs (the settings panel). Applied between
+// two messages: the next EM sample is evaluated with it.
+struct PipelineTuning {
+  double threshold = 0.0;  // δ_thresh, mm + weight · deg
+  double rotationWeight_mmPerDeg = 3.0;
+  RedundancyMethod redundancyMethod = RedundancyMethod::kPaper;
+  double staleLimit_s = 0.25;
+  bool visionCorrection = true;  // used only when the calibration has the tip axis and camera
+};
+
+enum class LinkState { kIdle, kConnecting, kConnected };
+const char* ToString(LinkState state);  // "idle", "connecting", "connected"
+
+// One upstream stream (device name), as the connection panel lists it.
+struct StreamStatus {
+  std::string name;  // "ShaftToEmTracker", "Image_Image", ...
+  std::string type;  // "TRANSFORM", "IMAGE", "STRING", "STATUS"
+  std::uint64_t messages = 0;
+  double rate_Hz = 0.0;  // over the last second
+  double age_s = 0.0;    // since the last message, by the host's clock
+};
+
+struct SessionStatus {
+  LinkState upstream = LinkState::kIdle;
+  std::string upstreamDescription;  // UpstreamSpec::Describe(), empty when idle
+  std::uint64_t connections = 0;    // successful connects, the first included
+  std::string lastError;            // of the upstream link, as the client words it
+  std::vector<StreamStatus> streams;
+
+  bool listening = false;  // the downstream server of `emtrust run`
+  std::string listenAddress;
+  std::uint16_t listenPort = 0;
+  std::size_t downstreamClients = 0;
+
+  bool recording = false;
+  std::string recordPath;
+  std::uint64_t recordedMessages = 0;
+
+  std::uint64_t evaluatedSamples = 0;
+  std::uint64_t skippedMessages = 0;  // out of order, bad images
+  std::uint64_t droppedMessages = 0;  // pushed out of the upstream queue (processing behind)
+  std::uint64_t supersededFrames = 0;  // video frames replaced by a newer one before processing
+};
+
+// What every host runs (ARCHITECTURE §2, Logic/Host): the upstream link (an OpenIGTLink client,
+// or the simulator in this process), the online pipeline on two threads — tracking, and images
+// (B-scans, the overlay, the vision-based correction) — so that no video frame ever delays an EM
+// sample, and optionally the downstream OpenIGTLink server and a recording. Results go to the
+// scene model (a host's) and to the downstream server; the host's own thread only reads the
+// model and calls the methods below, none of which waits on the pipeline for more than a copy.
+// Thread-safe; every method may be called from any one host thread.
+class OnlineSession {
+ public:
+  // `calibration`: a PLUS configuration with EMTrust's calibration (X, Y and threshold at least;
+  // ImageToTip, the camera and the tip axis for the overlay and the vision-based correction),
+  // and the devices' LocalTimeOffsetSec. `model` may be null (`emtrust run`); it must outlive
+  // the session. Throws InputError naming the configuration's source for what is missing.
+  OnlineSession(const PlusConfiguration& calibration, SceneModel* model);
+  ~OnlineSession();  // stops everything it started
+  OnlineSession(const OnlineSession&) = delete;
+  OnlineSession& operator=(const OnlineSession&) = delete;
+
+  // Replaces the current upstream (if any) and starts the pipeline threads. Throws InputError for
+  // an unknown scenario or an unreadable simulator configuration.
+  void Connect(const UpstreamSpec& upstream);
+  void Disconnect();
+
+  // The downstream server, as `emtrust run --listen` serves it. Port 0: any free port (see
+  // status().listenPort). Throws std::runtime_error when the address cannot be bound.
+  void Listen(std::uint16_t port, const std::string& address = "127.0.0.1");
+  void StopListening();
+
+  // Records every received message as `emtrust run --record` does. Throws InputError for a path
+  // that is not .igs.mha.
+  void StartRecording(const std::string& path);
+  void StopRecording();
+
+  // Replaces the calibration (a file loaded while running); the pipeline starts over with it,
+  // keeping the upstream link. Throws InputError as the constructor does, keeping the old one.
+  void SetCalibration(const PlusConfiguration& calibration);
+
+  void Apply(const PipelineTuning& tuning);
+  PipelineTuning tuning() const;
+
+  // Guided hand-eye capture from the live streams: while set, every received ShaftBodyToTracker,
+  // EmBodyToTracker and ShaftToEmTracker also goes to `capture` (on the tracking thread).
+  void SetHandEyeCapture(std::shared_ptr<HandEyeCapture> capture);
+
+  SessionStatus status() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace emtrust

@@ -1,0 +1,7 @@
+# Logic/Scene: the host-neutral scene model, the latest value of every published item as a node.
+emtrust_add_library(emtrust_scene
+  SOURCES
+    DistrustHistory.cc
+    SceneModel.cc
+    SceneNode.cc
+  DEPENDS emtrust_pipeline)
