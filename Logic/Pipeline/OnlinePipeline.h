@@ -105,7 +105,6 @@ class OnlinePipeline {
   bool Stale(double now_s, char* reason, std::size_t size) const;
   bool CopyVideoFrame(const ImageMessage& message);
   Rigid3 ImageToTracker(const Rigid3& tipToTracker) const;
-  static OutlineStyle StyleOf(TrustState state);
 
   OnlineSettings settings_;
   SceneSink* sink_;

@@ -16,20 +16,6 @@ std::size_t PixelBytes(const ImageMessage& image) {
 
 }  // namespace
 
-OutlineStyle OnlinePipeline::StyleOf(TrustState state) {
-  switch (state) {
-    case TrustState::kOk:
-      return {0, 200, 0, false};
-    case TrustState::kDistorted:
-      return {230, 0, 0, false};
-    case TrustState::kCorrected:
-      return {255, 220, 0, false};
-    case TrustState::kUnknown:
-      break;
-  }
-  return {160, 160, 160, true};
-}
-
 void OnlinePipeline::OnUltrasound(const ImageMessage& message) {
   if (message.format != PixelFormat::kGray8 || message.width < 2 || message.height < 2 ||
       message.pixels.size() != PixelBytes(message) || !settings_.imageToTip) {
@@ -110,7 +96,7 @@ void OnlinePipeline::OnVideo(const ImageMessage& message, double now_s) {
     if (bscan_.placed) {
       const GrayView view{bscan_.pixels.data(), bscan_.width, bscan_.height};
       overlay_->Draw(view, settings_.imageToTip->spacing_mm,
-                     cameraToTracker.inverse() * imageToTracker, StyleOf(state), &frame_);
+                     cameraToTracker.inverse() * imageToTracker, OutlineStyleOf(state), &frame_);
     }
   }
   SceneImage image;

@@ -71,6 +71,20 @@ bool ClipSegment(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double 
 
 }  // namespace
 
+OutlineStyle OutlineStyleOf(TrustState state) {
+  switch (state) {
+    case TrustState::kOk:
+      return {0, 200, 0, false};
+    case TrustState::kDistorted:
+      return {230, 0, 0, false};
+    case TrustState::kCorrected:
+      return {255, 220, 0, false};
+    case TrustState::kUnknown:
+      break;
+  }
+  return {160, 160, 160, true};
+}
+
 BScanOverlay::BScanOverlay(const CameraModel& camera, const OverlayOptions& options)
     : camera_(camera), scaled_(camera), options_(options) {}
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "Core/Geometry/RigidTransform.h"
+#include "Core/Tracking/TrustState.h"
 #include "Vision/CameraModel.h"
 #include "Vision/ImageBuffer.h"
 
@@ -23,6 +24,10 @@ struct OutlineStyle {
   std::uint8_t blue = 0;
   bool dashed = false;
 };
+
+// Each state's outline (ARCHITECTURE §1), as the overlay draws it and as hosts colour the state:
+// green OK, red DISTORTED, yellow CORRECTED, grey and dashed UNKNOWN (shown, not verified).
+OutlineStyle OutlineStyleOf(TrustState state);
 
 struct OverlayOptions {
   double alpha = 0.6;       // weight of the B-scan over the video
