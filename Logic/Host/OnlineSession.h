@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,6 +44,15 @@ struct PipelineTuning {
   bool visionCorrection = true;  // used only when the calibration has the tip axis and camera
 };
 
+// How a session reads its upstream, as `emtrust run`'s options set it.
+struct SessionOptions {
+  // Upstream IMAGE device names of the B-scan and the laparoscope video (OnlineSettings).
+  std::string ultrasoundImageName = "Image_Image";
+  std::string videoImageName = "Video_Video";
+  double staleLimit_s = 0.25;
+  std::uint64_t maxBodyBytes = 64u << 20;  // larger messages close the connection, either side
+};
+
 enum class LinkState { kIdle, kConnecting, kConnected };
 const char* ToString(LinkState state);  // "idle", "connecting", "connected"
 
@@ -60,21 +70,24 @@ struct SessionStatus {
   std::string upstreamDescription;  // UpstreamSpec::Describe(), empty when idle
   std::uint64_t connections = 0;    // successful connects, the first included
   std::string lastError;            // of the upstream link, as the client words it
+  std::uint64_t decodeErrors = 0;   // upstream messages that could not be decoded, skipped
   std::vector<StreamStatus> streams;
 
   bool listening = false;  // the downstream server of `emtrust run`
   std::string listenAddress;
   std::uint16_t listenPort = 0;
   std::size_t downstreamClients = 0;
+  std::uint64_t downstreamDropped = 0;  // messages dropped for slow downstream clients
 
   bool recording = false;
   std::string recordPath;
   std::uint64_t recordedMessages = 0;
 
   std::uint64_t evaluatedSamples = 0;
-  std::uint64_t skippedMessages = 0;  // out of order, bad images
-  std::uint64_t droppedMessages = 0;  // pushed out of the upstream queue (processing behind)
-  std::uint64_t supersededFrames = 0;  // video frames replaced by a newer one before processing
+  std::uint64_t skippedMessages = 0;   // out of order, bad images
+  std::uint64_t droppedMessages = 0;   // pushed out of the upstream queue (processing behind)
+  std::uint64_t supersededImages = 0;  // images replaced by a newer one before they were drawn
+  std::uint64_t recordDropped = 0;     // messages the recording could not keep up with
 };
 
 // What every host runs (ARCHITECTURE §2, Logic/Host): the upstream link (an OpenIGTLink client,
@@ -90,7 +103,8 @@ class OnlineSession {
   // ImageToTip, the camera and the tip axis for the overlay and the vision-based correction),
   // and the devices' LocalTimeOffsetSec. `model` may be null (`emtrust run`); it must outlive
   // the session. Throws InputError naming the configuration's source for what is missing.
-  OnlineSession(const PlusConfiguration& calibration, SceneModel* model);
+  OnlineSession(const PlusConfiguration& calibration, SceneModel* model,
+                SessionOptions options = {});
   ~OnlineSession();  // stops everything it started
   OnlineSession(const OnlineSession&) = delete;
   OnlineSession& operator=(const OnlineSession&) = delete;
@@ -117,8 +131,12 @@ class OnlineSession {
   void Apply(const PipelineTuning& tuning);
   PipelineTuning tuning() const;
 
-  // Guided hand-eye capture from the live streams: while set, every received ShaftBodyToTracker,
-  // EmBodyToTracker and ShaftToEmTracker also goes to `capture` (on the tracking thread).
+  // Every received TRANSFORM also goes to `tap`, on the tracking thread, before the pipeline
+  // sees it (null: none). A tap must be quick and must not block.
+  using TransformTap = std::function<void(const TransformMessage&)>;
+  void SetTransformTap(std::shared_ptr<const TransformTap> tap);
+  // Guided hand-eye capture from the live streams (a tap): while set, every received
+  // ShaftBodyToTracker, EmBodyToTracker and ShaftToEmTracker also goes to `capture`.
   void SetHandEyeCapture(std::shared_ptr<HandEyeCapture> capture);
 
   SessionStatus status() const;

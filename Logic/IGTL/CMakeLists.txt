@@ -6,6 +6,7 @@ emtrust_add_library(emtrust_igtl
     BufferPool.cc
     Crc64.cc
     DecodeError.cc
+    HostPort.cc
     IgtlClient.cc
     IgtlServer.cc
     ImageCodec.cc

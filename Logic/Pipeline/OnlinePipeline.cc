@@ -21,15 +21,17 @@ constexpr const char* kStreamNames[] = {names::kShaftToEmTracker, names::kShaftB
 
 }  // namespace
 
-OnlinePipeline::OnlinePipeline(OnlineSettings settings, SceneSink* sink)
+OnlinePipeline::OnlinePipeline(OnlineSettings settings, SceneSink* sink, SceneSink* imageSink)
     : settings_(std::move(settings)),
       sink_(sink),
+      imageSink_(imageSink ? imageSink : sink),
       monitor_(settings_.distrust),
+      lastEmTime_s_(kNever),
+      lastStaleReport_s_(kNever),
       lapBodyToTracker_(512, settings_.distrust.opticalTimeOffset_s),
       telescopeToTracker_(512, settings_.distrust.opticalTimeOffset_s),
       selectedTipToTracker_(512, 0.0),
-      lastEmTime_s_(kNever),
-      lastStaleReport_s_(kNever) {
+      staleLimit_s_(settings_.staleLimit_s) {
   lastArrival_s_.fill(kNever);
   if (settings_.camera && settings_.cameraToLapBody && settings_.imageToTip) {
     overlay_.emplace(*settings_.camera, settings_.overlay);
@@ -45,19 +47,34 @@ void OnlinePipeline::OnMessage(const Message& message, double now_s) {
   }
 }
 
+void OnlinePipeline::Retune(double threshold, double rotationWeight_mmPerDeg,
+                            RedundancyMethod method, double staleLimit_s) {
+  DistrustSettings distrust = monitor_.settings();
+  distrust.threshold = threshold;
+  distrust.rotationWeight_mmPerDeg = rotationWeight_mmPerDeg;
+  distrust.redundancyMethod = method;
+  monitor_.Retune(distrust);
+  std::lock_guard<std::mutex> lock(shared_);
+  staleLimit_s_ = staleLimit_s;
+}
+
 void OnlinePipeline::OnTransform(const TransformMessage& message, double now_s) {
   const std::string& name = message.deviceName;
   const double t = message.timestamp_s;
   bool accepted = true;
   if (name == names::kShaftBodyToTracker) {
-    lastArrival_s_[kShaftBody] = now_s;
     accepted = monitor_.AddShaftBodyToTracker(t, message.transform, TransformStatus::kOk);
+    std::lock_guard<std::mutex> lock(shared_);
+    lastArrival_s_[kShaftBody] = now_s;
   } else if (name == names::kEmBodyToTracker) {
-    lastArrival_s_[kEmBody] = now_s;
     accepted = monitor_.AddEmBodyToTracker(t, message.transform, TransformStatus::kOk);
+    std::lock_guard<std::mutex> lock(shared_);
+    lastArrival_s_[kEmBody] = now_s;
   } else if (name == kLapBodyToTracker) {
+    std::lock_guard<std::mutex> lock(shared_);
     accepted = lapBodyToTracker_.Add(t, message.transform, TransformStatus::kOk);
   } else if (name == kTelescopeToTracker) {
+    std::lock_guard<std::mutex> lock(shared_);
     accepted = telescopeToTracker_.Add(t, message.transform, TransformStatus::kOk);
   } else if (name == names::kShaftToEmTracker || name == names::kTipToEmTracker) {
     OnEmTransform(name == names::kShaftToEmTracker, t + settings_.emTimeOffset_s, message.transform,
@@ -76,7 +93,10 @@ void OnlinePipeline::OnEmTransform(bool shaft, double time_s, const Rigid3& pose
   pending_.time_s = time_s;
   pending_.arrival_s = now_s;
   if (shaft) {
-    lastArrival_s_[kShaftSensor] = now_s;
+    {
+      std::lock_guard<std::mutex> lock(shared_);
+      lastArrival_s_[kShaftSensor] = now_s;
+    }
     pending_.shaft = true;
     pending_.shaftToEmTracker = pose;
   } else {
@@ -90,22 +110,26 @@ void OnlinePipeline::EvaluatePending(double now_s) {
   const PendingEm sample = pending_;
   pending_ = PendingEm{};
   if (!sample.shaft) return;
-  monitor_.Evaluate(sample.time_s, sample.shaftToEmTracker, TransformStatus::kOk,
-                    sample.tip ? &sample.tipToEmTracker : nullptr, TransformStatus::kOk, &latest_);
+  {
+    std::lock_guard<std::mutex> lock(shared_);
+    monitor_.Evaluate(sample.time_s, sample.shaftToEmTracker, TransformStatus::kOk,
+                      sample.tip ? &sample.tipToEmTracker : nullptr, TransformStatus::kOk,
+                      &latest_);
+    char reason[sizeof latest_.reason];
+    if (latest_.state != TrustState::kUnknown && Stale(now_s, reason, sizeof reason)) {
+      latest_.state = TrustState::kUnknown;
+      std::memcpy(latest_.reason, reason, sizeof reason);
+    }
+    // An UNKNOWN sample with a tip places the B-scan by the raw tip, outlined as unverified.
+    if (latest_.hasTip) {
+      const bool corrected = latest_.state == TrustState::kDistorted;
+      selectedTipToTracker_.Add(sample.time_s,
+                                corrected ? latest_.tipRedundToTracker : latest_.tipToTracker,
+                                TransformStatus::kOk);
+    }
+  }
   lastEmTime_s_ = sample.time_s;
   ++evaluatedSamples_;
-  char reason[sizeof latest_.reason];
-  if (latest_.state != TrustState::kUnknown && Stale(now_s, reason, sizeof reason)) {
-    latest_.state = TrustState::kUnknown;
-    std::memcpy(latest_.reason, reason, sizeof reason);
-  }
-  // An UNKNOWN sample with a tip places the B-scan by the raw tip, outlined as unverified.
-  if (latest_.hasTip) {
-    const bool corrected = latest_.state == TrustState::kDistorted;
-    selectedTipToTracker_.Add(sample.time_s,
-                              corrected ? latest_.tipRedundToTracker : latest_.tipToTracker,
-                              TransformStatus::kOk);
-  }
   Publish(latest_);
 }
 
@@ -133,7 +157,12 @@ void OnlinePipeline::Publish(const SampleResult& result) {
 void OnlinePipeline::Tick(double now_s) {
   if (pending_.shaft && now_s - pending_.arrival_s >= kTipWait_s) EvaluatePending(now_s);
   char reason[sizeof latest_.reason];
-  if (!Stale(now_s, reason, sizeof reason)) {
+  bool stale;
+  {
+    std::lock_guard<std::mutex> lock(shared_);
+    stale = Stale(now_s, reason, sizeof reason);
+  }
+  if (!stale) {
     lastStaleReport_s_ = kNever;
     return;
   }
@@ -149,9 +178,9 @@ bool OnlinePipeline::Stale(double now_s, char* reason, std::size_t size) const {
       return true;
     }
     const double silence_s = now_s - lastArrival_s_[s];
-    if (silence_s > settings_.staleLimit_s) {
+    if (silence_s > staleLimit_s_) {
       std::snprintf(reason, size, "%s silent for %.3f s (limit %.3f s)", kStreamNames[s], silence_s,
-                    settings_.staleLimit_s);
+                    staleLimit_s_);
       return true;
     }
   }

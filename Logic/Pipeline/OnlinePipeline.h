@@ -1,8 +1,10 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -41,8 +43,8 @@ struct VisionFrame {
 // TipVisionToTracker is not published and no state is CORRECTED.
 using VisionCorrection = std::function<std::optional<Rigid3>(const VisionFrame&)>;
 
-// The online logic of ARCHITECTURE §2 on one thread, without sockets: the host feeds it decoded
-// messages and the time of its own clock, and it publishes into a SceneSink.
+// The online logic of ARCHITECTURE §2 without sockets: the host feeds it decoded messages and
+// the time of its own clock, and it publishes into a SceneSink.
 //  - TRANSFORM ShaftBodyToTracker, EmBodyToTracker, LapBodyToTracker (optical device) and
 //    ShaftToEmTracker, TipToEmTracker (EM device) get their device's time offset; every EM
 //    sample is evaluated (DistrustMonitor: optical poses interpolated at its time, distrust,
@@ -57,9 +59,16 @@ using VisionCorrection = std::function<std::optional<Rigid3>(const VisionFrame&)
 //  - Tick() reports UNKNOWN every staleReportInterval_s while a needed stream (the shaft sensor
 //    or either optical body) has been silent for longer than staleLimit_s by the host's clock.
 // After the first frames of each size, nothing is allocated per sample or frame.
+//
+// Threads: the tracking half (TRANSFORM messages, Tick) and the image half (IMAGE messages: the
+// B-scan's placement, the overlay, the vision-based correction) may each run on a thread of its
+// own, so that no video frame delays an EM sample. The tracking half publishes into `sink`, the
+// image half into `imageSink` (the same sink when not given), each from its own thread; what the
+// image half needs of the tracking (the optical poses of the laparoscope, the tip shown, the
+// latest state, the streams' arrival times) it takes under a lock held for a copy.
 class OnlinePipeline {
  public:
-  OnlinePipeline(OnlineSettings settings, SceneSink* sink);
+  OnlinePipeline(OnlineSettings settings, SceneSink* sink, SceneSink* imageSink = nullptr);
 
   void SetVisionCorrection(VisionCorrection correction) { vision_ = std::move(correction); }
 
@@ -70,8 +79,17 @@ class OnlinePipeline {
   // batch of messages and whenever the queue is empty.
   void Tick(double now_s);
 
-  std::uint64_t evaluatedSamples() const { return evaluatedSamples_; }
-  std::uint64_t skippedMessages() const { return skippedMessages_; }  // out of order, bad images
+  // Changes the decision while running (the tracking thread's call): the next EM sample is
+  // evaluated with this threshold, weight and redundancy method (the calibrations and time
+  // offsets are kept), and the stale limit applies from now on.
+  void Retune(double threshold, double rotationWeight_mmPerDeg, RedundancyMethod method,
+              double staleLimit_s);
+
+  // Any thread.
+  std::uint64_t evaluatedSamples() const { return evaluatedSamples_.load(); }
+  // Out of order, bad images.
+  std::uint64_t skippedMessages() const { return skippedMessages_.load(); }
+  // The tracking thread's (or a single-threaded host's) view of the newest EM sample.
   const SampleResult& latest() const { return latest_; }
 
  private:
@@ -95,35 +113,55 @@ class OnlinePipeline {
     TrustState state = TrustState::kUnknown;
   };
 
+  // What the image half takes of the tracking for one frame, under the lock.
+  struct FrameContext {
+    bool lapKnown = false;
+    Rigid3 lapBodyToTracker = Rigid3::Identity();
+    AlignedPose telescope;
+    bool stale = false;
+  };
+
   void OnTransform(const TransformMessage& message, double now_s);
   void OnEmTransform(bool shaft, double time_s, const Rigid3& pose, double now_s);
   void OnUltrasound(const ImageMessage& message);
   void OnVideo(const ImageMessage& message, double now_s);
-  Rigid3 CameraToLapBodyAt(double time_s, const Rigid3& lapBodyToTracker) const;
+  FrameContext TakeFrameContext(double time_s, double now_s);
+  Rigid3 CameraToLapBodyAt(const FrameContext& context) const;
   void EvaluatePending(double now_s);
   void Publish(const SampleResult& result);
   bool Stale(double now_s, char* reason, std::size_t size) const;
   bool CopyVideoFrame(const ImageMessage& message);
   Rigid3 ImageToTracker(const Rigid3& tipToTracker) const;
 
-  OnlineSettings settings_;
+  const OnlineSettings settings_;
   SceneSink* sink_;
+  SceneSink* imageSink_;
+
+  // The tracking half's own.
   DistrustMonitor monitor_;
-  PoseTrack lapBodyToTracker_;
-  PoseTrack telescopeToTracker_;
-  PoseTrack selectedTipToTracker_;  // common time base: the tip shown, per EM sample
-  std::optional<BScanOverlay> overlay_;
-  VisionCorrection vision_;
-  std::array<double, kStreamCount> lastArrival_s_;
   PendingEm pending_;
   double lastEmTime_s_;
   double lastStaleReport_s_;
   bool tipSeen_ = false;  // once a tip sensor has reported, an EM sample waits for its tip
+
+  // Written by the tracking half, read by both, under `shared_`.
+  mutable std::mutex shared_;
+  PoseTrack lapBodyToTracker_;
+  PoseTrack telescopeToTracker_;
+  PoseTrack selectedTipToTracker_;  // common time base: the tip shown, per EM sample
+  std::array<double, kStreamCount> lastArrival_s_;
+  double staleLimit_s_;
   SampleResult latest_;
+
+  // The image half's own.
+  std::optional<BScanOverlay> overlay_;
+  VisionCorrection vision_;
   BScan bscan_;
   Rgb8Image frame_;
-  std::uint64_t evaluatedSamples_ = 0;
-  std::uint64_t skippedMessages_ = 0;
+  SampleResult frameLatest_;  // the newest EM sample as the frame being drawn saw it
+
+  std::atomic<std::uint64_t> evaluatedSamples_{0};
+  std::atomic<std::uint64_t> skippedMessages_{0};
 };
 
 }  // namespace emtrust

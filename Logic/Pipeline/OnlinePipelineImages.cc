@@ -28,11 +28,15 @@ void OnlinePipeline::OnUltrasound(const ImageMessage& message) {
   bscan_.height = message.height;
   bscan_.pixels.resize(message.pixels.size());
   std::memcpy(bscan_.pixels.data(), message.pixels.data(), message.pixels.size());
-  const AlignedPose tip = selectedTipToTracker_.At(bscan_.time_s, settings_.distrust.maxPoseGap_s);
+  AlignedPose tip;
+  {
+    std::lock_guard<std::mutex> lock(shared_);
+    tip = selectedTipToTracker_.At(bscan_.time_s, settings_.distrust.maxPoseGap_s);
+    bscan_.state = latest_.state;
+  }
   bscan_.placed = tip.ok();
   if (!bscan_.placed) return;
   bscan_.imageToTracker = ImageToTracker(tip.pose);
-  bscan_.state = latest_.state;
   SceneImage image;
   image.time_s = bscan_.time_s;
   image.format = PixelFormat::kGray8;
@@ -41,7 +45,7 @@ void OnlinePipeline::OnUltrasound(const ImageMessage& message) {
   image.spacing_mm << settings_.imageToTip->spacing_mm, 1.0;
   image.imageToTracker = bscan_.imageToTracker;
   image.pixels = bscan_.pixels.data();
-  sink_->SetImage(outputs::kUltrasound, image);
+  imageSink_->SetImage(outputs::kUltrasound, image);
 }
 
 bool OnlinePipeline::CopyVideoFrame(const ImageMessage& message) {
@@ -61,14 +65,29 @@ bool OnlinePipeline::CopyVideoFrame(const ImageMessage& message) {
   return true;
 }
 
-// CameraToLapBody at the telescope's turn at `time_s` when the calibration has the Telescope
-// body's reference pose and the body is tracked, else as calibrated.
-Rigid3 OnlinePipeline::CameraToLapBodyAt(double time_s, const Rigid3& lapBodyToTracker) const {
-  if (!settings_.telescopeToLapBody) return *settings_.cameraToLapBody;
-  const AlignedPose telescope = telescopeToTracker_.At(time_s, settings_.distrust.maxPoseGap_s);
-  if (!telescope.ok()) return *settings_.cameraToLapBody;
+// The laparoscope's pose, the telescope's and the state at a frame's time, and the newest EM
+// sample into frameLatest_: everything the frame needs of the tracking, taken in one short lock.
+OnlinePipeline::FrameContext OnlinePipeline::TakeFrameContext(double time_s, double now_s) {
+  FrameContext context;
+  char reason[sizeof latest_.reason];
+  std::lock_guard<std::mutex> lock(shared_);
+  const AlignedPose lap = lapBodyToTracker_.At(time_s, settings_.distrust.maxPoseGap_s);
+  context.lapKnown = lap.ok();
+  context.lapBodyToTracker = lap.pose;
+  if (settings_.telescopeToLapBody) {
+    context.telescope = telescopeToTracker_.At(time_s, settings_.distrust.maxPoseGap_s);
+  }
+  context.stale = Stale(now_s, reason, sizeof reason);
+  frameLatest_ = latest_;
+  return context;
+}
+
+// CameraToLapBody at the telescope's turn when the calibration has the Telescope body's
+// reference pose and the body is tracked, else as calibrated.
+Rigid3 OnlinePipeline::CameraToLapBodyAt(const FrameContext& context) const {
+  if (!settings_.telescopeToLapBody || !context.telescope.ok()) return *settings_.cameraToLapBody;
   return emtrust::CameraToLapBodyAt({*settings_.cameraToLapBody, *settings_.telescopeToLapBody},
-                                    lapBodyToTracker.inverse() * telescope.pose);
+                                    context.lapBodyToTracker.inverse() * context.telescope.pose);
 }
 
 void OnlinePipeline::OnVideo(const ImageMessage& message, double now_s) {
@@ -77,18 +96,16 @@ void OnlinePipeline::OnVideo(const ImageMessage& message, double now_s) {
     return;
   }
   const double time_s = message.timestamp_s + settings_.videoTimeOffset_s;
-  const AlignedPose lap = lapBodyToTracker_.At(time_s, settings_.distrust.maxPoseGap_s);
-  if (overlay_ && lap.ok()) {
-    const Rigid3 cameraToTracker = lap.pose * CameraToLapBodyAt(time_s, lap.pose);
-    char reason[sizeof latest_.reason];
-    const bool stale = Stale(now_s, reason, sizeof reason);
-    TrustState state = stale ? TrustState::kUnknown : bscan_.state;
+  const FrameContext context = TakeFrameContext(time_s, now_s);
+  if (overlay_ && context.lapKnown) {
+    const Rigid3 cameraToTracker = context.lapBodyToTracker * CameraToLapBodyAt(context);
+    TrustState state = context.stale ? TrustState::kUnknown : bscan_.state;
     Rigid3 imageToTracker = bscan_.imageToTracker;
-    if (vision_ && latest_.state == TrustState::kDistorted && !stale) {
-      const VisionFrame input{time_s, &frame_, &*settings_.camera, cameraToTracker, &latest_};
+    if (vision_ && frameLatest_.state == TrustState::kDistorted && !context.stale) {
+      const VisionFrame input{time_s, &frame_, &*settings_.camera, cameraToTracker, &frameLatest_};
       if (const std::optional<Rigid3> tip = vision_(input)) {
-        sink_->SetTransform(outputs::kTipVisionToTracker, *tip, time_s);
-        sink_->SetState(TrustState::kCorrected, "", time_s);
+        imageSink_->SetTransform(outputs::kTipVisionToTracker, *tip, time_s);
+        imageSink_->SetState(TrustState::kCorrected, "", time_s);
         imageToTracker = ImageToTracker(*tip);
         state = TrustState::kCorrected;
       }
@@ -105,7 +122,7 @@ void OnlinePipeline::OnVideo(const ImageMessage& message, double now_s) {
   image.width = frame_.width;
   image.height = frame_.height;
   image.pixels = frame_.pixels.data();
-  sink_->SetImage(outputs::kOverlay, image);
+  imageSink_->SetImage(outputs::kOverlay, image);
 }
 
 }  // namespace emtrust

@@ -4,7 +4,8 @@
 
 namespace emtrust {
 
-DistrustHistory::DistrustHistory(std::size_t capacity) : ring_(std::max<std::size_t>(capacity, 1)) {}
+DistrustHistory::DistrustHistory(std::size_t capacity)
+    : ring_(std::max<std::size_t>(capacity, 1)) {}
 
 void DistrustHistory::Append(const DistrustSample& sample) {
   ring_[appended_ % ring_.size()] = sample;

@@ -12,8 +12,7 @@ namespace emtrust {
 namespace {
 
 double SteadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // The simulator's truth keeps its origin whoever writes it, so a host can tell it apart.
@@ -203,15 +202,15 @@ void SceneModel::Touch(Entry& entry, double time_s, bool* wake) {
   }
 }
 
-void SceneModel::CommitTransform(std::string_view name, NodeOrigin origin,
-                                 const Rigid3& transform, double time_s, bool* wake) {
+void SceneModel::CommitTransform(std::string_view name, NodeOrigin origin, const Rigid3& transform,
+                                 double time_s, bool* wake) {
   Entry& entry = Find(name, NodeKind::kTransform, origin);
   entry.node.toParent = transform;
   Touch(entry, time_s, wake);
 }
 
-void SceneModel::CommitScalar(std::string_view name, NodeOrigin origin, double value,
-                              double time_s, bool* wake) {
+void SceneModel::CommitScalar(std::string_view name, NodeOrigin origin, double value, double time_s,
+                              bool* wake) {
   Entry& entry = Find(name, NodeKind::kScalar, origin);
   entry.node.value = value;
   Touch(entry, time_s, wake);

@@ -55,13 +55,13 @@ struct SceneNode {
   // Data time of the latest value (common time base, seconds); NaN before the first value.
   double time_s = std::numeric_limits<double>::quiet_NaN();
   double updatedAt_s = std::numeric_limits<double>::quiet_NaN();  // model clock at that value
-  std::uint64_t updates = 0;                                       // values received so far
+  std::uint64_t updates = 0;                                      // values received so far
 
-  Rigid3 toParent = Rigid3::Identity();  // kTransform: maps the node's frame into the parent's
-  std::shared_ptr<const NodeImage> image;                              // kImage
-  double value = std::numeric_limits<double>::quiet_NaN();             // kScalar
-  TrustState state = TrustState::kUnknown;                             // kStatus
-  std::string reason;                                                  // kStatus
+  Rigid3 toParent = Rigid3::Identity();    // kTransform: maps the node's frame into the parent's
+  std::shared_ptr<const NodeImage> image;  // kImage
+  double value = std::numeric_limits<double>::quiet_NaN();  // kScalar
+  TrustState state = TrustState::kUnknown;                  // kStatus
+  std::string reason;                                       // kStatus
   std::string text;  // kStatus: the EMTrustStatus JSON of the update, as `emtrust run` sends it
 };
 

@@ -6,7 +6,6 @@ add_executable(emtrust
   DetectCommand.cc
   DetectionOutput.cc
   DevicesCommand.cc
-  HostPort.cc
   JsonWriter.cc
   Progress.cc
   RecordingInput.cc
@@ -20,7 +19,7 @@ add_executable(emtrust
   CameraCommand.cc
   CameraViews.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(emtrust PRIVATE emtrust_devices emtrust_live emtrust_pipeline emtrust_report emtrust_calibration
+target_link_libraries(emtrust PRIVATE emtrust_host emtrust_devices emtrust_live emtrust_pipeline emtrust_report emtrust_calibration
                                       emtrust_plusconfig emtrust_sequence emtrust_temporal
                                       emtrust_world emtrust_vision emtrust_camera_calibration
                                       emtrust_vision_correction

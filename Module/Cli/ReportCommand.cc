@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "Commands.h"
-#include "HostPort.h"
+#include "IGTL/HostPort.h"
 #include "IGTL/IgtlClient.h"
 #include "IO/Config/PlusConfiguration.h"
 #include "IO/Sequence/SequenceReader.h"

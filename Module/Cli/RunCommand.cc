@@ -1,24 +1,22 @@
 // emtrust run --upstream HOST:PORT --listen PORT --calibration CALIB.xml [--record FILE]
-//             [--address A]: the online bridge (ARCHITECTURE §2, §4). A receive thread (IgtlClient)
-// decodes the upstream server's messages into a queue; this thread pumps them through the
-// online pipeline and serves the results on its own OpenIGTLink server.
+//             [--address A]: the online bridge (ARCHITECTURE §2, §4), the host session without a
+// scene: a receive thread decodes the upstream server's messages, the pipeline's tracking and
+// image threads evaluate them, and its own OpenIGTLink server serves the results.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <thread>
 
 #include "Commands.h"
 #include "Core/Geometry/InputError.h"
-#include "HostPort.h"
+#include "Host/OnlineSession.h"
+#include "IGTL/HostPort.h"
 #include "IGTL/IgtlClient.h"
-#include "IGTL/IgtlServer.h"
 #include "IO/Config/CalibrationFile.h"
 #include "IO/Config/PlusConfiguration.h"
-#include "Pipeline/IgtlSceneSink.h"
-#include "Pipeline/MessageRecorder.h"
-#include "Pipeline/OnlinePipeline.h"
+#include "Pipeline/OnlineSettings.h"
 #include "StopSignal.h"
-#include "Vision/VisionCorrection.h"
 
 namespace emtrust::cli {
 namespace {
@@ -35,136 +33,89 @@ struct RunArguments {
   std::uint64_t maxBodyBytes = 64u << 20;
 };
 
-// Seconds on the epoch scale, as PLUS stamps its messages, but steady: staleness must not jump
-// when the wall clock is set.
-class HostClock {
- public:
-  HostClock()
-      : start_(std::chrono::steady_clock::now()),
-        epoch_s_(std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-                     .count()) {}
-  double Now() const {
-    return epoch_s_ +
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_;
-  double epoch_s_;
-};
-
 // Says on standard error what changed upstream and downstream since the last call: connection
 // state, messages dropped from full queues, undecodable input.
 class LinkReport {
  public:
-  void Update(const IgtlClientStats& up, const IgtlServerStats& down) {
-    if (up.connected != last_.connected) {
+  void Update(const SessionStatus& now) {
+    const bool connected = now.upstream == LinkState::kConnected;
+    if (connected != connected_) {
       std::fprintf(stderr, "emtrust run: upstream %s\n",
-                   up.connected ? "connected" : ("lost (" + up.lastError + ")").c_str());
+                   connected ? "connected" : ("lost (" + now.lastError + ")").c_str());
     }
-    if (up.droppedMessages > last_.droppedMessages) {
+    if (now.droppedMessages > last_.droppedMessages) {
       std::fprintf(stderr, "emtrust run: %llu upstream messages dropped (processing behind)\n",
-                   static_cast<unsigned long long>(up.droppedMessages - last_.droppedMessages));
+                   static_cast<unsigned long long>(now.droppedMessages - last_.droppedMessages));
     }
-    if (up.decodeErrors > last_.decodeErrors) {
+    if (now.decodeErrors > last_.decodeErrors) {
       std::fprintf(stderr, "emtrust run: %llu upstream messages skipped; last: %s\n",
-                   static_cast<unsigned long long>(up.decodeErrors - last_.decodeErrors),
-                   up.lastError.c_str());
+                   static_cast<unsigned long long>(now.decodeErrors - last_.decodeErrors),
+                   now.lastError.c_str());
     }
-    if (down.droppedMessages > lastDropped_) {
-      std::fprintf(stderr, "emtrust run: %llu messages dropped for slow downstream clients\n",
-                   static_cast<unsigned long long>(down.droppedMessages - lastDropped_));
+    if (now.downstreamDropped > last_.downstreamDropped) {
+      std::fprintf(
+          stderr, "emtrust run: %llu messages dropped for slow downstream clients\n",
+          static_cast<unsigned long long>(now.downstreamDropped - last_.downstreamDropped));
     }
-    last_ = up;
-    lastDropped_ = down.droppedMessages;
+    if (now.recordDropped > last_.recordDropped) {
+      std::fprintf(stderr, "emtrust run: %llu messages not recorded (the disk is behind)\n",
+                   static_cast<unsigned long long>(now.recordDropped - last_.recordDropped));
+    }
+    connected_ = connected;
+    last_ = now;
   }
 
  private:
-  IgtlClientStats last_;
-  std::uint64_t lastDropped_ = 0;
+  bool connected_ = false;
+  SessionStatus last_;
 };
 
-OnlineSettings Settings(const RunArguments& arguments) {
-  OnlineSettings settings =
-      ReadOnlineSettings(PlusConfiguration::Load(arguments.calibration), arguments.calibration);
-  settings.staleLimit_s = arguments.staleLimit_s;
-  settings.ultrasoundImageName = arguments.ultrasoundName;
-  settings.videoImageName = arguments.videoName;
-  return settings;
-}
-
-// The paper's vision-based correction as the pipeline's hook, when the calibration has what it
-// needs (the tip axis and the camera): run on the frames that arrive while the tip is DISTORTED.
-void PlugVisionCorrection(const RunArguments& arguments, const OnlineSettings& settings,
-                          OnlinePipeline* pipeline) {
-  const EMTrustCalibration calibration =
-      ReadCalibration(PlusConfiguration::Load(arguments.calibration));
-  if (!settings.camera || !calibration.tipAxisBase_mm || !calibration.tipAxisDirection) {
-    std::fprintf(stderr, "emtrust run: no vision-based correction (the calibration lacks the %s)\n",
-                 settings.camera ? "tip axis" : "camera");
-    return;
-  }
-  auto corrector = std::make_shared<VisionCorrector>(*settings.camera, *calibration.tipAxisBase_mm,
-                                                     *calibration.tipAxisDirection);
-  pipeline->SetVisionCorrection([corrector](const VisionFrame& frame) -> std::optional<Rigid3> {
-    if (!frame.latest->hasTip) return std::nullopt;
-    const VisionCorrectionResult& result =
-        corrector->Correct(*frame.frame, frame.cameraToTracker, frame.latest->tipToTracker);
-    if (!result.corrected()) return std::nullopt;
-    return result.tipVisionToTracker;
-  });
+// Says whether the paper's vision-based correction runs: it needs the tip axis and the camera.
+void ReportVisionCorrection(const PlusConfiguration& calibration) {
+  const EMTrustCalibration parts = ReadCalibration(calibration);
+  if (parts.camera && parts.tipAxisBase_mm && parts.tipAxisDirection) return;
+  std::fprintf(stderr, "emtrust run: no vision-based correction (the calibration lacks the %s)\n",
+               parts.camera ? "tip axis" : "camera");
 }
 
 void Run(const RunArguments& arguments) {
-  IgtlClientOptions upstream;
-  ParseHostPort(arguments.upstream, "--upstream", &upstream);
-  upstream.limits.maxBodyBytes = arguments.maxBodyBytes;
-  // Short retries: the state must recover within a second of the upstream server's return.
-  upstream.maxRetryDelay = std::chrono::milliseconds(200);
-  IgtlServerOptions downstream;
-  downstream.address = arguments.address;
-  downstream.port = static_cast<std::uint16_t>(arguments.listen);
-  downstream.limits.maxBodyBytes = arguments.maxBodyBytes;
-  IgtlServer server(downstream);
-  IgtlSceneSink sink(
-      [&server](std::shared_ptr<const Bytes> message) { server.Broadcast(std::move(message)); });
-  const OnlineSettings settings = Settings(arguments);
-  OnlinePipeline pipeline(settings, &sink);
-  PlugVisionCorrection(arguments, settings, &pipeline);
-  std::unique_ptr<MessageRecorder> recorder;
-  if (!arguments.record.empty()) recorder = std::make_unique<MessageRecorder>(arguments.record);
+  UpstreamSpec upstream;
+  upstream.kind = UpstreamSpec::Kind::kIgtl;
+  IgtlClientOptions parsed;
+  ParseHostPort(arguments.upstream, "--upstream", &parsed);
+  upstream.host = parsed.host;
+  upstream.port = parsed.port;
+  SessionOptions options;
+  options.staleLimit_s = arguments.staleLimit_s;
+  options.ultrasoundImageName = arguments.ultrasoundName;
+  options.videoImageName = arguments.videoName;
+  options.maxBodyBytes = arguments.maxBodyBytes;
+  const PlusConfiguration calibration = PlusConfiguration::Load(arguments.calibration);
+  OnlineSession session(calibration, nullptr, options);
+  ReportVisionCorrection(calibration);
+  if (!arguments.record.empty()) session.StartRecording(arguments.record);
 
   InstallStopHandlers();
-  server.Start();
+  session.Listen(static_cast<std::uint16_t>(arguments.listen), arguments.address);
   std::fprintf(stderr, "emtrust run: listening on %s:%u, upstream %s:%u\n",
-               downstream.address.c_str(), unsigned(server.port()), upstream.host.c_str(),
-               unsigned(upstream.port));
-  IgtlClient client(upstream);
-  client.Start();
-  const HostClock clock;
+               arguments.address.c_str(), unsigned(session.status().listenPort),
+               upstream.host.c_str(), unsigned(upstream.port));
+  session.Connect(upstream);
   LinkReport report;
-  double nextReport_s = clock.Now();
   while (!stopRequested) {
-    if (std::optional<Message> message = client.Pop(std::chrono::milliseconds(10))) {
-      if (recorder) recorder->Record(*message);
-      pipeline.OnMessage(*message, clock.Now());
-    }
-    const double now_s = clock.Now();
-    pipeline.Tick(now_s);
-    if (now_s < nextReport_s) continue;
-    nextReport_s = now_s + 0.5;
-    report.Update(client.stats(), server.stats());
-    if (recorder) recorder->Flush();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    report.Update(session.status());
   }
-  client.Stop();
-  if (recorder) recorder->Close();
-  server.Stop();
+  const SessionStatus last = session.status();
+  session.Disconnect();
+  session.StopRecording();
+  session.StopListening();
   std::fprintf(stderr,
                "emtrust run: stopped after %llu EM samples, %llu messages skipped; %llu "
                "messages recorded\n",
-               static_cast<unsigned long long>(pipeline.evaluatedSamples()),
-               static_cast<unsigned long long>(pipeline.skippedMessages()),
-               static_cast<unsigned long long>(recorder ? recorder->recorded() : 0));
+               static_cast<unsigned long long>(last.evaluatedSamples),
+               static_cast<unsigned long long>(last.skippedMessages),
+               static_cast<unsigned long long>(last.recordedMessages));
 }
 
 }  // namespace

@@ -51,6 +51,9 @@ class DistrustMonitor {
                 SampleResult* result) const;
 
   const DistrustSettings& settings() const { return settings_; }
+  // New settings from the next sample on, keeping the optical histories: the caller keeps the
+  // optical time offset (the histories were shifted by it).
+  void Retune(const DistrustSettings& settings) { settings_ = settings; }
 
  private:
   // The pose at `time_s`; false, with why in `reason` (SampleResult::reason; may be null) when

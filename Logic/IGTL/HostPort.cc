@@ -1,8 +1,8 @@
-#include "HostPort.h"
+#include "IGTL/HostPort.h"
 
 #include "Core/Geometry/InputError.h"
 
-namespace emtrust::cli {
+namespace emtrust {
 
 void ParseHostPort(const std::string& text, const char* option, IgtlClientOptions* options) {
   const std::size_t colon = text.rfind(':');
@@ -21,4 +21,4 @@ void ParseHostPort(const std::string& text, const char* option, IgtlClientOption
   options->port = static_cast<std::uint16_t>(port);
 }
 
-}  // namespace emtrust::cli
+}  // namespace emtrust

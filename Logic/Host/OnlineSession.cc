@@ -1,0 +1,396 @@
+#include "Host/OnlineSession.h"
+
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "Core/Geometry/InputError.h"
+#include "Host/HostClock.h"
+#include "Host/MessageQueue.h"
+#include "Host/RecordingThread.h"
+#include "Host/SessionSinks.h"
+#include "Host/SimulatorTruth.h"
+#include "Host/StreamTable.h"
+#include "Host/Upstream.h"
+#include "IGTL/IgtlServer.h"
+#include "IO/Config/CalibrationFile.h"
+#include "Pipeline/IgtlSceneSink.h"
+#include "Pipeline/OnlinePipeline.h"
+#include "Scene/SceneModel.h"
+#include "Vision/VisionCorrection.h"
+
+namespace emtrust {
+
+std::string UpstreamSpec::Describe() const {
+  if (kind == Kind::kIgtl) return host + ":" + std::to_string(port);
+  return "simulator " + scenario + ", seed " + std::to_string(seed);
+}
+
+const char* ToString(LinkState state) {
+  switch (state) {
+    case LinkState::kIdle:
+      return "idle";
+    case LinkState::kConnecting:
+      return "connecting";
+    case LinkState::kConnected:
+      return "connected";
+  }
+  return "idle";
+}
+
+namespace {
+
+constexpr std::chrono::milliseconds kPoll{10};
+
+// The calibration as the pipeline takes it, and what the vision-based correction needs beyond it.
+struct Calibration {
+  OnlineSettings settings;
+  std::shared_ptr<VisionCorrector> vision;  // null without the camera or the tip axis
+};
+
+Calibration ReadSessionCalibration(const PlusConfiguration& configuration,
+                                   const SessionOptions& options) {
+  Calibration calibration;
+  const std::string& source = configuration.sourceName();
+  calibration.settings = ReadOnlineSettings(configuration, source);
+  calibration.settings.staleLimit_s = options.staleLimit_s;
+  calibration.settings.ultrasoundImageName = options.ultrasoundImageName;
+  calibration.settings.videoImageName = options.videoImageName;
+  const EMTrustCalibration parts = ReadCalibration(configuration);
+  if (calibration.settings.camera && parts.tipAxisBase_mm && parts.tipAxisDirection) {
+    calibration.vision = std::make_shared<VisionCorrector>(
+        *calibration.settings.camera, *parts.tipAxisBase_mm, *parts.tipAxisDirection);
+  }
+  return calibration;
+}
+
+PipelineTuning TuningOf(const OnlineSettings& settings) {
+  PipelineTuning tuning;
+  tuning.threshold = settings.distrust.threshold;
+  tuning.rotationWeight_mmPerDeg = settings.distrust.rotationWeight_mmPerDeg;
+  tuning.redundancyMethod = settings.distrust.redundancyMethod;
+  tuning.staleLimit_s = settings.staleLimit_s;
+  return tuning;
+}
+
+OnlineSettings Tuned(OnlineSettings settings, const PipelineTuning& tuning) {
+  settings.distrust.threshold = tuning.threshold;
+  settings.distrust.rotationWeight_mmPerDeg = tuning.rotationWeight_mmPerDeg;
+  settings.distrust.redundancyMethod = tuning.redundancyMethod;
+  settings.staleLimit_s = tuning.staleLimit_s;
+  return settings;
+}
+
+}  // namespace
+
+class OnlineSession::Impl {
+ public:
+  Impl(const PlusConfiguration& configuration, SceneModel* model, SessionOptions options)
+      : options_(std::move(options)),
+        calibration_(ReadSessionCalibration(configuration, options_)),
+        tuning_(TuningOf(calibration_.settings)),
+        sinks_(model, &truth_, [this](std::shared_ptr<const Bytes> message) { Send(message); }),
+        model_(model) {
+    if (model_) model_->SetCalibration(calibration_.settings);
+    BuildPipeline();
+  }
+
+  ~Impl() {
+    StopThreads();
+    upstream_.reset();
+    std::atomic_store(&recorder_, std::shared_ptr<RecordingThread>());
+    StopServer();
+  }
+
+  void Connect(const UpstreamSpec& spec) {
+    std::lock_guard<std::mutex> lock(control_);
+    StopThreads();
+    upstream_.reset();
+    spec_.reset();
+    streams_.Clear();
+    if (spec.kind == UpstreamSpec::Kind::kSimulator) {
+      upstream_ = StartSimulator(spec, calibration_.settings.emTimeOffset_s, &truth_);
+    } else {
+      DecodeLimits limits;
+      limits.maxBodyBytes = options_.maxBodyBytes;
+      upstream_ = ConnectIgtl(spec, limits);
+    }
+    spec_ = spec;
+    StartThreads();
+  }
+
+  void Disconnect() {
+    std::lock_guard<std::mutex> lock(control_);
+    StopThreads();
+    upstream_.reset();
+    spec_.reset();
+  }
+
+  void Listen(std::uint16_t port, const std::string& address) {
+    std::lock_guard<std::mutex> lock(control_);
+    StopServer();
+    IgtlServerOptions server;
+    server.address = address;
+    server.port = port;
+    server.limits.maxBodyBytes = options_.maxBodyBytes;
+    auto started = std::make_shared<IgtlServer>(server);
+    started->Start();
+    listenAddress_ = address;
+    std::atomic_store(&server_, started);
+    sinks_.SetDownstream(true);
+  }
+
+  void StopListening() {
+    std::lock_guard<std::mutex> lock(control_);
+    StopServer();
+  }
+
+  void StartRecording(const std::string& path) {
+    std::lock_guard<std::mutex> lock(control_);
+    std::shared_ptr<RecordingThread> recorder;
+    try {
+      recorder = std::make_shared<RecordingThread>(path);
+    } catch (const std::invalid_argument& error) {
+      throw InputError(path, "", "a .igs.mha file to record to", error.what());
+    }
+    std::atomic_store(&recorder_, recorder);
+  }
+
+  void StopRecording() {
+    std::lock_guard<std::mutex> lock(control_);
+    // The last thread to let go of it records what it was handed, then closes its files.
+    std::atomic_store(&recorder_, std::shared_ptr<RecordingThread>());
+  }
+
+  void SetCalibration(const PlusConfiguration& configuration) {
+    Calibration calibration = ReadSessionCalibration(configuration, options_);
+    std::lock_guard<std::mutex> lock(control_);
+    StopThreads();
+    calibration_ = std::move(calibration);
+    {
+      std::lock_guard<std::mutex> tuningLock(tuningMutex_);
+      const bool vision = tuning_.visionCorrection;
+      tuning_ = TuningOf(calibration_.settings);
+      tuning_.visionCorrection = vision;
+      tuningChanged_ = false;
+    }
+    if (model_) model_->SetCalibration(calibration_.settings);
+    BuildPipeline();
+    if (upstream_) StartThreads();
+  }
+
+  void Apply(const PipelineTuning& tuning) {
+    std::lock_guard<std::mutex> lock(tuningMutex_);
+    tuning_ = tuning;
+    tuningChanged_ = true;
+    visionEnabled_ = tuning.visionCorrection;
+  }
+
+  PipelineTuning tuning() const {
+    std::lock_guard<std::mutex> lock(tuningMutex_);
+    return tuning_;
+  }
+
+  void SetTransformTap(std::shared_ptr<const TransformTap> tap) { std::atomic_store(&tap_, tap); }
+
+  SessionStatus status() const {
+    std::lock_guard<std::mutex> lock(control_);
+    SessionStatus status;
+    if (upstream_ && spec_) {
+      const UpstreamStats link = upstream_->stats();
+      status.upstream = link.state;
+      status.upstreamDescription = spec_->Describe();
+      status.connections = link.connections;
+      status.lastError = link.lastError;
+      status.decodeErrors = link.decodeErrors;
+      status.droppedMessages = link.droppedMessages;
+    }
+    status.streams = streams_.Read(clock_.Now());
+    if (const auto server = std::atomic_load(&server_)) {
+      status.listening = true;
+      status.listenAddress = listenAddress_;
+      status.listenPort = server->port();
+      const IgtlServerStats served = server->stats();
+      status.downstreamClients = served.connectedClients;
+      status.downstreamDropped = served.droppedMessages;
+    }
+    if (const auto recorder = std::atomic_load(&recorder_)) {
+      status.recording = true;
+      status.recordPath = recorder->path();
+      status.recordedMessages = recorder->recorded();
+      status.recordDropped = recorder->dropped();
+    }
+    status.evaluatedSamples = pipeline_->evaluatedSamples();
+    status.skippedMessages = pipeline_->skippedMessages();
+    status.supersededImages = superseded_.load();
+    return status;
+  }
+
+ private:
+  void BuildPipeline() {
+    const OnlineSettings settings = Tuned(calibration_.settings, tuning());
+    pipeline_ = std::make_unique<OnlinePipeline>(settings, sinks_.tracking(), sinks_.images());
+    if (!calibration_.vision) return;
+    pipeline_->SetVisionCorrection(
+        [corrector = calibration_.vision, enabled = &visionEnabled_](const VisionFrame& frame) {
+          std::optional<Rigid3> tip;
+          if (!enabled->load() || !frame.latest->hasTip) return tip;
+          const VisionCorrectionResult& result =
+              corrector->Correct(*frame.frame, frame.cameraToTracker, frame.latest->tipToTracker);
+          if (result.corrected()) tip = result.tipVisionToTracker;
+          return tip;
+        });
+  }
+
+  void StartThreads() {
+    stop_ = false;
+    tracking_ = std::thread([this] { TrackingLoop(); });
+    imaging_ = std::thread([this] { ImageLoop(); });
+  }
+
+  void StopThreads() {
+    if (!tracking_.joinable()) return;
+    stop_ = true;
+    images_.Interrupt();
+    tracking_.join();
+    imaging_.join();
+  }
+
+  void StopServer() {
+    sinks_.SetDownstream(false);
+    if (const auto server = std::atomic_exchange(&server_, std::shared_ptr<IgtlServer>())) {
+      server->Stop();
+    }
+  }
+
+  void Send(std::shared_ptr<const Bytes> message) {
+    if (const auto server = std::atomic_load(&server_)) server->Broadcast(std::move(message));
+  }
+
+  // The tracking thread: every upstream message in order; the images the pipeline draws go on to
+  // the image thread, everything else is done here and then recorded.
+  void TrackingLoop() {
+    while (!stop_) {
+      ApplyTuning();
+      if (std::optional<Message> message = upstream_->Pop(kPoll)) {
+        OnUpstream(std::move(*message), clock_.Now());
+      }
+      pipeline_->Tick(clock_.Now());
+    }
+  }
+
+  void OnUpstream(Message message, double now_s) {
+    streams_.Count(message, now_s);
+    if (const auto* image = std::get_if<ImageMessage>(&message)) {
+      const OnlineSettings& settings = calibration_.settings;
+      if (image->deviceName == settings.ultrasoundImageName ||
+          image->deviceName == settings.videoImageName) {
+        images_.Push(std::move(message));
+        return;
+      }
+    }
+    if (const auto* transform = std::get_if<TransformMessage>(&message)) {
+      if (model_) {
+        model_->SetUpstreamTransform(transform->deviceName, transform->transform,
+                                     transform->timestamp_s);
+      }
+      if (const auto tap = std::atomic_load(&tap_)) (*tap)(*transform);
+    }
+    pipeline_->OnMessage(message, now_s);
+    if (const auto recorder = std::atomic_load(&recorder_)) recorder->Record(std::move(message));
+  }
+
+  // The image thread: of the images queued while it drew the last one, it draws only the newest
+  // of each stream (latest value), in arrival order; all are recorded.
+  void ImageLoop() {
+    std::vector<Message> batch;
+    batch.reserve(64);
+    while (!stop_) {
+      batch.clear();
+      if (images_.PopAll(&batch, kPoll) == 0) continue;
+      const auto recorder = std::atomic_load(&recorder_);
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        if (NewestOfItsStream(batch, i)) {
+          pipeline_->OnMessage(batch[i], clock_.Now());
+        } else {
+          ++superseded_;
+        }
+        if (recorder) recorder->Record(std::move(batch[i]));
+      }
+    }
+  }
+
+  static bool NewestOfItsStream(const std::vector<Message>& batch, std::size_t index) {
+    const std::string& name = DeviceName(batch[index]);
+    for (std::size_t later = index + 1; later < batch.size(); ++later) {
+      if (DeviceName(batch[later]) == name) return false;
+    }
+    return true;
+  }
+
+  void ApplyTuning() {
+    if (!tuningChanged_.load()) return;
+    PipelineTuning tuning;
+    {
+      std::lock_guard<std::mutex> lock(tuningMutex_);
+      tuning = tuning_;
+      tuningChanged_ = false;
+    }
+    pipeline_->Retune(tuning.threshold, tuning.rotationWeight_mmPerDeg, tuning.redundancyMethod,
+                      tuning.staleLimit_s);
+  }
+
+  const SessionOptions options_;
+  Calibration calibration_;
+  mutable std::mutex tuningMutex_;
+  PipelineTuning tuning_;
+  std::atomic<bool> tuningChanged_{false};
+  std::atomic<bool> visionEnabled_{true};
+
+  TruthBuffer truth_;
+  SessionSinks sinks_;
+  SceneModel* model_;
+  HostClock clock_;
+
+  mutable std::mutex control_;  // serialises the host's calls
+  std::unique_ptr<OnlinePipeline> pipeline_;
+  std::unique_ptr<Upstream> upstream_;
+  std::optional<UpstreamSpec> spec_;
+  std::string listenAddress_;
+  std::shared_ptr<IgtlServer> server_;         // atomic_load/store: read by the pipeline
+  std::shared_ptr<RecordingThread> recorder_;  // atomic_load/store: read by the pipeline
+  std::shared_ptr<const TransformTap> tap_;    // atomic_load/store: read by the tracking thread
+
+  StreamTable streams_;
+  MessageQueue images_{64};
+  std::atomic<std::uint64_t> superseded_{0};
+  std::atomic<bool> stop_{false};
+  std::thread tracking_;
+  std::thread imaging_;
+};
+
+OnlineSession::OnlineSession(const PlusConfiguration& calibration, SceneModel* model,
+                             SessionOptions options)
+    : impl_(std::make_unique<Impl>(calibration, model, std::move(options))) {}
+
+OnlineSession::~OnlineSession() = default;
+
+void OnlineSession::Connect(const UpstreamSpec& upstream) { impl_->Connect(upstream); }
+void OnlineSession::Disconnect() { impl_->Disconnect(); }
+void OnlineSession::Listen(std::uint16_t port, const std::string& address) {
+  impl_->Listen(port, address);
+}
+void OnlineSession::StopListening() { impl_->StopListening(); }
+void OnlineSession::StartRecording(const std::string& path) { impl_->StartRecording(path); }
+void OnlineSession::StopRecording() { impl_->StopRecording(); }
+void OnlineSession::SetCalibration(const PlusConfiguration& calibration) {
+  impl_->SetCalibration(calibration);
+}
+void OnlineSession::Apply(const PipelineTuning& tuning) { impl_->Apply(tuning); }
+PipelineTuning OnlineSession::tuning() const { return impl_->tuning(); }
+void OnlineSession::SetTransformTap(std::shared_ptr<const TransformTap> tap) {
+  impl_->SetTransformTap(std::move(tap));
+}
+SessionStatus OnlineSession::status() const { return impl_->status(); }
+
+}  // namespace emtrust

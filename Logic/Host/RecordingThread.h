@@ -1,0 +1,42 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "Host/MessageQueue.h"
+#include "Pipeline/MessageRecorder.h"
+
+namespace emtrust {
+
+// `emtrust run --record` on a thread of its own, so that writing a frame to disk never delays
+// the pipeline: the pipeline's threads hand their messages over once done with them, and the
+// files are flushed twice a second (a killed process loses at most the last second).
+class RecordingThread {
+ public:
+  // Throws std::invalid_argument unless `path` ends in .igs.mha or .mha.
+  explicit RecordingThread(const std::string& path);
+  ~RecordingThread();  // records what was handed over, then closes the files
+
+  // Any thread. Returns false when the queue was full and the oldest message was dropped.
+  bool Record(Message message) { return queue_.Push(std::move(message)); }
+
+  const std::string& path() const { return path_; }
+  std::uint64_t recorded() const { return recorded_.load(); }
+  std::uint64_t dropped() const { return queue_.dropped(); }
+
+ private:
+  void Run();
+
+  std::string path_;
+  MessageRecorder recorder_;
+  MessageQueue queue_{4096};
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> recorded_{0};
+  std::thread thread_;
+};
+
+}  // namespace emtrust
