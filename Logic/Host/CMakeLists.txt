@@ -6,6 +6,7 @@ emtrust_add_library(emtrust_host
     OnlineSession.cc
     RecordingThread.cc
     SessionSinks.cc
+    SimulatorCalibration.cc
     SimulatorTruth.cc
     StreamTable.cc
     Upstream.cc

@@ -5,6 +5,7 @@
 
 #include "Core/Geometry/InputError.h"
 #include "Host/MessageQueue.h"
+#include "Host/SimulatorCalibration.h"
 #include "Host/SimulatorTruth.h"
 #include "IGTL/Devices/PlusServerConfig.h"
 #include "IGTL/Devices/ServePlan.h"
@@ -120,7 +121,5 @@ std::unique_ptr<Upstream> StartSimulator(const UpstreamSpec& spec, double emTime
                                          TruthBuffer* truth) {
   return std::make_unique<SimulatorUpstream>(spec, emTimeOffset_s, truth);
 }
-
-std::string DefaultSimulatorConfig() { return EMTRUST_SIMULATOR_CONFIG; }
 
 }  // namespace emtrust

@@ -41,7 +41,4 @@ std::unique_ptr<Upstream> ConnectIgtl(const UpstreamSpec& spec, const DecodeLimi
 std::unique_ptr<Upstream> StartSimulator(const UpstreamSpec& spec, double emTimeOffset_s,
                                          TruthBuffer* truth);
 
-// The project's simulator device set (PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml).
-std::string DefaultSimulatorConfig();
-
 }  // namespace emtrust

@@ -9,15 +9,13 @@
 #include "Core/Geometry/InputError.h"
 #include "Host/HostClock.h"
 #include "Host/OnlineSession.h"
-#include "Host/Upstream.h"
+#include "Host/SimulatorCalibration.h"
 #include "IGTL/IgtlClient.h"
 #include "IGTL/IgtlServer.h"
 #include "IO/Config/CalibrationFile.h"
 #include "IO/Sequence/SequenceReader.h"
 #include "Pipeline/OnlineRig.h"
 #include "Scene/SceneModel.h"
-#include "Simulation/World/TrueCalibration.h"
-#include "Simulation/World/WorldConfigFile.h"
 
 namespace emtrust {
 namespace {
@@ -35,14 +33,6 @@ bool WaitUntil(SceneModel* model, Predicate done, std::chrono::seconds timeout =
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;
-}
-
-PlusConfiguration SimulatorCalibration() {
-  PlusConfiguration configuration;
-  world::WriteTrueCalibration(
-      world::ReadWorldConfig(PlusConfiguration::Load(DefaultSimulatorConfig())), 0.01,
-      &configuration);
-  return configuration;
 }
 
 // The rig's calibration as a file would hold it.
@@ -109,7 +99,7 @@ class RigServer {
 
 TEST(OnlineSession, TheSimulatorInThisProcessFillsTheSceneWithTruthBesideTheResults) {
   SceneModel model;
-  OnlineSession session(SimulatorCalibration(), &model);
+  OnlineSession session(SimulatorCalibration(DefaultSimulatorConfig()), &model);
   session.Connect(Simulator("freehand"));
   ASSERT_TRUE(WaitUntil(&model,
                         [&] {
@@ -149,7 +139,7 @@ TEST(OnlineSession, TheSimulatorInThisProcessFillsTheSceneWithTruthBesideTheResu
 
 TEST(OnlineSession, ItsDownstreamServerSendsWhatRunSendsAndNoTruth) {
   SceneModel model;
-  OnlineSession session(SimulatorCalibration(), &model);
+  OnlineSession session(SimulatorCalibration(DefaultSimulatorConfig()), &model);
   session.Listen(0);
   IgtlClientOptions options;
   options.port = session.status().listenPort;
@@ -250,7 +240,7 @@ TEST(OnlineSession, ABadCalibrationIsRefusedAndTheRunningOneKept) {
 
 TEST(OnlineSession, AnUnreachableUpstreamStaysConnectingWithItsError) {
   SceneModel model;
-  OnlineSession session(SimulatorCalibration(), &model);
+  OnlineSession session(SimulatorCalibration(DefaultSimulatorConfig()), &model);
   UpstreamSpec nobody;
   nobody.port = 1;
   session.Connect(nobody);
