@@ -1,1 +1,4 @@
 add_subdirectory(Cli)
+if(EMTRUST_BUILD_HOST)
+  add_subdirectory(Host)
+endif()

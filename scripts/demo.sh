@@ -8,7 +8,9 @@
 #      B-scan overlaid on the laparoscope video — serving the results over OpenIGTLink;
 #   4. `emtrust report`: a downstream client, as Slicer would be, writing the report folder:
 #      overlay snapshots per state, the distrust plot with threshold and true tip error, and the
-#      paper's Table 1.
+#      paper's Table 1;
+#   5. where a display is available, the standalone application EMTrustHost on the simulator with
+#      that calibration (close its window to end).
 # Files stay in $EMTRUST_DEMO_DIR (default ./demo-output); $EMTRUST_DEMO_SECONDS (default 210,
 # the whole protocol) sets how long the report listens.
 set -euo pipefail
@@ -67,3 +69,12 @@ echo "== 4. Report client on 127.0.0.1:$run_port for $seconds s"
 for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
 wait || true
 echo "== Report in $out/report: overlay-*.png, distrust.png, summary.md, results.csv"
+
+if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+  echo "== 5. EMTrustHost --simulator --scenario paper-protocol (close the window to end)"
+  "$build/Module/Host/EMTrustHost" --simulator --scenario paper-protocol --seed "$((seed + 1))" \
+    --calibration "$out/calibration.xml"
+else
+  echo "== 5. No display here: on a desktop, the demo ends in the application:"
+  echo "   $build/Module/Host/EMTrustHost --simulator --scenario paper-protocol"
+fi

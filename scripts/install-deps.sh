@@ -14,6 +14,8 @@ packages=(
   nlohmann-json3-dev                     # JSON of the bridge's status, read by `emtrust report`
   libinsighttoolkit5-dev libgdcm-tools   # ITK's readers, as Slicer's, read our files (test)
   libgtest-dev libgmock-dev libbenchmark-dev
+  qtbase5-dev libvtk9-qt-dev             # Widgets/, EMTrustHost (Qt5 widgets, VTK 9 views)
+  xvfb xauth libgl1-mesa-dri             # the host's tests: a virtual display, Mesa's software GL
 )
 
 missing=()

@@ -28,3 +28,4 @@ target_link_libraries(emtrust PRIVATE emtrust_host emtrust_devices emtrust_live 
 # The simulator's device-set file in the source tree, the default of `emtrust simulate --config`.
 target_compile_definitions(emtrust PRIVATE
   EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
+install(TARGETS emtrust RUNTIME DESTINATION bin)

@@ -1,0 +1,73 @@
+#include "HostArguments.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "IGTL/HostPort.h"
+#include "IGTL/IgtlClient.h"
+
+namespace emtrust::host {
+
+std::optional<HostArguments> ParseHostArguments(int argc, char** argv, int* exitCode) {
+  CLI::App app(
+      "EMTrustHost: the standalone EMTrust application. Shows the trust state, the distrust plot, "
+      "the laparoscope video with the B-scan overlay and a 3D view of the scene, fed by a "
+      "PlusServer or `emtrust devices` (--upstream) or by the built-in simulator in this process "
+      "(--simulator). Needs a display; the headless route is `emtrust run`.",
+      "EMTrustHost");
+  std::string upstream;
+  bool simulator = false;
+  UpstreamSpec simulated;
+  simulated.kind = UpstreamSpec::Kind::kSimulator;
+  HostArguments arguments;
+  CLI::Option* upstreamOption =
+      app.add_option("--upstream", upstream, "Device server to connect to, HOST:PORT");
+  CLI::Option* simulatorOption =
+      app.add_flag("--simulator", simulator, "Run the built-in simulator in this process");
+  upstreamOption->excludes(simulatorOption);
+  app.add_option("--scenario", simulated.scenario,
+                 "Simulator scenario (freehand, paper-protocol, handeye-calibration, "
+                 "tipaxis-calibration, ultrasound-calibration)")
+      ->capture_default_str()
+      ->needs(simulatorOption);
+  app.add_option("--seed", simulated.seed, "Simulator seed")
+      ->capture_default_str()
+      ->needs(simulatorOption);
+  app.add_option("--calibration", arguments.calibration,
+                 "PLUS configuration with EMTrust's calibration (default: the simulator's true "
+                 "calibration)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--listen", arguments.listen,
+                 "Also serve the results on this OpenIGTLink port, as `emtrust run` (0: any)")
+      ->check(CLI::Range(0, 65535));
+  CLI::Option* screenshot =
+      app.add_option("--screenshot", arguments.screenshot, "Save the whole window to this PNG");
+  CLI::Option* quitAfter = app.add_option("--quit-after", arguments.quitAfter_s,
+                                          "Seconds after start to take the screenshot and quit")
+                               ->check(CLI::PositiveNumber);
+  screenshot->needs(quitAfter);
+  try {
+    app.parse(argc, argv);
+    if (!upstream.empty()) {
+      IgtlClientOptions parsed;
+      ParseHostPort(upstream, "--upstream", &parsed);
+      UpstreamSpec spec;
+      spec.host = parsed.host;
+      spec.port = parsed.port;
+      arguments.upstream = spec;
+    } else if (simulator) {
+      arguments.upstream = simulated;
+    }
+  } catch (const CLI::ParseError& error) {
+    *exitCode = app.exit(error);
+    return std::nullopt;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "EMTrustHost: %s\n", error.what());
+    *exitCode = 2;
+    return std::nullopt;
+  }
+  *exitCode = 0;
+  return arguments;
+}
+
+}  // namespace emtrust::host

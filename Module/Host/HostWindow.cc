@@ -1,0 +1,236 @@
+#include "HostWindow.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QGuiApplication>
+#include <QLabel>
+#include <QMenuBar>
+#include <QScreen>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTimer>
+#include <QWindow>
+#include <cstdio>
+
+#include "Host/OnlineSession.h"
+#include "Host/SimulatorCalibration.h"
+#include "IO/Config/PlusConfiguration.h"
+#include "Pipeline/OnlineSettings.h"
+#include "Scene/SceneModel.h"
+#include "Views/qSlicerEMTrustSceneView.h"
+#include "Views/qSlicerEMTrustVideoView.h"
+#include "qSlicerEMTrustCalibrationWidget.h"
+#include "qSlicerEMTrustConnectionWidget.h"
+#include "qSlicerEMTrustDistrustPlotWidget.h"
+#include "qSlicerEMTrustSettingsWidget.h"
+#include "qSlicerEMTrustStateWidget.h"
+
+using emtrust::OnlineSession;
+using emtrust::PlusConfiguration;
+using emtrust::SceneModel;
+
+class HostWindowPrivate {
+ public:
+  SceneModel model;
+  std::unique_ptr<OnlineSession> session;
+  std::optional<emtrust::CameraModel> camera;  // the calibration's, for the 3D view's frustum
+  qSlicerEMTrustVideoView* video = nullptr;
+  qSlicerEMTrustSceneView* scene = nullptr;
+  qSlicerEMTrustStateWidget* state = nullptr;
+  qSlicerEMTrustDistrustPlotWidget* plot = nullptr;
+  qSlicerEMTrustConnectionWidget* connection = nullptr;
+  qSlicerEMTrustSettingsWidget* settings = nullptr;
+  qSlicerEMTrustCalibrationWidget* calibration = nullptr;
+  QLabel* summary = nullptr;
+  QTimer dispatchTimer;
+  QTimer summaryTimer;
+  std::uint64_t dispatches = 0;
+};
+
+namespace {
+
+// The calibration the window starts with: the file given, else the simulator's own.
+PlusConfiguration StartCalibration(const std::string& path) {
+  if (!path.empty()) return PlusConfiguration::Load(path);
+  return emtrust::SimulatorCalibration(emtrust::DefaultSimulatorConfig());
+}
+
+QDockWidget* Dock(QMainWindow* window, const QString& title, QWidget* widget,
+                  Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, window);
+  dock->setObjectName(title);
+  dock->setWidget(widget);
+  window->addDockWidget(area, dock);
+  return dock;
+}
+
+// One refresh per frame of the screen the window is on: the UI never draws faster than it shows.
+int DisplayInterval_ms(const QWidget* window) {
+  const QScreen* screen = window->screen() ? window->screen() : QGuiApplication::primaryScreen();
+  const double rate_Hz = screen && screen->refreshRate() > 1.0 ? screen->refreshRate() : 60.0;
+  return std::max(1, static_cast<int>(1000.0 / rate_Hz));
+}
+
+}  // namespace
+
+HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
+    : d_ptr(new HostWindowPrivate) {
+  Q_D(HostWindow);
+  setWindowTitle("EMTrust");
+  setWindowIcon(QIcon(":/Icons/EMTrust.png"));
+  const PlusConfiguration calibration = StartCalibration(arguments.calibration);
+  d->session = std::make_unique<OnlineSession>(calibration, &d->model);
+  d->camera = emtrust::ReadOnlineSettings(calibration, calibration.sourceName()).camera;
+
+  auto* views = new QSplitter(Qt::Horizontal, this);
+  d->video = new qSlicerEMTrustVideoView(views);
+  d->scene = new qSlicerEMTrustSceneView(views);
+  d->video->setSceneModel(&d->model);
+  d->scene->setSceneModel(&d->model);
+  d->scene->setCameraModel(d->camera ? &*d->camera : nullptr);
+  views->addWidget(d->video);
+  views->addWidget(d->scene);
+  setCentralWidget(views);
+
+  d->state = new qSlicerEMTrustStateWidget(this);
+  d->plot = new qSlicerEMTrustDistrustPlotWidget(this);
+  d->connection = new qSlicerEMTrustConnectionWidget(this);
+  d->settings = new qSlicerEMTrustSettingsWidget(this);
+  d->calibration = new qSlicerEMTrustCalibrationWidget(this);
+  d->state->setSceneModel(&d->model);
+  d->plot->setSceneModel(&d->model);
+  d->connection->setSession(d->session.get());
+  d->settings->setSession(d->session.get());
+  d->calibration->setSession(d->session.get());
+  if (!arguments.calibration.empty()) {
+    d->calibration->loadCalibration(QString::fromStdString(arguments.calibration));
+  }
+  const double threshold = d->session->tuning().threshold;
+  d->state->setThreshold(threshold);
+  d->plot->setThreshold(threshold);
+  connect(d->settings, &qSlicerEMTrustSettingsWidget::tuningApplied, this,
+          [d](const emtrust::PipelineTuning& tuning) {
+            d->state->setThreshold(tuning.threshold);
+            d->plot->setThreshold(tuning.threshold);
+          });
+
+  QDockWidget* state = Dock(this, "Trust", d->state, Qt::RightDockWidgetArea);
+  QDockWidget* plot = Dock(this, "Distrust", d->plot, Qt::BottomDockWidgetArea);
+  QDockWidget* connection = Dock(this, "Connection", d->connection, Qt::RightDockWidgetArea);
+  QDockWidget* settings = Dock(this, "Settings", d->settings, Qt::RightDockWidgetArea);
+  QDockWidget* calibrationDock =
+      Dock(this, "Calibration", d->calibration, Qt::RightDockWidgetArea);
+  tabifyDockWidget(connection, settings);
+  tabifyDockWidget(settings, calibrationDock);
+  connection->raise();
+
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("&Open calibration…", this, &HostWindow::openCalibration, QKeySequence::Open);
+  file->addAction("&Save calibration as…", this, &HostWindow::saveCalibration,
+                  QKeySequence::SaveAs);
+  file->addSeparator();
+  file->addAction("Start &recording…", this, &HostWindow::startRecording);
+  file->addAction("S&top recording", this, &HostWindow::stopRecording);
+  file->addSeparator();
+  file->addAction("&Quit", qApp, &QApplication::quit, QKeySequence::Quit);
+  QMenu* link = menuBar()->addMenu("&Connection");
+  link->addAction("&Connect", d->connection, &qSlicerEMTrustConnectionWidget::connectUpstream);
+  link->addAction("&Disconnect", d->connection,
+                  &qSlicerEMTrustConnectionWidget::disconnectUpstream);
+  link->addAction(connection->toggleViewAction());
+  QMenu* view = menuBar()->addMenu("&View");
+  view->addAction("&Reset 3D view", this, &HostWindow::resetView);
+  view->addSeparator();
+  for (QDockWidget* dock : {state, plot, settings, calibrationDock}) {
+    view->addAction(dock->toggleViewAction());
+  }
+
+  d->summary = new QLabel(this);
+  statusBar()->addPermanentWidget(d->summary);
+  connect(&d->dispatchTimer, &QTimer::timeout, this, &HostWindow::dispatch);
+  d->dispatchTimer.start(DisplayInterval_ms(this));
+  connect(&d->summaryTimer, &QTimer::timeout, this, [d] {
+    const emtrust::SessionStatus status = d->session->status();
+    QString text = QString("%1 %2 · %3 EM samples")
+                       .arg(ToString(status.upstream))
+                       .arg(QString::fromStdString(status.upstreamDescription))
+                       .arg(status.evaluatedSamples);
+    if (status.listening) text += QString(" · serving on port %1").arg(status.listenPort);
+    if (status.recording) {
+      text += QString(" · recording %1").arg(QString::fromStdString(status.recordPath));
+    }
+    d->summary->setText(text);
+  });
+  d->summaryTimer.start(500);
+
+  if (arguments.listen) d->session->Listen(static_cast<std::uint16_t>(*arguments.listen));
+  if (arguments.upstream) {
+    d->connection->setUpstream(*arguments.upstream);
+    d->session->Connect(*arguments.upstream);
+  }
+  resize(1600, 1000);
+}
+
+HostWindow::~HostWindow() {
+  Q_D(HostWindow);
+  // The widgets observe the model and read the session: they go first.
+  d->dispatchTimer.stop();
+  d->session->Disconnect();
+}
+
+SceneModel& HostWindow::model() { return d_func()->model; }
+OnlineSession& HostWindow::session() { return *d_func()->session; }
+std::uint64_t HostWindow::dispatches() const { return d_func()->dispatches; }
+
+void HostWindow::dispatch() {
+  Q_D(HostWindow);
+  d->model.DispatchChanges();
+  ++d->dispatches;
+}
+
+void HostWindow::openCalibration() {
+  Q_D(HostWindow);
+  const QString path = QFileDialog::getOpenFileName(this, "Open calibration", QString(),
+                                                    "PLUS configuration (*.xml)");
+  if (path.isEmpty() || !d->calibration->loadCalibration(path)) return;
+  d->calibration->apply();
+}
+
+void HostWindow::saveCalibration() {
+  Q_D(HostWindow);
+  const QString path = QFileDialog::getSaveFileName(this, "Save calibration", QString(),
+                                                    "PLUS configuration (*.xml)");
+  if (!path.isEmpty()) d->calibration->saveCalibration(path);
+}
+
+void HostWindow::startRecording() {
+  Q_D(HostWindow);
+  const QString path = QFileDialog::getSaveFileName(this, "Record to", "EMTrust.igs.mha",
+                                                    "PLUS sequence file (*.igs.mha)");
+  if (path.isEmpty()) return;
+  try {
+    d->session->StartRecording(path.toStdString());
+  } catch (const std::exception& error) {
+    statusBar()->showMessage(QString("Not recording: %1").arg(error.what()), 10000);
+  }
+}
+
+void HostWindow::stopRecording() { d_func()->session->StopRecording(); }
+
+void HostWindow::resetView() { d_func()->scene->resetView(); }
+
+bool HostWindow::saveScreenshot(const QString& path) {
+  // What the screen shows, GL views included (a widget grab may miss what OpenGL drew).
+  QScreen* screen = windowHandle() ? windowHandle()->screen() : QGuiApplication::primaryScreen();
+  const QPixmap shot = screen ? screen->grabWindow(winId()) : grab();
+  if (shot.isNull() || !shot.save(path, "PNG")) {
+    std::fprintf(stderr, "EMTrustHost: could not save the screenshot %s\n",
+                 path.toLocal8Bit().constData());
+    return false;
+  }
+  std::fprintf(stderr, "EMTrustHost: screenshot %s (%d×%d)\n", path.toLocal8Bit().constData(),
+               shot.width(), shot.height());
+  return true;
+}
