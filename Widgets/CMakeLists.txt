@@ -14,3 +14,16 @@ function(emtrust_add_widget_library name)
   target_include_directories(${name} PUBLIC "${PROJECT_SOURCE_DIR}/Widgets")
   target_link_libraries(${name} PUBLIC ${ARG_DEPENDS} PRIVATE emtrust_warnings)
 endfunction()
+
+# The panels (Qt only, no VTK), one line per widget; the qrc brings the icons.
+set(EMTRUST_WIDGETS_SOURCES
+  qSlicerEMTrustConnectionWidget.cc
+  qSlicerEMTrustDistrustPlotRing.cc
+  qSlicerEMTrustDistrustPlotWidget.cc
+  qSlicerEMTrustResources.cc
+  qSlicerEMTrustSettingsWidget.cc
+  qSlicerEMTrustStateWidget.cc
+  "${PROJECT_SOURCE_DIR}/Resources/qSlicerEMTrustModule.qrc")
+emtrust_add_widget_library(emtrust_widgets
+  SOURCES ${EMTRUST_WIDGETS_SOURCES}
+  DEPENDS Qt5::Widgets emtrust_scene emtrust_world)

@@ -1,0 +1,131 @@
+// The state indicator shows what the scene model says: the state's colour over the panel, its
+// name, sentence and reason, and the distrust numbers of a real pipeline.
+#include <gtest/gtest.h>
+
+#include <QLabel>
+#include <memory>
+
+#include "Pipeline/OnlineRig.h"
+#include "Scene/SceneModel.h"
+#include "WidgetTesting.h"
+#include "qSlicerEMTrustStateWidget.h"
+
+namespace emtrust {
+namespace {
+
+using testing::CountColour;
+using testing::Grab;
+using testing::OnlineRig;
+using testing::SaveScreenshot;
+using testing::StateColour;
+
+constexpr double kSample_s = 0.025;  // 40 Hz
+
+QString Text(const qSlicerEMTrustStateWidget& widget, const char* label) {
+  return widget.findChild<QLabel*>(label)->text();
+}
+
+// The share of the widget's pixels in the colour of `state`.
+double ShareOf(QWidget& widget, TrustState state, const QString& screenshot) {
+  const QImage image = Grab(widget);
+  SaveScreenshot(image, screenshot);
+  return double(CountColour(image, image.rect(), StateColour(state))) /
+         (image.width() * image.height());
+}
+
+class StateWidgetTest : public ::testing::Test {
+ protected:
+  void SetUp() override { widget_.resize(380, 230); }
+
+  // Feeds the pipeline tracker samples at 40 Hz from `from_s` for `duration_s`.
+  void Feed(double from_s, double duration_s) {
+    for (double t = from_s; t < from_s + duration_s - 1e-9; t += kSample_s) {
+      for (const Message& m : rig_.TrackingSample(t)) pipeline_.OnMessage(m, t);
+      pipeline_.Tick(t);
+    }
+  }
+
+  OnlineRig rig_;
+  SceneModel model_;
+  std::unique_ptr<SceneSink> writer_ = model_.NewWriter();
+  OnlinePipeline pipeline_{rig_.settings, writer_.get()};
+  qSlicerEMTrustStateWidget widget_;
+};
+
+TEST_F(StateWidgetTest, AloneItShowsUnknownInGreyWithNoNumbers) {
+  EXPECT_GT(ShareOf(widget_, TrustState::kUnknown, "state-alone"), 0.6);
+  EXPECT_EQ(Text(widget_, "stateLabel"), "UNKNOWN");
+  EXPECT_EQ(Text(widget_, "distrustLabel"), QString::fromUtf8("–"));
+  EXPECT_EQ(Text(widget_, "thresholdLabel"), QString::fromUtf8("–"));
+}
+
+TEST_F(StateWidgetTest, EachStateFillsThePanelInItsOverlayColourWithItsNameAndReason) {
+  widget_.setSceneModel(&model_);
+  const struct {
+    TrustState state;
+    const char* name;
+    const char* reason;
+  } cases[] = {
+      {TrustState::kOk, "OK", ""},
+      {TrustState::kDistorted, "DISTORTED", ""},
+      {TrustState::kCorrected, "CORRECTED", ""},
+      {TrustState::kUnknown, "UNKNOWN", "ShaftBodyToTracker silent for 0.312 s (limit 0.250 s)"}};
+  QString sentences;
+  for (const auto& c : cases) {
+    writer_->SetState(c.state, c.reason, 1.0);
+    model_.DispatchChanges();
+    EXPECT_GT(ShareOf(widget_, c.state, QString("state-") + c.name), 0.6) << c.name;
+    EXPECT_EQ(Text(widget_, "stateLabel"), c.name);
+    EXPECT_EQ(Text(widget_, "reasonLabel"), c.reason);
+    EXPECT_EQ(widget_.findChild<QLabel*>("reasonLabel")->isVisible(), *c.reason != '\0');
+    const QString sentence = Text(widget_, "sentenceLabel");
+    EXPECT_FALSE(sentence.isEmpty());
+    EXPECT_FALSE(sentences.contains(sentence)) << "a sentence of its own for " << c.name;
+    sentences += sentence + "\n";
+  }
+}
+
+TEST_F(StateWidgetTest, ShowsTheDistrustOfARealPipelineWithItsPartsAndTheThreshold) {
+  widget_.setSceneModel(&model_);
+  widget_.setThreshold(rig_.settings.distrust.threshold);
+  rig_.emError.translation() = Eigen::Vector3d(4.0, -3.0, 0.0);  // 5 mm, no rotation
+  Feed(0.0, 0.5);
+  model_.DispatchChanges();
+  const double distrust = model_.Node(outputs::kDistrust)->value;
+  EXPECT_GT(ShareOf(widget_, TrustState::kDistorted, "state-distorted-pipeline"), 0.6);
+  EXPECT_EQ(Text(widget_, "stateLabel"), "DISTORTED");
+  EXPECT_EQ(Text(widget_, "distrustLabel"), QString::number(distrust, 'f', 2));
+  EXPECT_EQ(Text(widget_, "translationLabel"), "5.00 mm");
+  EXPECT_EQ(Text(widget_, "rotationLabel"), QString::fromUtf8("0.00°"));
+  EXPECT_EQ(Text(widget_, "thresholdLabel"), "1.00");
+  widget_.setThreshold(2.5);
+  EXPECT_EQ(Text(widget_, "thresholdLabel"), "2.50");
+}
+
+TEST_F(StateWidgetTest, AStalledUpstreamTurnsItUnknownWithTheReasonAndNoStaleNumbers) {
+  widget_.setSceneModel(&model_);
+  Feed(0.0, 0.5);
+  model_.DispatchChanges();
+  EXPECT_EQ(Text(widget_, "stateLabel"), "OK");
+  EXPECT_EQ(Text(widget_, "translationLabel"), "0.00 mm");
+  pipeline_.Tick(0.5 + 2 * rig_.settings.staleLimit_s);
+  model_.DispatchChanges();
+  EXPECT_GT(ShareOf(widget_, TrustState::kUnknown, "state-stale"), 0.6);
+  EXPECT_EQ(Text(widget_, "stateLabel"), "UNKNOWN");
+  EXPECT_TRUE(Text(widget_, "reasonLabel").contains("silent for"))
+      << Text(widget_, "reasonLabel").toStdString();
+  EXPECT_EQ(Text(widget_, "distrustLabel"), QString::fromUtf8("–"));
+  EXPECT_EQ(Text(widget_, "translationLabel"), QString::fromUtf8("–"));
+  EXPECT_EQ(Text(widget_, "rotationLabel"), QString::fromUtf8("–"));
+}
+
+TEST_F(StateWidgetTest, AttachedLateItShowsTheModelsCurrentStateAtOnce) {
+  Feed(0.0, 0.2);
+  model_.DispatchChanges();
+  widget_.setSceneModel(&model_);
+  EXPECT_EQ(Text(widget_, "stateLabel"), "OK");
+  EXPECT_EQ(Text(widget_, "translationLabel"), "0.00 mm");
+}
+
+}  // namespace
+}  // namespace emtrust

@@ -1,0 +1,144 @@
+#include "qSlicerEMTrustDistrustPlotRing.h"
+
+#include <QPainter>
+#include <algorithm>
+#include <cmath>
+
+#include "Vision/BScanOverlay.h"
+
+namespace {
+
+constexpr int kPen_px = 2;
+
+QColor StateColour(emtrust::TrustState state) {
+  const emtrust::OutlineStyle style = emtrust::OutlineStyleOf(state);
+  return QColor(style.red, style.green, style.blue);
+}
+
+}  // namespace
+
+const QColor qSlicerEMTrustDistrustPlotRing::kDistrustColour(0, 90, 200);
+const QColor qSlicerEMTrustDistrustPlotRing::kTipErrorColour(235, 120, 0);
+
+bool qSlicerEMTrustDistrustPlotRing::Scale::operator==(const Scale& other) const {
+  return width_px == other.width_px && plotHeight_px == other.plotHeight_px &&
+         bandGap_px == other.bandGap_px && bandHeight_px == other.bandHeight_px &&
+         window_s == other.window_s && distrustTop == other.distrustTop &&
+         tipErrorTop_mm == other.tipErrorTop_mm;
+}
+
+void qSlicerEMTrustDistrustPlotRing::reset(const Scale& scale) {
+  scale_ = scale;
+  const int height = scale.plotHeight_px + scale.bandGap_px + scale.bandHeight_px;
+  if (image_.width() != scale.width_px || image_.height() != height) {
+    image_ = QImage(scale.width_px, height, QImage::Format_ARGB32_Premultiplied);
+  }
+  image_.fill(Qt::transparent);
+  secondsPerColumn_ = scale.window_s / scale.width_px;
+  started_ = false;
+}
+
+void qSlicerEMTrustDistrustPlotRing::draw(const std::deque<emtrust::DistrustSample>& samples,
+                                          std::size_t from) {
+  if (from >= samples.size() || image_.isNull()) return;
+  QPainter painter(&image_);
+  // Every pixel drawn is opaque, and clearing needs Source: no blending anywhere.
+  painter.setCompositionMode(QPainter::CompositionMode_Source);
+  for (std::size_t i = from; i < samples.size(); ++i) drawOne(painter, samples[i]);
+}
+
+void qSlicerEMTrustDistrustPlotRing::drawOne(QPainter& painter,
+                                             const emtrust::DistrustSample& sample) {
+  const int bandTop = scale_.plotHeight_px + scale_.bandGap_px;
+  const QColor state = StateColour(sample.state);
+  if (!started_) {
+    started_ = true;
+    origin_s_ = sample.time_s;
+    head_ = 0;
+    newest_ = sample;
+    fillColumns(painter, 0, 0, bandTop, scale_.bandHeight_px, state);
+    drawSeries(painter, {0, 0.0, 0, sample.distrust, false}, scale_.distrustTop, kDistrustColour);
+    drawSeries(painter, {0, 0.0, 0, sample.tipError_mm, false}, scale_.tipErrorTop_mm,
+               kTipErrorColour);
+    return;
+  }
+  const long long column = columnOf(sample.time_s);
+  if (sample.time_s < newest_.time_s) {  // another writer's older update: its state only
+    if (head_ - column < scale_.width_px) {
+      fillColumns(painter, column, column, bandTop, scale_.bandHeight_px, state);
+    }
+    return;
+  }
+  advanceTo(painter, column);
+  const bool joined = sample.time_s - newest_.time_s <= kMaxGap_s;
+  const long long before = columnOf(newest_.time_s);
+  fillColumns(painter, joined ? std::min(before + 1, column) : column, column, bandTop,
+              scale_.bandHeight_px, state);
+  drawSeries(painter, {before, newest_.distrust, column, sample.distrust, joined},
+             scale_.distrustTop, kDistrustColour);
+  drawSeries(painter, {before, newest_.tipError_mm, column, sample.tipError_mm, joined},
+             scale_.tipErrorTop_mm, kTipErrorColour);
+  newest_ = sample;
+}
+
+// A segment from the sample before when both values are known and the samples are joined, else
+// a dot where only this value is known: NaN leaves a gap.
+void qSlicerEMTrustDistrustPlotRing::drawSeries(QPainter& painter, const Step& step, double top,
+                                                const QColor& colour) {
+  if (!std::isfinite(step.value)) return;
+  const int x = ringX(step.column);
+  const int y = rowOf(step.value, top);
+  if (!step.joined || !std::isfinite(step.before)) {
+    painter.fillRect(x, y - kPen_px / 2, kPen_px, kPen_px, colour);
+    return;
+  }
+  painter.setPen(QPen(colour, kPen_px, Qt::SolidLine, Qt::FlatCap));
+  const int yBefore = rowOf(step.before, top);
+  const int xBefore = x - static_cast<int>(step.column - step.beforeColumn);
+  painter.drawLine(xBefore, yBefore, x, y);
+  // A segment across the ring's seam is drawn on both sides of it; the image clips the rest.
+  if (xBefore < 0) painter.drawLine(xBefore + scale_.width_px, yBefore, x + scale_.width_px, y);
+}
+
+long long qSlicerEMTrustDistrustPlotRing::columnOf(double time_s) const {
+  return static_cast<long long>(std::floor((time_s - origin_s_) / secondsPerColumn_));
+}
+
+int qSlicerEMTrustDistrustPlotRing::rowOf(double value, double top) const {
+  const int bottom = scale_.plotHeight_px - 1;
+  return bottom - static_cast<int>(std::lround(std::clamp(value / top, 0.0, 1.0) * bottom));
+}
+
+int qSlicerEMTrustDistrustPlotRing::ringX(long long column) const {
+  const long long width = scale_.width_px;
+  return static_cast<int>(((column % width) + width) % width);
+}
+
+// The columns the newest sample moves over held the oldest ones: cleared before they are reused.
+void qSlicerEMTrustDistrustPlotRing::advanceTo(QPainter& painter, long long column) {
+  if (column <= head_) return;
+  fillColumns(painter, head_ + 1, column, 0, image_.height(), Qt::transparent);
+  head_ = column;
+}
+
+void qSlicerEMTrustDistrustPlotRing::fillColumns(QPainter& painter, long long from, long long to,
+                                                 int top, int height, const QColor& colour) {
+  const long long width = scale_.width_px;
+  const long long count = std::min(to - from + 1, width);
+  if (count <= 0) return;
+  const int x = ringX(from);
+  const int first = static_cast<int>(std::min<long long>(count, width - x));
+  painter.fillRect(x, top, first, height, colour);
+  if (first < count) painter.fillRect(0, top, static_cast<int>(count) - first, height, colour);
+}
+
+void qSlicerEMTrustDistrustPlotRing::compose(QPainter& painter, const QPoint& plotTopLeft) const {
+  if (!started_) return;
+  const int newest = ringX(head_);
+  const int older = scale_.width_px - 1 - newest;  // the columns right of the newest, oldest first
+  if (older > 0) {
+    painter.drawImage(plotTopLeft, image_, QRect(newest + 1, 0, older, image_.height()));
+  }
+  painter.drawImage(plotTopLeft + QPoint(older, 0), image_,
+                    QRect(0, 0, newest + 1, image_.height()));
+}

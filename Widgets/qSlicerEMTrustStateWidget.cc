@@ -1,0 +1,143 @@
+#include "qSlicerEMTrustStateWidget.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "Pipeline/OnlinePipeline.h"
+#include "Scene/SceneModel.h"
+#include "Vision/BScanOverlay.h"
+#include "ui_qSlicerEMTrustStateWidget.h"
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+QString Number(double value, const char* unit = "") {
+  if (!std::isfinite(value)) return QString::fromUtf8("–");
+  return QString::number(value, 'f', 2) + QString::fromUtf8(unit);
+}
+
+}  // namespace
+
+class qSlicerEMTrustStateWidgetPrivate : public Ui_qSlicerEMTrustStateWidget {
+ public:
+  explicit qSlicerEMTrustStateWidgetPrivate(qSlicerEMTrustStateWidget& object) : q(object) {}
+
+  void observe(emtrust::SceneModel* newModel);
+  void read(const emtrust::SceneNode& node);
+  void show();
+  QString sentence() const;
+
+  qSlicerEMTrustStateWidget& q;
+  emtrust::SceneModel* model = nullptr;
+  std::vector<int> observers;
+  emtrust::TrustState state = emtrust::TrustState::kUnknown;
+  QString reason;
+  double distrust = kNaN;
+  double translation_mm = kNaN;
+  double rotation_deg = kNaN;
+  double threshold = kNaN;
+};
+
+void qSlicerEMTrustStateWidgetPrivate::observe(emtrust::SceneModel* newModel) {
+  if (model) {
+    for (const int id : observers) model->Unobserve(id);
+  }
+  observers.clear();
+  model = newModel;
+  state = emtrust::TrustState::kUnknown;
+  reason.clear();
+  distrust = translation_mm = rotation_deg = kNaN;
+  if (model) {
+    for (const char* name :
+         {emtrust::scene::kStatus, emtrust::outputs::kDistrust,
+          emtrust::outputs::kDistrustTranslation, emtrust::outputs::kDistrustRotation}) {
+      if (const auto node = model->Node(name)) read(*node);
+      observers.push_back(model->Observe(name, [this](const emtrust::SceneNode& node) {
+        read(node);
+        show();
+      }));
+    }
+  }
+  show();
+}
+
+void qSlicerEMTrustStateWidgetPrivate::read(const emtrust::SceneNode& node) {
+  if (node.kind == emtrust::NodeKind::kStatus) {
+    state = node.state;
+    reason = QString::fromStdString(node.reason);
+  } else if (node.name == emtrust::outputs::kDistrust) {
+    distrust = node.value;
+  } else if (node.name == emtrust::outputs::kDistrustTranslation) {
+    translation_mm = node.value;
+  } else if (node.name == emtrust::outputs::kDistrustRotation) {
+    rotation_deg = node.value;
+  }
+}
+
+QString qSlicerEMTrustStateWidgetPrivate::sentence() const {
+  switch (state) {
+    case emtrust::TrustState::kOk:
+      return qSlicerEMTrustStateWidget::tr(
+          "The EM sensors agree with the optical tracker: the tip is trusted.");
+    case emtrust::TrustState::kDistorted:
+      return qSlicerEMTrustStateWidget::tr(
+          "The EM field is distorted: the tip shown is corrected by the shaft sensor.");
+    case emtrust::TrustState::kCorrected:
+      return qSlicerEMTrustStateWidget::tr(
+          "The EM field is distorted: the tip shown is corrected from the laparoscope image.");
+    case emtrust::TrustState::kUnknown:
+      break;
+  }
+  return qSlicerEMTrustStateWidget::tr(
+      "Trust cannot be judged: a needed stream is missing or stale.");
+}
+
+void qSlicerEMTrustStateWidgetPrivate::show() {
+  const emtrust::OutlineStyle style = emtrust::OutlineStyleOf(state);
+  QPalette palette = stateFrame->palette();
+  palette.setColor(QPalette::Window, QColor(style.red, style.green, style.blue));
+  palette.setColor(QPalette::WindowText, Qt::black);
+  stateFrame->setPalette(palette);
+  stateLabel->setText(QString::fromUtf8(emtrust::ToString(state)));
+  sentenceLabel->setText(sentence());
+  reasonLabel->setText(reason);
+  reasonLabel->setVisible(!reason.isEmpty());
+  const bool current = state != emtrust::TrustState::kUnknown;
+  distrustLabel->setText(Number(current ? distrust : kNaN));
+  translationLabel->setText(Number(current ? translation_mm : kNaN, " mm"));
+  rotationLabel->setText(Number(current ? rotation_deg : kNaN, "°"));
+  thresholdLabel->setText(Number(threshold));
+}
+
+qSlicerEMTrustStateWidget::qSlicerEMTrustStateWidget(QWidget* parent)
+    : QWidget(parent), d_ptr(new qSlicerEMTrustStateWidgetPrivate(*this)) {
+  Q_D(qSlicerEMTrustStateWidget);
+  d->setupUi(this);
+  d->show();
+}
+
+qSlicerEMTrustStateWidget::~qSlicerEMTrustStateWidget() { setSceneModel(nullptr); }
+
+void qSlicerEMTrustStateWidget::setSceneModel(emtrust::SceneModel* model) {
+  Q_D(qSlicerEMTrustStateWidget);
+  d->observe(model);
+}
+
+emtrust::SceneModel* qSlicerEMTrustStateWidget::sceneModel() const {
+  Q_D(const qSlicerEMTrustStateWidget);
+  return d->model;
+}
+
+double qSlicerEMTrustStateWidget::threshold() const {
+  Q_D(const qSlicerEMTrustStateWidget);
+  return d->threshold;
+}
+
+void qSlicerEMTrustStateWidget::setThreshold(double threshold) {
+  Q_D(qSlicerEMTrustStateWidget);
+  d->threshold = threshold;
+  d->show();
+}
