@@ -1,6 +1,6 @@
 #include "qSlicerEMTrustDistrustPlotWidget.h"
 
-#include <QPaintEvent>
+#include <QEvent>
 #include <QPainter>
 #include <cmath>
 #include <deque>
@@ -53,6 +53,7 @@ class qSlicerEMTrustDistrustPlotWidgetPrivate {
   std::size_t prune();  // returns how many samples it dropped
   int rowOf(double value, double top) const;
   int xOfAge(double age_s) const;
+  const QImage& background();  // all but the ring, drawn again only when it changes
   void paintGrid(QPainter& painter) const;
   void paintLimits(QPainter& painter) const;
   void paintLabels(QPainter& painter) const;
@@ -67,6 +68,8 @@ class qSlicerEMTrustDistrustPlotWidgetPrivate {
   double newest_s = -std::numeric_limits<double>::infinity();
   std::size_t tipErrors = 0;  // samples kept that carry the true tip error
   Ring ring;
+  QImage backgroundImage;
+  bool backgroundDrawn = false;
 };
 
 Ring::Scale qSlicerEMTrustDistrustPlotWidgetPrivate::wantedScale() const {
@@ -91,6 +94,7 @@ QRect qSlicerEMTrustDistrustPlotWidgetPrivate::plotArea() const {
 bool qSlicerEMTrustDistrustPlotWidgetPrivate::rescale() {
   const Ring::Scale scale = wantedScale();
   if (scale == ring.scale()) return false;
+  backgroundDrawn = false;
   ring.reset(scale);
   ring.draw(samples, 0);
   return true;
@@ -118,6 +122,21 @@ int qSlicerEMTrustDistrustPlotWidgetPrivate::rowOf(double value, double top) con
 int qSlicerEMTrustDistrustPlotWidgetPrivate::xOfAge(double age_s) const {
   const QRect area = plotArea();
   return area.right() - static_cast<int>(std::lround(age_s / window_s * area.width()));
+}
+
+const QImage& qSlicerEMTrustDistrustPlotWidgetPrivate::background() {
+  const qreal ratio = q.devicePixelRatioF();
+  const QSize size = q.size() * ratio;
+  if (backgroundDrawn && backgroundImage.size() == size) return backgroundImage;
+  backgroundImage = QImage(size, QImage::Format_ARGB32_Premultiplied);
+  backgroundImage.setDevicePixelRatio(ratio);
+  backgroundImage.fill(q.palette().window().color());
+  QPainter painter(&backgroundImage);
+  paintGrid(painter);
+  paintLimits(painter);
+  paintLabels(painter);
+  backgroundDrawn = true;
+  return backgroundImage;
 }
 
 void qSlicerEMTrustDistrustPlotWidgetPrivate::paintGrid(QPainter& painter) const {
@@ -232,6 +251,7 @@ void qSlicerEMTrustDistrustPlotWidget::appendSamples(
     const std::vector<emtrust::DistrustSample>& samples) {
   Q_D(qSlicerEMTrustDistrustPlotWidget);
   if (samples.empty()) return;
+  if (d->ring.empty()) d->backgroundDrawn = false;  // it says there are no samples yet
   std::size_t from = d->samples.size();
   for (const emtrust::DistrustSample& sample : samples) {
     if (sample.time_s < d->newest_s - d->window_s) {  // a new clock: start over
@@ -259,6 +279,7 @@ void qSlicerEMTrustDistrustPlotWidget::clear() {
   d->tipErrors = 0;
   d->newest_s = -std::numeric_limits<double>::infinity();
   if (!d->rescale()) d->ring.reset(d->ring.scale());
+  d->backgroundDrawn = false;
   update();
 }
 
@@ -284,6 +305,7 @@ double qSlicerEMTrustDistrustPlotWidget::threshold() const {
 void qSlicerEMTrustDistrustPlotWidget::setThreshold(double threshold) {
   Q_D(qSlicerEMTrustDistrustPlotWidget);
   d->threshold = threshold;
+  d->backgroundDrawn = false;
   d->rescale();
   update();
 }
@@ -329,18 +351,23 @@ QSize qSlicerEMTrustDistrustPlotWidget::minimumSizeHint() const {
 
 QSize qSlicerEMTrustDistrustPlotWidget::sizeHint() const { return QSize(640, 240); }
 
-void qSlicerEMTrustDistrustPlotWidget::paintEvent(QPaintEvent* event) {
+void qSlicerEMTrustDistrustPlotWidget::paintEvent(QPaintEvent*) {
   Q_D(qSlicerEMTrustDistrustPlotWidget);
   QPainter painter(this);
-  painter.fillRect(event->rect(), palette().window());
-  d->paintGrid(painter);
-  d->paintLimits(painter);
+  painter.drawImage(0, 0, d->background());
   d->ring.compose(painter, d->plotArea().topLeft());
-  d->paintLabels(painter);
 }
 
 void qSlicerEMTrustDistrustPlotWidget::resizeEvent(QResizeEvent* event) {
   Q_D(qSlicerEMTrustDistrustPlotWidget);
   QWidget::resizeEvent(event);
   d->rescale();
+}
+
+void qSlicerEMTrustDistrustPlotWidget::changeEvent(QEvent* event) {
+  Q_D(qSlicerEMTrustDistrustPlotWidget);
+  if (event->type() == QEvent::PaletteChange || event->type() == QEvent::FontChange) {
+    d->backgroundDrawn = false;
+  }
+  QWidget::changeEvent(event);
 }

@@ -17,8 +17,9 @@ class qSlicerEMTrustDistrustPlotWidgetPrivate;
 // truth). Time runs in seconds relative to the newest sample; unknown values leave gaps.
 // Every update the scene model's history delivers is drawn: each new sample's segment is drawn
 // once into an off-screen ring of columns tied to time, and a repaint only composes that ring
-// with the axes, so the cost per sample does not grow with the window. The whole window is drawn
-// again only when its scale changes (size, window, threshold, the tip-error axis).
+// with the axes (an image of their own, drawn again only when they change), so that the cost per
+// sample does not grow with the window. The whole window is drawn again only when its scale
+// changes (size, window, threshold, the tip-error axis).
 class qSlicerEMTrustDistrustPlotWidget : public QWidget {
   Q_OBJECT
  public:
@@ -57,6 +58,7 @@ class qSlicerEMTrustDistrustPlotWidget : public QWidget {
  protected:
   void paintEvent(QPaintEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  void changeEvent(QEvent* event) override;
 
   QScopedPointer<qSlicerEMTrustDistrustPlotWidgetPrivate> d_ptr;
 

@@ -111,3 +111,12 @@ target_include_directories(emtrust_bridge_benchmark PRIVATE "${PROJECT_SOURCE_DI
 target_compile_definitions(emtrust_bridge_benchmark PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_bridge_benchmark emtrust)
+
+# The distrust plot widget per appended 40 Hz sample and per repaint; baseline: a full redraw of
+# the 30 s window's history in the same run (offscreen, no display needed).
+if(EMTRUST_BUILD_HOST)
+  emtrust_add_benchmark(emtrust_plot_benchmark
+    SOURCES
+      PlotBenchmark.cc
+    DEPENDS emtrust_widgets)
+endif()
