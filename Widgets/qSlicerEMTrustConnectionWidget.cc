@@ -1,5 +1,6 @@
 #include "qSlicerEMTrustConnectionWidget.h"
 
+#include <QHeaderView>
 #include <QTimer>
 #include <exception>
 
@@ -37,6 +38,9 @@ void qSlicerEMTrustConnectionWidgetPrivate::setupUi() {
     scenarioComboBox->addItem(QString::fromStdString(name));
   }
   streamTable->setColumnCount(kColumns);
+  QHeaderView* header = streamTable->horizontalHeader();
+  header->setSectionResizeMode(QHeaderView::ResizeToContents);
+  header->setSectionResizeMode(kName, QHeaderView::Stretch);
   timer.setInterval(qSlicerEMTrustConnectionWidget::kRefreshInterval_ms);
   QObject::connect(&timer, &QTimer::timeout, &q, &qSlicerEMTrustConnectionWidget::refreshStatus);
   QObject::connect(connectButton, &QPushButton::clicked, &q,
@@ -92,7 +96,7 @@ void qSlicerEMTrustConnectionWidgetPrivate::showStatus(const emtrust::SessionSta
 
   const QSignalBlocker block(listenCheckBox);
   listenCheckBox->setChecked(status.listening);
-  listenPortSpinBox->setEnabled(!status.listening);
+  listenPortSpinBox->setEnabled(session && !status.listening);
   if (status.listening) {
     listenStatusLabel->setText(
         qSlicerEMTrustConnectionWidget::tr("listening on %1:%2 · %n client(s)", nullptr,

@@ -2,8 +2,11 @@
 # points against the model's values) and its controls change the session. Screenshots of each go
 # to screenshots/ in this build folder.
 add_executable(emtrust_widgets_test
+  ConnectionWidgetTest.cc
   PlotWidgetTest.cc
+  SettingsWidgetTest.cc
   StateWidgetTest.cc
+  UpstreamRig.cc
   WidgetTesting.cc
   WidgetTestMain.cc)
 target_link_libraries(emtrust_widgets_test PRIVATE
