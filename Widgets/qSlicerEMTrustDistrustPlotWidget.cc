@@ -2,6 +2,7 @@
 
 #include <QEvent>
 #include <QPainter>
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -235,6 +236,7 @@ qSlicerEMTrustDistrustPlotWidget::~qSlicerEMTrustDistrustPlotWidget() { setScene
 void qSlicerEMTrustDistrustPlotWidget::setSceneModel(emtrust::SceneModel* model) {
   Q_D(qSlicerEMTrustDistrustPlotWidget);
   if (d->model) d->model->Unobserve(d->observer);
+  if (d->model != model) clear();
   d->model = model;
   if (model) {
     d->observer = model->ObserveHistory(

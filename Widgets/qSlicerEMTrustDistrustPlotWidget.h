@@ -26,8 +26,8 @@ class qSlicerEMTrustDistrustPlotWidget : public QWidget {
   explicit qSlicerEMTrustDistrustPlotWidget(QWidget* parent = nullptr);
   ~qSlicerEMTrustDistrustPlotWidget() override;
 
-  // Follows the model's history from its next dispatch on; null detaches. The model must outlive
-  // the widget or be replaced first.
+  // Follows the model's history from its next dispatch on (another model starts the plot over);
+  // null detaches. The model must outlive the widget or be replaced first.
   void setSceneModel(emtrust::SceneModel* model);
   emtrust::SceneModel* sceneModel() const;
 
