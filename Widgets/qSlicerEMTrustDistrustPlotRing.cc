@@ -55,49 +55,51 @@ void qSlicerEMTrustDistrustPlotRing::drawOne(QPainter& painter,
     started_ = true;
     origin_s_ = sample.time_s;
     head_ = 0;
-    newest_ = sample;
+    newest_s_ = sample.time_s;
+    distrust_ = tipError_ = End{};
     fillColumns(painter, 0, 0, bandTop, scale_.bandHeight_px, state);
-    drawSeries(painter, {0, 0.0, 0, sample.distrust, false}, scale_.distrustTop, kDistrustColour);
-    drawSeries(painter, {0, 0.0, 0, sample.tipError_mm, false}, scale_.tipErrorTop_mm,
-               kTipErrorColour);
-    return;
-  }
-  const long long column = columnOf(sample.time_s);
-  if (sample.time_s < newest_.time_s) {  // another writer's older update: its state only
+  } else if (sample.time_s < newest_s_) {  // another writer's older update: its state only
+    const long long column = columnOf(sample.time_s);
     if (head_ - column < scale_.width_px) {
       fillColumns(painter, column, column, bandTop, scale_.bandHeight_px, state);
     }
     return;
+  } else {
+    const long long column = columnOf(sample.time_s);
+    advanceTo(painter, column);
+    // The update colours the band from the one before, unless the source paused in between.
+    const bool joined = sample.time_s - newest_s_ <= kMaxGap_s;
+    fillColumns(painter, joined ? std::min(columnOf(newest_s_) + 1, column) : column, column,
+                bandTop, scale_.bandHeight_px, state);
+    newest_s_ = sample.time_s;
   }
-  advanceTo(painter, column);
-  const bool joined = sample.time_s - newest_.time_s <= kMaxGap_s;
-  const long long before = columnOf(newest_.time_s);
-  fillColumns(painter, joined ? std::min(before + 1, column) : column, column, bandTop,
-              scale_.bandHeight_px, state);
-  drawSeries(painter, {before, newest_.distrust, column, sample.distrust, joined},
-             scale_.distrustTop, kDistrustColour);
-  drawSeries(painter, {before, newest_.tipError_mm, column, sample.tipError_mm, joined},
-             scale_.tipErrorTop_mm, kTipErrorColour);
-  newest_ = sample;
+  extend(painter, distrust_, sample, sample.distrust, scale_.distrustTop, kDistrustColour);
+  extend(painter, tipError_, sample, sample.tipError_mm, scale_.tipErrorTop_mm, kTipErrorColour);
 }
 
-// A segment from the sample before when both values are known and the samples are joined, else
-// a dot where only this value is known: NaN leaves a gap.
-void qSlicerEMTrustDistrustPlotRing::drawSeries(QPainter& painter, const Step& step, double top,
-                                                const QColor& colour) {
-  if (!std::isfinite(step.value)) return;
-  const int x = ringX(step.column);
-  const int y = rowOf(step.value, top);
-  if (!step.joined || !std::isfinite(step.before)) {
-    painter.fillRect(x, y - kPen_px / 2, kPen_px, kPen_px, colour);
+// A segment from the series' value before when it has one not too long ago, and a dot.
+void qSlicerEMTrustDistrustPlotRing::extend(QPainter& painter, End& end,
+                                            const emtrust::DistrustSample& sample, double value,
+                                            double top, const QColor& colour) {
+  if (!std::isfinite(value)) {
+    if (sample.state == emtrust::TrustState::kUnknown) end.value = value;
     return;
   }
-  painter.setPen(QPen(colour, kPen_px, Qt::SolidLine, Qt::FlatCap));
-  const int yBefore = rowOf(step.before, top);
-  const int xBefore = x - static_cast<int>(step.column - step.beforeColumn);
-  painter.drawLine(xBefore, yBefore, x, y);
-  // A segment across the ring's seam is drawn on both sides of it; the image clips the rest.
-  if (xBefore < 0) painter.drawLine(xBefore + scale_.width_px, yBefore, x + scale_.width_px, y);
+  const long long column = columnOf(sample.time_s);
+  const int x = ringX(column);
+  const int y = rowOf(value, top);
+  // The dot also ends a segment: a flat-capped aliased line leaves its last pixel out. It reaches
+  // back, not forward: the column after the newest shows the window's oldest.
+  painter.fillRect(x - kPen_px + 1, y - kPen_px / 2, kPen_px, kPen_px, colour);
+  if (std::isfinite(end.value) && sample.time_s - end.time_s <= kMaxGap_s) {
+    painter.setPen(QPen(colour, kPen_px, Qt::SolidLine, Qt::FlatCap));
+    const int yBefore = rowOf(end.value, top);
+    const int xBefore = x - static_cast<int>(column - columnOf(end.time_s));
+    painter.drawLine(xBefore, yBefore, x, y);
+    // A segment across the ring's seam is drawn on both sides of it; the image clips the rest.
+    if (xBefore < 0) painter.drawLine(xBefore + scale_.width_px, yBefore, x + scale_.width_px, y);
+  }
+  end = {sample.time_s, value};
 }
 
 long long qSlicerEMTrustDistrustPlotRing::columnOf(double time_s) const {

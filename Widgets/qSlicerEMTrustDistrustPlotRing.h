@@ -4,6 +4,7 @@
 #include <QImage>
 #include <cstddef>
 #include <deque>
+#include <limits>
 
 #include "Scene/DistrustHistory.h"
 
@@ -36,8 +37,9 @@ class qSlicerEMTrustDistrustPlotRing {
   void reset(const Scale& scale);
   const Scale& scale() const { return scale_; }
   bool empty() const { return !started_; }
-  // Draws `samples[from]` on, in order: each joined to the newest sample before it. A sample
-  // older than that one only marks its state in the band.
+  // Draws `samples[from]` on, in order: each value joined to the series' value before it. An
+  // UNKNOWN update without a value breaks the series; another without one (a CORRECTED
+  // announcement) only colours the band, as does an update older than the newest.
   void draw(const std::deque<emtrust::DistrustSample>& samples, std::size_t from);
   // The image with its newest column on the right-hand column of a plot at `plotTopLeft`.
   void compose(QPainter& painter, const QPoint& plotTopLeft) const;
@@ -50,14 +52,13 @@ class qSlicerEMTrustDistrustPlotRing {
   void advanceTo(QPainter& painter, long long column);
   void fillColumns(QPainter& painter, long long from, long long to, int top, int height,
                    const QColor& colour);
-  struct Step {  // one series from the sample before to this one
-    long long beforeColumn;
-    double before;
-    long long column;
-    double value;
-    bool joined;
+  // A series' newest known value; NaN after an UNKNOWN update, which leaves a gap.
+  struct End {
+    double time_s = 0.0;
+    double value = std::numeric_limits<double>::quiet_NaN();
   };
-  void drawSeries(QPainter& painter, const Step& step, double top, const QColor& colour);
+  void extend(QPainter& painter, End& end, const emtrust::DistrustSample& sample, double value,
+              double top, const QColor& colour);
 
   Scale scale_;
   QImage image_;
@@ -65,5 +66,7 @@ class qSlicerEMTrustDistrustPlotRing {
   double origin_s_ = 0.0;  // time of column 0
   long long head_ = 0;     // column of the newest sample
   bool started_ = false;
-  emtrust::DistrustSample newest_;
+  double newest_s_ = 0.0;  // time of the newest sample
+  End distrust_;
+  End tipError_;
 };

@@ -161,6 +161,29 @@ TEST_F(PlotWidgetTest, UnknownValuesLeaveAGap) {
   ExpectPointAt(image, X(newest_s - 7.0), Y(0.8, 3.0), kDistrustColour);
 }
 
+TEST_F(PlotWidgetTest, CorrectedAnnouncementsColourTheBandWithoutBreakingTheLine) {
+  plot_.setThreshold(1.0);
+  // DISTORTED EM samples at 40 Hz, and the images thread's CORRECTED updates (no values) at
+  // 25 Hz between them, some a little older than the newest EM sample.
+  double frame_s = 0.013;
+  for (double t = 0.0; t < 10.0 - 1e-9; t += kSample_s) {
+    Write(t, TrustState::kDistorted, 2.0);
+    for (; frame_s < t + 0.01; frame_s += 0.04)
+      writer_->SetState(TrustState::kCorrected, "", frame_s);
+  }
+  model_.DispatchChanges();
+  const QImage image = Grab(plot_);
+  SaveScreenshot(image, "plot-corrected");
+  const double newest_s = 10.0 - kSample_s;
+  for (int x = X(newest_s - 9.5); x <= X(0.0); ++x) {
+    ASSERT_GE(RowsOf(image, x, Y(2.0, 3.0) - 1, Y(2.0, 3.0) + 1, kDistrustColour).first, 0)
+        << "a gap at column " << x;
+  }
+  const QRect band = plot_.bandArea();
+  EXPECT_GT(CountColour(image, band, StateColour(TrustState::kCorrected)), 0);
+  EXPECT_GT(CountColour(image, band, StateColour(TrustState::kDistorted)), 0);
+}
+
 TEST_F(PlotWidgetTest, TheTrueTipErrorHasItsRightHandAxisOnlyWhileSamplesCarryIt) {
   plot_.setThreshold(1.0);
   const int plainWidth = plot_.plotArea().width();
@@ -214,6 +237,22 @@ TEST_F(PlotWidgetTest, KeepsEverySampleOfABurstBetweenTwoDispatches) {
     EXPECT_EQ(BandAt(image, x - 3), StateColour(stateOf(i))) << "sample " << i;
     ExpectPointAt(image, x, Y(valueOf(i), 3.0), kDistrustColour);
   }
+}
+
+TEST_F(PlotWidgetTest, OnceTheRingWrapsTheNewestPointLeavesNothingAtTheOldestColumn) {
+  plot_.setThreshold(1.0);
+  for (double t = 0.0; t < 40.0 - 1e-9; t += kSample_s) Write(t, TrustState::kOk, 0.5);
+  for (double t = 40.0; t < 41.0 - 1e-9; t += kSample_s) Write(t, TrustState::kDistorted, 2.5);
+  model_.DispatchChanges();
+  const QImage image = Grab(plot_);
+  SaveScreenshot(image, "plot-wrapped");
+  const QRect area = plot_.plotArea();
+  for (int x = area.left(); x < area.left() + 3; ++x) {
+    EXPECT_LT(RowsOf(image, x, Y(2.5, 3.0) - 2, Y(2.5, 3.0) + 2, kDistrustColour).first, 0)
+        << "column " << x;
+    ExpectPointAt(image, x + 1, Y(0.5, 3.0), kDistrustColour);
+  }
+  ExpectPointAt(image, X(0.0), Y(2.5, 3.0), kDistrustColour);
 }
 
 TEST_F(PlotWidgetTest, KeepsOnlyTheWindowAndStartsOverWhenTheClockGoesBack) {
