@@ -3,15 +3,19 @@
 # behaviour stays in those tested layers. Forms are in Resources/UI, icons in Resources/Icons.
 set(EMTRUST_UI_DIR "${PROJECT_SOURCE_DIR}/Resources/UI")
 
-# emtrust_add_widget_library(NAME SOURCES ... DEPENDS ...): a static Qt library of this folder,
-# with moc, uic (forms from Resources/UI) and rcc.
+# emtrust_add_widget_library(NAME SOURCES ... [FORMS name.ui ...] DEPENDS ...): a static Qt
+# library of this folder, with moc, rcc, and uic for its forms (file names in Resources/UI).
+# The forms get explicit uic rules rather than AUTOUIC: with Ninja, AUTOUIC writes a changed
+# form's header after the compile step has been judged up to date, so an edit took two builds.
 function(emtrust_add_widget_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
-  add_library(${name} STATIC ${ARG_SOURCES})
+  cmake_parse_arguments(ARG "" "" "SOURCES;FORMS;DEPENDS" ${ARGN})
+  list(TRANSFORM ARG_FORMS PREPEND "${EMTRUST_UI_DIR}/")
+  qt5_wrap_ui(form_headers ${ARG_FORMS})
+  add_library(${name} STATIC ${ARG_SOURCES} ${form_headers})
   set_target_properties(${name} PROPERTIES
-    AUTOMOC ON AUTOUIC ON AUTORCC ON AUTOUIC_SEARCH_PATHS "${EMTRUST_UI_DIR}"
-    POSITION_INDEPENDENT_CODE ON)
-  target_include_directories(${name} PUBLIC "${PROJECT_SOURCE_DIR}/Widgets")
+    AUTOMOC ON AUTORCC ON POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${name} PUBLIC "${PROJECT_SOURCE_DIR}/Widgets"
+                             PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
   target_link_libraries(${name} PUBLIC ${ARG_DEPENDS} PRIVATE emtrust_warnings)
 endfunction()
 
@@ -24,6 +28,11 @@ set(EMTRUST_WIDGETS_SOURCES
   qSlicerEMTrustSettingsWidget.cc
   qSlicerEMTrustStateWidget.cc
   "${PROJECT_SOURCE_DIR}/Resources/qSlicerEMTrustModule.qrc")
+set(EMTRUST_WIDGETS_FORMS
+  qSlicerEMTrustConnectionWidget.ui
+  qSlicerEMTrustSettingsWidget.ui
+  qSlicerEMTrustStateWidget.ui)
 emtrust_add_widget_library(emtrust_widgets
   SOURCES ${EMTRUST_WIDGETS_SOURCES}
-  DEPENDS Qt5::Widgets emtrust_scene emtrust_world)
+  FORMS ${EMTRUST_WIDGETS_FORMS}
+  DEPENDS Qt5::Widgets emtrust_scene emtrust_host)

@@ -41,6 +41,9 @@ void qSlicerEMTrustConnectionWidgetPrivate::setupUi() {
   QHeaderView* header = streamTable->horizontalHeader();
   header->setSectionResizeMode(QHeaderView::ResizeToContents);
   header->setSectionResizeMode(kName, QHeaderView::Stretch);
+  const int row_px = streamTable->fontMetrics().height() + 4;
+  streamTable->verticalHeader()->setMinimumSectionSize(row_px);
+  streamTable->verticalHeader()->setDefaultSectionSize(row_px);
   timer.setInterval(qSlicerEMTrustConnectionWidget::kRefreshInterval_ms);
   QObject::connect(&timer, &QTimer::timeout, &q, &qSlicerEMTrustConnectionWidget::refreshStatus);
   QObject::connect(connectButton, &QPushButton::clicked, &q,
@@ -98,11 +101,14 @@ void qSlicerEMTrustConnectionWidgetPrivate::showStatus(const emtrust::SessionSta
   listenCheckBox->setChecked(status.listening);
   listenPortSpinBox->setEnabled(session && !status.listening);
   if (status.listening) {
-    listenStatusLabel->setText(
-        qSlicerEMTrustConnectionWidget::tr("listening on %1:%2 · %n client(s)", nullptr,
-                                           static_cast<int>(status.downstreamClients))
-            .arg(QString::fromStdString(status.listenAddress))
-            .arg(status.listenPort));
+    const QString clients =
+        status.downstreamClients == 1
+            ? qSlicerEMTrustConnectionWidget::tr("1 client")
+            : qSlicerEMTrustConnectionWidget::tr("%1 clients").arg(status.downstreamClients);
+    listenStatusLabel->setText(qSlicerEMTrustConnectionWidget::tr("listening on %1:%2 · %3")
+                                   .arg(QString::fromStdString(status.listenAddress))
+                                   .arg(status.listenPort)
+                                   .arg(clients));
   } else {
     listenStatusLabel->setText(qSlicerEMTrustConnectionWidget::tr("not serving"));
   }

@@ -168,7 +168,7 @@ TEST_F(ConnectionWidgetTest, TheDownstreamServerShowsTheBoundPortAndItsClients) 
   options.port = status.listenPort;
   IgtlClient slicer(options);  // as Slicer's OpenIGTLinkIF connects
   slicer.Start();
-  EXPECT_TRUE(WaitUntil([&] { return Text(widget_, "listenStatusLabel").contains("1 client"); }))
+  EXPECT_TRUE(WaitUntil([&] { return Text(widget_, "listenStatusLabel").endsWith("· 1 client"); }))
       << Text(widget_, "listenStatusLabel").toStdString();
   SaveScreenshot(Grab(widget_), "connection-listening");
   slicer.Stop();

@@ -9,9 +9,11 @@ namespace emtrust::testing {
 
 namespace {
 
+// Any free port, and room for a whole burst: what a test sends must all arrive.
 IgtlServerOptions AnyPort() {
   IgtlServerOptions options;
   options.port = 0;
+  options.maxQueuedPerClient = 1 << 14;
   return options;
 }
 

@@ -17,7 +17,8 @@ struct UpstreamRig {
 
   PlusConfiguration Calibration() const;  // X, Y, threshold, weight and method of the rig
   // Waits (bounded) for a client to connect, then broadcasts tracker samples at 40 Hz of sample
-  // time from `from_s` for `duration_s`, as fast as the server takes them.
+  // time from `from_s` for `duration_s`, as fast as the server takes them (its queue holds them
+  // all, however slowly this machine sends).
   bool Send(double from_s, double duration_s);
 
   OnlineRig rig;
