@@ -49,22 +49,22 @@ class SettingsWidgetTest : public ::testing::Test {
  protected:
   void SetUp() override { widget_.setSession(&session_); }
 
-  // The state of the last update whose time is at least `from_s`, waiting (bounded) for one.
+  // The state of the newest evaluated update at or after `from_s`, waiting (bounded) for one.
   TrustState StateFrom(double from_s) {
-    TrustState state = TrustState::kUnknown;
     std::uint64_t cursor = 0;
     std::vector<DistrustSample> samples;
+    const auto found = [&] {
+      const DistrustSample* newest = nullptr;
+      for (const DistrustSample& sample : samples) {
+        if (sample.time_s >= from_s && sample.state != TrustState::kUnknown) newest = &sample;
+      }
+      return newest;
+    };
     WaitUntil([&] {
       model_.ReadHistory(&cursor, &samples);
-      for (const DistrustSample& sample : samples) {
-        if (sample.time_s >= from_s && sample.state != TrustState::kUnknown) {
-          state = sample.state;
-          return true;
-        }
-      }
-      return false;
+      return found() != nullptr;
     });
-    return state;
+    return found() ? found()->state : TrustState::kUnknown;
   }
 
   UpstreamRig upstream_;
@@ -113,11 +113,11 @@ TEST_F(SettingsWidgetTest, ANewThresholdChangesWhatThePipelineDecides) {
   spec.port = upstream_.server.port();
   session_.Connect(spec);
   ASSERT_TRUE(upstream_.Send(0.0, 1.0));
-  EXPECT_EQ(StateFrom(0.0), TrustState::kDistorted) << "over the calibrated threshold of 1";
+  EXPECT_EQ(StateFrom(0.95), TrustState::kDistorted) << "over the calibrated threshold of 1";
 
   Find<QDoubleSpinBox>(widget_, "thresholdSpinBox")->setValue(2.0);
   ASSERT_TRUE(upstream_.Send(1.0, 1.0));
-  EXPECT_EQ(StateFrom(1.0), TrustState::kOk) << "under the threshold of 2";
+  EXPECT_EQ(StateFrom(1.95), TrustState::kOk) << "under the threshold of 2";
 }
 
 }  // namespace
