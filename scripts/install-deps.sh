@@ -14,6 +14,7 @@ packages=(
   nlohmann-json3-dev                     # JSON of the bridge's status, read by `emtrust report`
   libinsighttoolkit5-dev libgdcm-tools   # ITK's readers, as Slicer's, read our files (test)
   libgtest-dev libgmock-dev libbenchmark-dev
+  qtbase5-dev                            # Widgets/: Qt5 Widgets and Test (offscreen tests)
 )
 
 missing=()
