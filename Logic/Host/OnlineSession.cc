@@ -271,10 +271,10 @@ class OnlineSession::Impl {
   // the image thread, everything else is done here and then recorded.
   void TrackingLoop() {
     while (!stop_) {
+      std::optional<Message> message = upstream_->Pop(kPoll);
+      // After the wait: a message taken off the queue once Apply() has returned sees its tuning.
       ApplyTuning();
-      if (std::optional<Message> message = upstream_->Pop(kPoll)) {
-        OnUpstream(std::move(*message), clock_.Now());
-      }
+      if (message) OnUpstream(std::move(*message), clock_.Now());
       pipeline_->Tick(clock_.Now());
     }
   }

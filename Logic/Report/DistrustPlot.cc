@@ -6,6 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "Vision/BScanOverlay.h"
+
 namespace emtrust {
 namespace {
 
@@ -15,18 +17,10 @@ const cv::Scalar kThresholdColour(40, 40, 220);
 const cv::Scalar kInk(40, 40, 40);
 const cv::Scalar kGrid(225, 225, 225);
 
+// The state's colour as the overlay outlines it (BGR for OpenCV).
 cv::Scalar StateColour(TrustState state) {
-  switch (state) {
-    case TrustState::kOk:
-      return {0, 180, 0};
-    case TrustState::kDistorted:
-      return {0, 0, 220};
-    case TrustState::kCorrected:
-      return {0, 210, 255};
-    case TrustState::kUnknown:
-      break;
-  }
-  return {150, 150, 150};
+  const OutlineStyle style = OutlineStyleOf(state);
+  return {double(style.blue), double(style.green), double(style.red)};
 }
 
 // The plot area and its two value ranges.

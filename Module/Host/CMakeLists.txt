@@ -5,7 +5,8 @@ add_executable(EMTrustHost
   HostWindow.cc)
 set_target_properties(EMTrustHost PROPERTIES AUTOMOC ON)
 target_include_directories(EMTrustHost PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(EMTrustHost PRIVATE emtrust_views emtrust_widgets emtrust_host CLI11::CLI11
-                                          emtrust_warnings)
+                                          nlohmann_json::nlohmann_json emtrust_warnings)
 vtk_module_autoinit(TARGETS EMTrustHost MODULES ${VTK_LIBRARIES})
 install(TARGETS EMTrustHost RUNTIME DESTINATION bin)

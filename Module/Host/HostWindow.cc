@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QGuiApplication>
 #include <QLabel>
@@ -13,6 +14,8 @@
 #include <QTimer>
 #include <QWindow>
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "Host/OnlineSession.h"
 #include "Host/SimulatorCalibration.h"
@@ -47,6 +50,8 @@ class HostWindowPrivate {
   QTimer dispatchTimer;
   QTimer summaryTimer;
   std::uint64_t dispatches = 0;
+  std::optional<emtrust::TrustState> shownState;
+  QElapsedTimer shownSince;
 };
 
 namespace {
@@ -147,6 +152,12 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
     view->addAction(dock->toggleViewAction());
   }
 
+  d->model.Observe(emtrust::scene::kStatus, [d](const emtrust::SceneNode& node) {
+    if (d->shownState == node.state) return;
+    d->shownState = node.state;
+    d->shownSince.start();
+  });
+
   d->summary = new QLabel(this);
   statusBar()->addPermanentWidget(d->summary);
   connect(&d->dispatchTimer, &QTimer::timeout, this, &HostWindow::dispatch);
@@ -165,7 +176,12 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
   });
   d->summaryTimer.start(500);
 
-  if (arguments.listen) d->session->Listen(static_cast<std::uint16_t>(*arguments.listen));
+  if (arguments.listen) {
+    d->session->Listen(static_cast<std::uint16_t>(*arguments.listen));
+    const emtrust::SessionStatus status = d->session->status();
+    std::fprintf(stderr, "EMTrustHost: listening on %s:%u\n", status.listenAddress.c_str(),
+                 unsigned(status.listenPort));
+  }
   if (arguments.upstream) {
     d->connection->setUpstream(*arguments.upstream);
     d->session->Connect(*arguments.upstream);
@@ -183,6 +199,11 @@ HostWindow::~HostWindow() {
 SceneModel& HostWindow::model() { return d_func()->model; }
 OnlineSession& HostWindow::session() { return *d_func()->session; }
 std::uint64_t HostWindow::dispatches() const { return d_func()->dispatches; }
+
+double HostWindow::stateHeldFor_s() const {
+  const HostWindowPrivate* d = d_func();
+  return d->shownState ? d->shownSince.elapsed() / 1000.0 : 0.0;
+}
 
 void HostWindow::dispatch() {
   Q_D(HostWindow);
@@ -221,11 +242,35 @@ void HostWindow::stopRecording() { d_func()->session->StopRecording(); }
 
 void HostWindow::resetView() { d_func()->scene->resetView(); }
 
+namespace {
+
+nlohmann::json RectIn(const QWidget* window, const QWidget* widget) {
+  const QPoint topLeft = widget->mapTo(window, QPoint(0, 0));
+  return {topLeft.x(), topLeft.y(), widget->width(), widget->height()};
+}
+
+}  // namespace
+
 bool HostWindow::saveScreenshot(const QString& path) {
+  Q_D(HostWindow);
   // What the screen shows, GL views included (a widget grab may miss what OpenGL drew).
   QScreen* screen = windowHandle() ? windowHandle()->screen() : QGuiApplication::primaryScreen();
   const QPixmap shot = screen ? screen->grabWindow(winId()) : grab();
-  if (shot.isNull() || !shot.save(path, "PNG")) {
+  const emtrust::SessionStatus status = d->session->status();
+  nlohmann::json layout = {
+      {"Window", {0, 0, width(), height()}},
+      {"State", d->shownState ? ToString(*d->shownState) : "none"},
+      {"StateHeld_s", stateHeldFor_s()},
+      {"Dispatches", d->dispatches},
+      {"EvaluatedSamples", status.evaluatedSamples},
+      {"Widgets",
+       {{"Trust", RectIn(this, d->state)},
+        {"Distrust", RectIn(this, d->plot)},
+        {"Video", RectIn(this, d->video)},
+        {"Scene", RectIn(this, d->scene)}}}};
+  std::ofstream json(path.toStdString() + ".json");
+  json << layout.dump(2) << "\n";
+  if (shot.isNull() || !shot.save(path, "PNG") || !json) {
     std::fprintf(stderr, "EMTrustHost: could not save the screenshot %s\n",
                  path.toLocal8Bit().constData());
     return false;

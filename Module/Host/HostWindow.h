@@ -29,6 +29,8 @@ class HostWindow : public QMainWindow {
   // How often the window has dispatched changes to its widgets (redraw rounds), for the
   // benchmark.
   std::uint64_t dispatches() const;
+  // Seconds the trust state it shows has held (0 before the first state).
+  double stateHeldFor_s() const;
 
  public slots:
   void openCalibration();
@@ -36,8 +38,9 @@ class HostWindow : public QMainWindow {
   void startRecording();
   void stopRecording();
   void resetView();
-  // Saves the whole window as it shows on the screen; false (with why on standard error) when
-  // it could not.
+  // Saves the whole window as it shows on the screen, and beside it (PATH.json) where each view
+  // and panel is in it and the state it shows, for a test to check the pixels against; false
+  // (with why on standard error) when it could not.
   bool saveScreenshot(const QString& path);
 
  private slots:

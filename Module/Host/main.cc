@@ -41,12 +41,21 @@ int main(int argc, char** argv) {
   try {
     HostWindow window(*arguments);
     window.show();
+    // After --quit-after, the screenshot waits (at most 10 s) for a state that has held for
+    // half a second, so that the video's outline and the indicator show the same state.
+    QTimer settle;
+    int waited_ms = 0;
+    QObject::connect(&settle, &QTimer::timeout, &window, [&] {
+      waited_ms += settle.interval();
+      if (window.stateHeldFor_s() < 0.5 && waited_ms < 10000) return;
+      settle.stop();
+      const bool saved = arguments->screenshot.empty() ||
+                         window.saveScreenshot(QString::fromStdString(arguments->screenshot));
+      application.exit(saved ? 0 : 1);
+    });
     if (arguments->quitAfter_s) {
-      QTimer::singleShot(static_cast<int>(*arguments->quitAfter_s * 1000.0), &window, [&] {
-        const bool saved = arguments->screenshot.empty() ||
-                           window.saveScreenshot(QString::fromStdString(arguments->screenshot));
-        application.exit(saved ? 0 : 1);
-      });
+      QTimer::singleShot(static_cast<int>(*arguments->quitAfter_s * 1000.0), &window,
+                         [&] { settle.start(50); });
     }
     return application.exec();
   } catch (const std::exception& error) {

@@ -14,10 +14,10 @@ extern char** environ;
 
 namespace emtrust::testing {
 
-ChildProcess::ChildProcess(const std::vector<std::string>& arguments, std::filesystem::path errors,
-                           std::chrono::milliseconds wait)
+ChildProcess::ChildProcess(const std::string& executable, const std::vector<std::string>& arguments,
+                           std::filesystem::path errors, std::chrono::milliseconds wait)
     : errors_(std::move(errors)), wait_(wait) {
-  std::vector<std::string> words = {EMTRUST_EXECUTABLE};
+  std::vector<std::string> words = {executable};
   words.insert(words.end(), arguments.begin(), arguments.end());
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
@@ -26,7 +26,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& arguments, std::files
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 2, errors_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
                                    0644);
-  if (posix_spawn(&pid_, EMTRUST_EXECUTABLE, &actions, nullptr, argv.data(), environ) != 0) {
+  if (posix_spawn(&pid_, executable.c_str(), &actions, nullptr, argv.data(), environ) != 0) {
     pid_ = -1;
   }
   posix_spawn_file_actions_destroy(&actions);

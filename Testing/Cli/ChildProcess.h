@@ -10,12 +10,18 @@
 
 namespace emtrust::testing {
 
-// One child process of the `emtrust` binary under test (EMTRUST_EXECUTABLE), its standard error
+// One child process of the `emtrust` binary under test (EMTRUST_EXECUTABLE, unless another is
+// named), its standard error
 // in a file, for tests of the long-running verbs (devices, run). Killed when destroyed. Every wait
 // is bounded by `wait`; none is a timing assertion.
 class ChildProcess {
  public:
   ChildProcess(const std::vector<std::string>& arguments, std::filesystem::path errors,
+               std::chrono::milliseconds wait = std::chrono::milliseconds(20000))
+      : ChildProcess(EMTRUST_EXECUTABLE, arguments, std::move(errors), wait) {}
+  // Another program than `emtrust` (EMTrustHost, `env` in front of one).
+  ChildProcess(const std::string& executable, const std::vector<std::string>& arguments,
+               std::filesystem::path errors,
                std::chrono::milliseconds wait = std::chrono::milliseconds(20000));
   ~ChildProcess() { Kill(9); }
   ChildProcess(const ChildProcess&) = delete;
