@@ -1,0 +1,12 @@
+# Widgets/Views: the VTK views of the host, the laparoscope video with its overlay and the 3D
+# scene in the tracker frame. VTK stays in these sources: their public headers name Qt only.
+emtrust_add_widget_library(emtrust_views
+  SOURCES
+    qSlicerEMTrustVideoView.cc
+  DEPENDS emtrust_scene Qt5::Widgets)
+target_link_libraries(emtrust_views PRIVATE
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::GUISupportQt
+  VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingCore VTK::RenderingFreeType
+  VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS emtrust_views MODULES
+  VTK::InteractionStyle VTK::RenderingFreeType VTK::RenderingOpenGL2)
