@@ -4,4 +4,6 @@ emtrust_add_library(emtrust_scene
     DistrustHistory.cc
     SceneModel.cc
     SceneNode.cc
+    SceneShapes.cc
+    SceneStyle.cc
   DEPENDS emtrust_pipeline)

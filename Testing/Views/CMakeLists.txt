@@ -6,6 +6,8 @@ add_executable(emtrust_views_test
   ViewsTestMain.cc
   ViewFeeds.cc
   ViewPixels.cc
+  SceneViewTest.cc
+  SimulatorViewsTest.cc
   VideoViewTest.cc)
 target_link_libraries(emtrust_views_test PRIVATE
   emtrust_views emtrust_online_rig emtrust_live emtrust_devices GTest::gtest Qt5::Test
@@ -17,3 +19,8 @@ set_target_properties(emtrust_views_test PROPERTIES
 vtk_module_autoinit(TARGETS emtrust_views_test MODULES VTK::RenderingOpenGL2)
 gtest_discover_tests(emtrust_views_test DISCOVERY_TIMEOUT 120
   PROPERTIES TIMEOUT 300 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+
+# The views' geometry and style, in Logic: no OpenGL needed.
+emtrust_add_test(emtrust_scene_shapes_test
+  SOURCES SceneShapesTest.cc
+  DEPENDS emtrust_scene emtrust_world)

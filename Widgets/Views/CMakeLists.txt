@@ -2,6 +2,13 @@
 # scene in the tracker frame. VTK stays in these sources: their public headers name Qt only.
 emtrust_add_widget_library(emtrust_views
   SOURCES
+    BScanPlaneProp.cc
+    FieldGeneratorProp.cc
+    LaparoscopeProp.cc
+    TipMarkerProps.cc
+    TransducerProp.cc
+    TubeMesh.cc
+    qSlicerEMTrustSceneView.cc
     qSlicerEMTrustVideoView.cc
   DEPENDS emtrust_scene Qt5::Widgets)
 target_link_libraries(emtrust_views PRIVATE

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace emtrust {
+
+// How a 3D view of the scene tells its items apart: colours and marker shapes, in one place for
+// every host (the trust states' colours are OutlineStyleOf's, Vision/BScanOverlay.h). None is a
+// state colour (green, red, yellow, grey), so that only the B-scan's outline speaks of trust.
+struct SceneColour {
+  std::uint8_t red = 0;
+  std::uint8_t green = 0;
+  std::uint8_t blue = 0;
+};
+
+enum class MarkerShape { kSphere, kCube, kDiamond, kCross };
+
+// A tip pose marked in the view, with its legend's words.
+struct TipMarkerStyle {
+  const char* node;   // the scene node (outputs:: or scene:: name)
+  const char* label;  // the legend's text
+  SceneColour colour;
+  MarkerShape shape;
+};
+
+// The measured tip, the two corrections and the simulator's truth, in legend order.
+const std::array<TipMarkerStyle, 4>& TipMarkerStyles();
+// A marked pose older than the measured tip by more than this is gone, not beside it: the
+// vision-based correction is published only for frames in which it found the tip.
+inline constexpr double kMarkerStaleAfter_s = 0.5;
+// Whether the marker of a pose of time `time_s` is shown beside the measured tip of `tip_s`.
+bool MarkerShown(double time_s, double tip_s);
+
+namespace scene_colours {
+inline constexpr SceneColour kShaft{150, 160, 178};  // rigid shaft, steel
+inline constexpr SceneColour kBend{52, 56, 66};      // flexible section, rubber sleeve
+inline constexpr SceneColour kTip{185, 192, 208};    // rigid tip with the array
+inline constexpr SceneColour kLaparoscope{205, 200, 190};
+inline constexpr SceneColour kFrustum{110, 170, 255};
+inline constexpr SceneColour kFieldGenerator{214, 200, 170};
+inline constexpr SceneColour kBackgroundTop{58, 66, 86};
+inline constexpr SceneColour kBackgroundBottom{16, 18, 24};
+inline constexpr SceneColour kText{235, 235, 235};
+}  // namespace scene_colours
+
+}  // namespace emtrust
