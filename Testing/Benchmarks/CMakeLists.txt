@@ -111,3 +111,19 @@ target_include_directories(emtrust_bridge_benchmark PRIVATE "${PROJECT_SOURCE_DI
 target_compile_definitions(emtrust_bridge_benchmark PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_bridge_benchmark emtrust)
+
+# The host's VTK views (needs a display: run under xvfb-run with LIBGL_ALWAYS_SOFTWARE=1; not in
+# CTest): the 3D view with a new B-scan texture per frame and the video view at 720 × 576;
+# baseline: a render of an empty renderer of the same size.
+if(EMTRUST_BUILD_HOST)
+  emtrust_add_benchmark(emtrust_views_benchmark
+    SOURCES
+      ViewsBenchmark.cc
+      ../Views/ViewFeeds.cc
+    DEPENDS emtrust_views emtrust_online_rig emtrust_live emtrust_devices Qt5::Test
+            VTK::GUISupportQt VTK::RenderingCore VTK::RenderingOpenGL2)
+  target_include_directories(emtrust_views_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Views")
+  target_compile_definitions(emtrust_views_benchmark PRIVATE
+    EMTRUST_SIMULATOR_DEVICE_SET="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
+  vtk_module_autoinit(TARGETS emtrust_views_benchmark MODULES VTK::RenderingOpenGL2)
+endif()

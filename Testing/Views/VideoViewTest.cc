@@ -2,13 +2,14 @@
 // (top at the top), its aspect ratio kept in any widget shape, "no video" before the first
 // frame, one buffer for same-size frames, one render per dispatch.
 #include <gtest/gtest.h>
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkCallbackCommand.h>
-#include <vtkImageActor.h>
 #include <vtkImageData.h>
-#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
+#include <vtkTexture.h>
 
 #include "ViewFeeds.h"
 #include "ViewPixels.h"
@@ -48,12 +49,13 @@ int Extent(const QImage& image, bool alongRow, int at) {
   return count;
 }
 
-vtkImageActor* PictureActor(QWidget* view) {
+// The image data the view shows the frames in: its textured actor's.
+vtkImageData* Picture(QWidget* view) {
   vtkRenderer* renderer = RenderWindowOf(view)->GetRenderers()->GetFirstRenderer();
-  vtkPropCollection* props = renderer->GetViewProps();
-  props->InitTraversal();
-  while (vtkProp* prop = props->GetNextProp()) {
-    if (auto* actor = vtkImageActor::SafeDownCast(prop)) return actor;
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* actor = actors->GetNextActor()) {
+    if (actor->GetTexture()) return vtkImageData::SafeDownCast(actor->GetTexture()->GetInput());
   }
   return nullptr;
 }
@@ -124,9 +126,8 @@ TEST_F(VideoView, ReusesItsPictureForFramesOfTheSameSizeAndRendersOncePerDispatc
   ShowAt(&view, 640, 512);
   FeedOneFrame(1.0);
   ProcessEvents();
-  vtkImageActor* actor = PictureActor(&view);
-  ASSERT_NE(actor, nullptr);
-  vtkImageData* picture = actor->GetInput();
+  vtkImageData* picture = Picture(&view);
+  ASSERT_NE(picture, nullptr);
   void* buffer = picture->GetScalarPointer();
   int renders = 0;
   vtkNew<vtkCallbackCommand> count;
@@ -141,7 +142,7 @@ TEST_F(VideoView, ReusesItsPictureForFramesOfTheSameSizeAndRendersOncePerDispatc
     EXPECT_EQ(renders, i);
   }
   EXPECT_EQ(view.framesShown(), 4u);
-  EXPECT_EQ(actor->GetInput(), picture);
+  EXPECT_EQ(Picture(&view), picture);
   EXPECT_EQ(picture->GetScalarPointer(), buffer);
 }
 

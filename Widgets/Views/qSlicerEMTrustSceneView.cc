@@ -83,6 +83,9 @@ qSlicerEMTrustSceneViewPrivate::qSlicerEMTrustSceneViewPrivate(qSlicerEMTrustSce
   layout->addLayout(bar);
   layout->addWidget(vtkWidget, 1);
 
+  // No multisampling: with Mesa's software renderer it made an empty render of 1000 × 760 cost
+  // 97 ms instead of 5.5 (ViewsBenchmark); the lines stay sharp enough at their widths.
+  window->SetMultiSamples(0);
   vtkWidget->setRenderWindow(window);
   window->AddRenderer(scene);
   const emtrust::SceneColour& top = emtrust::scene_colours::kBackgroundTop;

@@ -1,17 +1,21 @@
 #include "Views/qSlicerEMTrustVideoView.h"
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkImageActor.h>
 #include <vtkImageData.h>
-#include <vtkImageMapper3D.h>
 #include <vtkNew.h>
+#include <vtkPlaneSource.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTexture.h>
 
 #include <QTimer>
 #include <QVBoxLayout>
@@ -39,7 +43,10 @@ class qSlicerEMTrustVideoViewPrivate {
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkImageData> picture;
-  vtkNew<vtkImageActor> actor;
+  vtkNew<vtkTexture> texture;
+  vtkNew<vtkPlaneSource> quad;
+  vtkNew<vtkPolyDataMapper> mapper;
+  vtkNew<vtkActor> actor;
   vtkNew<vtkTextActor> noVideo;
   vtkNew<vtkCallbackCommand> fitBeforeRender;
   QTimer renderTimer;
@@ -55,14 +62,24 @@ qSlicerEMTrustVideoViewPrivate::qSlicerEMTrustVideoViewPrivate(qSlicerEMTrustVid
   auto* layout = new QVBoxLayout(&view);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(vtkWidget);
+  // No multisampling: a picture has no edges to smooth, and with Mesa's software renderer it
+  // made an empty render 18 times dearer (ViewsBenchmark).
+  window->SetMultiSamples(0);
   vtkWidget->setRenderWindow(window);
   window->AddRenderer(renderer);
   // A video is looked at, not turned: no interaction.
   window->GetInteractor()->SetInteractorStyle(nullptr);
   renderer->SetBackground(0.0, 0.0, 0.0);
   renderer->GetActiveCamera()->ParallelProjectionOn();
-  actor->GetMapper()->SetInputData(picture);
-  actor->InterpolateOn();
+  // The picture as the texture of a rectangle, pixel (i, j) centred at (i, j): the texture takes
+  // the picture's bytes as they are, where vtkImageActor's mapper copied them again each frame
+  // (a frame cost about a quarter more with it, ViewsBenchmark).
+  texture->SetInputData(picture);
+  texture->InterpolateOn();
+  mapper->SetInputConnection(quad->GetOutputPort());
+  actor->SetMapper(mapper);
+  actor->SetTexture(texture);
+  actor->GetProperty()->LightingOff();
   actor->VisibilityOff();
   renderer->AddActor(actor);
   noVideo->SetInput("no video");
@@ -114,8 +131,8 @@ void qSlicerEMTrustVideoViewPrivate::ShowLatest() {
   window->Render();
 }
 
-// VTK's image rows run bottom-up, the frame's top-down: the rows go in reversed. Same size and
-// format: the picture's buffer is reused.
+// Texture rows run bottom-up, the frame's top-down: the rows go in reversed. Same size and
+// format: the picture's buffer and its rectangle are kept.
 void qSlicerEMTrustVideoViewPrivate::CopyIntoPicture(const NodeImage& image) {
   const int components = emtrust::ComponentCount(image.format);
   int* dimensions = picture->GetDimensions();
@@ -123,6 +140,9 @@ void qSlicerEMTrustVideoViewPrivate::CopyIntoPicture(const NodeImage& image) {
       picture->GetNumberOfScalarComponents() != components) {
     picture->SetDimensions(image.width, image.height, 1);
     picture->AllocateScalars(VTK_UNSIGNED_CHAR, components);
+    quad->SetOrigin(-0.5, -0.5, 0.0);
+    quad->SetPoint1(image.width - 0.5, -0.5, 0.0);
+    quad->SetPoint2(-0.5, image.height - 0.5, 0.0);
   }
   const std::size_t rowBytes = static_cast<std::size_t>(image.width) * components;
   auto* rows = static_cast<std::uint8_t*>(picture->GetScalarPointer());
