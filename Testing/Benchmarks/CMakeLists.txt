@@ -120,10 +120,8 @@ if(EMTRUST_BUILD_HOST)
     SOURCES
       ViewsBenchmark.cc
       ../Views/ViewFeeds.cc
-    DEPENDS emtrust_views emtrust_online_rig emtrust_live emtrust_devices Qt5::Test
+    DEPENDS emtrust_views emtrust_host emtrust_online_rig emtrust_live emtrust_devices Qt5::Test
             VTK::GUISupportQt VTK::RenderingCore VTK::RenderingOpenGL2)
   target_include_directories(emtrust_views_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Views")
-  target_compile_definitions(emtrust_views_benchmark PRIVATE
-    EMTRUST_SIMULATOR_DEVICE_SET="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
   vtk_module_autoinit(TARGETS emtrust_views_benchmark MODULES VTK::RenderingOpenGL2)
 endif()

@@ -7,13 +7,12 @@ add_executable(emtrust_views_test
   ViewFeeds.cc
   ViewPixels.cc
   SceneViewTest.cc
+  HostSessionViewsTest.cc
   SimulatorViewsTest.cc
   VideoViewTest.cc)
 target_link_libraries(emtrust_views_test PRIVATE
-  emtrust_views emtrust_online_rig emtrust_live emtrust_devices GTest::gtest Qt5::Test
+  emtrust_views emtrust_host emtrust_online_rig emtrust_live emtrust_devices GTest::gtest Qt5::Test
   VTK::GUISupportQt VTK::RenderingCore VTK::RenderingOpenGL2 emtrust_warnings)
-target_compile_definitions(emtrust_views_test PRIVATE
-  EMTRUST_SIMULATOR_DEVICE_SET="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
 set_target_properties(emtrust_views_test PROPERTIES
   CROSSCOMPILING_EMULATOR "xvfb-run;-a;-s;-screen 0 1600x1200x24")
 vtk_module_autoinit(TARGETS emtrust_views_test MODULES VTK::RenderingOpenGL2)

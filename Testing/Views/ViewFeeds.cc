@@ -1,5 +1,6 @@
 #include "ViewFeeds.h"
 
+#include "Host/Upstream.h"
 #include "IGTL/Devices/PlusServerConfig.h"
 #include "IO/Config/PlusConfiguration.h"
 #include "Simulation/World/TrueCalibration.h"
@@ -53,10 +54,10 @@ void RigFeed::BScan(double time_s, std::uint8_t left, std::uint8_t right) {
 void RigFeed::Video(const ImageMessage& frame) { feed.Send(frame, frame.timestamp_s); }
 
 SimulatorFeed::SimulatorFeed(const std::string& scenario, std::uint64_t seed)
-    : source_(world::ReadWorldConfig(PlusConfiguration::Load(EMTRUST_SIMULATOR_DEVICE_SET)),
-              scenario, seed),
-      plan_(ServePlan::FromConfig(LoadPlusServerConfig(EMTRUST_SIMULATOR_DEVICE_SET), source_,
-                                  EMTRUST_SIMULATOR_DEVICE_SET)),
+    : source_(world::ReadWorldConfig(PlusConfiguration::Load(DefaultSimulatorConfig())), scenario,
+              seed),
+      plan_(ServePlan::FromConfig(LoadPlusServerConfig(DefaultSimulatorConfig()), source_,
+                                  DefaultSimulatorConfig())),
       settings_(TrueSettings(source_.world().config())),
       feed_(std::make_unique<PipelineFeed>(settings_)),
       truth_(feed_->model.NewWriter(NodeOrigin::kTruth)) {}
