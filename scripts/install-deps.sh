@@ -14,6 +14,8 @@ packages=(
   nlohmann-json3-dev                     # JSON of the bridge's status, read by `emtrust report`
   libinsighttoolkit5-dev libgdcm-tools   # ITK's readers, as Slicer's, read our files (test)
   libgtest-dev libgmock-dev libbenchmark-dev
+  qtbase5-dev libvtk9-qt-dev             # the host's widgets and VTK views
+  xvfb xauth libgl1-mesa-dri             # the views' tests: Xvfb (xvfb-run), Mesa's software OpenGL
 )
 
 missing=()

@@ -6,7 +6,8 @@
 //    the same empty render.
 // Each frame goes as in the host: the model gets the image, DispatchChanges() calls the view's
 // observers, and the event loop runs until the view has rendered; glFinish (WaitForCompletion)
-// makes the software renderer's work count.
+// makes the software renderer's work count. Figures per frame: wall time and fps, the process's
+// CPU time, and both as ratios to the empty render.
 #include <QVTKOpenGLNativeWidget.h>
 #include <benchmark/benchmark.h>
 #include <vtkCallbackCommand.h>
@@ -18,8 +19,9 @@
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QTimer>
+#include <chrono>
+#include <ctime>
 
-#include "SecondsPerCall.h"
 #include "ViewFeeds.h"
 #include "Views/qSlicerEMTrustSceneView.h"
 #include "Views/qSlicerEMTrustVideoView.h"
@@ -95,16 +97,45 @@ std::array<std::vector<std::uint8_t>, 2> TwoImages(std::size_t bytes) {
   return images;
 }
 
-void ReportAgainst(benchmark::State& state, double baseline_s, double elapsed_s) {
-  const double ours_s = elapsed_s / double(state.iterations());
-  state.counters["vs_empty_render"] = ours_s / baseline_s;
-  state.counters["empty_render_ms"] = baseline_s * 1e3;
-  state.counters["fps"] = 1.0 / ours_s;
+// Wall time and the process's CPU time (every thread: Mesa's rasterizer threads do most of the
+// work), summed over frames. On a shared machine the CPU ratio is the steadier figure: other
+// processes' load stretches the wall time, not this process's CPU time.
+struct Cost {
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+  long frames = 0;
+
+  template <typename Run>
+  void Add(const Run& run) {
+    const auto wall = std::chrono::steady_clock::now();
+    const std::clock_t cpu = std::clock();
+    run();
+    cpu_s += double(std::clock() - cpu) / CLOCKS_PER_SEC;
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+    ++frames;
+  }
+  double WallPerFrame_s() const { return wall_s / double(frames); }
+  double CpuPerFrame_s() const { return cpu_s / double(frames); }
+};
+
+template <typename Run>
+Cost BaselineCost(const Run& run) {
+  Cost cost;
+  while (cost.frames < 20 || cost.wall_s < 0.5) cost.Add(run);
+  return cost;
+}
+
+void ReportAgainst(benchmark::State& state, const Cost& baseline, const Cost& ours) {
+  state.counters["vs_empty_render"] = ours.WallPerFrame_s() / baseline.WallPerFrame_s();
+  state.counters["cpu_vs_empty_render"] = ours.CpuPerFrame_s() / baseline.CpuPerFrame_s();
+  state.counters["empty_render_ms"] = baseline.WallPerFrame_s() * 1e3;
+  state.counters["cpu_ms"] = ours.CpuPerFrame_s() * 1e3;
+  state.counters["fps"] = 1.0 / ours.WallPerFrame_s();
 }
 
 void BM_SceneViewNewBScanEachFrame(benchmark::State& state) {
   EmptyView empty(kSceneWidth_px, kSceneHeight_px);
-  const double baseline_s = benchmarks::SecondsPerCall([&] { empty.Render(); }, 0.5);
+  const Cost baseline = BaselineCost([&] { empty.Render(); });
 
   testing::SimulatorFeed simulator("freehand", 1);
   qSlicerEMTrustSceneView view;
@@ -124,16 +155,16 @@ void BM_SceneViewNewBScanEachFrame(benchmark::State& state) {
   image.imageToTracker = latest.imageToTracker;
   const std::unique_ptr<SceneSink> writer = simulator.model().NewWriter();
   std::size_t frame = 0;
-  double elapsed_s = 0.0;
+  Cost ours;
   for (auto _ : state) {
     image.pixels = bscans[frame++ % 2].data();
     writer->SetImage(outputs::kUltrasound, image);
-    const auto start = std::chrono::steady_clock::now();
-    simulator.model().DispatchChanges();
-    renders.AwaitRender();
-    elapsed_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ours.Add([&] {
+      simulator.model().DispatchChanges();
+      renders.AwaitRender();
+    });
   }
-  ReportAgainst(state, baseline_s, elapsed_s);
+  ReportAgainst(state, baseline, ours);
 }
 BENCHMARK(BM_SceneViewNewBScanEachFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -141,7 +172,7 @@ void BM_VideoView720x576(benchmark::State& state) {
   const int width = 720;
   const int height = 576;
   EmptyView empty(width, height);
-  const double baseline_s = benchmarks::SecondsPerCall([&] { empty.Render(); }, 0.5);
+  const Cost baseline = BaselineCost([&] { empty.Render(); });
 
   SceneModel model;
   qSlicerEMTrustVideoView view;
@@ -155,16 +186,16 @@ void BM_VideoView720x576(benchmark::State& state) {
   image.height = height;
   const std::unique_ptr<SceneSink> writer = model.NewWriter();
   std::size_t frame = 0;
-  double elapsed_s = 0.0;
+  Cost ours;
   for (auto _ : state) {
     image.pixels = frames[frame++ % 2].data();
     writer->SetImage(outputs::kOverlay, image);
-    const auto start = std::chrono::steady_clock::now();
-    model.DispatchChanges();
-    renders.AwaitRender();
-    elapsed_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ours.Add([&] {
+      model.DispatchChanges();
+      renders.AwaitRender();
+    });
   }
-  ReportAgainst(state, baseline_s, elapsed_s);
+  ReportAgainst(state, baseline, ours);
 }
 BENCHMARK(BM_VideoView720x576)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -15,7 +15,7 @@ FieldGeneratorProp::FieldGeneratorProp(vtkRenderer* renderer) {
   mapper_->SetInputConnection(shape_->GetOutputPort());
   actor_->SetMapper(mapper_);
   actor_->SetUserMatrix(emTrackerToTracker_);
-  SetColour(scene_colours::kFieldGenerator, actor_->GetProperty());
+  SetSurface(scene_colours::kFieldGenerator, actor_->GetProperty());
   actor_->VisibilityOff();
   renderer->AddActor(actor_);
 }

@@ -31,8 +31,7 @@ LaparoscopeProp::LaparoscopeProp(vtkRenderer* renderer) : telescopeMesh_(2, 24, 
   frustum_->GetProperty()->SetLineWidth(2.0);
   SetColour(scene_colours::kFrustum, frustum_->GetProperty());
   for (vtkActor* actor : {head_.Get(), telescope_.Get()}) {
-    SetColour(scene_colours::kLaparoscope, actor->GetProperty());
-    actor->GetProperty()->SetSpecular(0.3);
+    SetSurface(scene_colours::kLaparoscope, actor->GetProperty());
   }
   for (vtkActor* actor : {head_.Get(), telescope_.Get(), frustum_.Get()}) {
     actor->VisibilityOff();

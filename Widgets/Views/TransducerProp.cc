@@ -14,9 +14,7 @@ TransducerProp::Section::Section(int rings, bool capStart, bool capEnd, const Sc
     : mesh(rings, kSides, capStart, capEnd) {
   mapper->SetInputData(mesh.polyData());
   actor->SetMapper(mapper);
-  SetColour(colour, actor->GetProperty());
-  actor->GetProperty()->SetSpecular(0.3);
-  actor->GetProperty()->SetSpecularPower(20.0);
+  SetSurface(colour, actor->GetProperty());
   actor->VisibilityOff();
 }
 

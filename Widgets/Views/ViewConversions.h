@@ -22,6 +22,17 @@ inline void SetColour(const SceneColour& colour, vtkProperty* property) {
   property->SetColor(colour.red / 255.0, colour.green / 255.0, colour.blue / 255.0);
 }
 
+// A device's surface under the view's one light, the headlight: some ambient light so that no
+// face turned from the viewer goes black (a light kit's four lights did that too, at a third
+// more of a frame's cost with Mesa's software renderer), and a little shine.
+inline void SetSurface(const SceneColour& colour, vtkProperty* property) {
+  SetColour(colour, property);
+  property->SetAmbient(0.3);
+  property->SetDiffuse(0.7);
+  property->SetSpecular(0.25);
+  property->SetSpecularPower(20.0);
+}
+
 inline void SetColour(const OutlineStyle& style, vtkProperty* property) {
   property->SetColor(style.red / 255.0, style.green / 255.0, style.blue / 255.0);
 }

@@ -5,7 +5,6 @@
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkLightKit.h>
 #include <vtkNew.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -93,9 +92,6 @@ qSlicerEMTrustSceneViewPrivate::qSlicerEMTrustSceneViewPrivate(qSlicerEMTrustSce
   scene->GradientBackgroundOn();
   scene->SetBackground(bottom.red / 255.0, bottom.green / 255.0, bottom.blue / 255.0);
   scene->SetBackground2(top.red / 255.0, top.green / 255.0, top.blue / 255.0);
-  // Key, fill and back lights that follow the camera: no face of the devices goes black.
-  vtkNew<vtkLightKit> lights;
-  lights->AddLightsToRenderer(scene);
   window->GetInteractor()->SetInteractorStyle(style);
   onInteraction->SetClientData(this);
   onInteraction->SetCallback([](vtkObject*, unsigned long, void* self, void*) {

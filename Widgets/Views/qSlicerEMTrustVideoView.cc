@@ -75,7 +75,6 @@ qSlicerEMTrustVideoViewPrivate::qSlicerEMTrustVideoViewPrivate(qSlicerEMTrustVid
   // the picture's bytes as they are, where vtkImageActor's mapper copied them again each frame
   // (a frame cost about a quarter more with it, ViewsBenchmark).
   texture->SetInputData(picture);
-  texture->InterpolateOn();
   mapper->SetInputConnection(quad->GetOutputPort());
   actor->SetMapper(mapper);
   actor->SetTexture(texture);
@@ -162,8 +161,13 @@ void qSlicerEMTrustVideoViewPrivate::FitCamera() {
   const double width = dimensions[0];
   const double height = dimensions[1];
   const double viewportAspect = double(viewport[0]) / viewport[1];
+  const double visibleHeight = std::max(height, width / viewportAspect);
+  // Blending texels only where the picture is magnified: shown at its size or smaller, the
+  // nearest texel is as good, and with Mesa's software renderer blending made a frame cost half
+  // as much again (ViewsBenchmark).
+  texture->SetInterpolate(viewport[1] > visibleHeight * 1.001);
   vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetParallelScale(0.5 * std::max(height, width / viewportAspect));
+  camera->SetParallelScale(0.5 * visibleHeight);
   // Pixel centres sit at 0 … n − 1, so the picture's middle is at (n − 1) / 2.
   const double x = 0.5 * (width - 1.0);
   const double y = 0.5 * (height - 1.0);
