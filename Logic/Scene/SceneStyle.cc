@@ -7,8 +7,8 @@ namespace emtrust {
 
 const std::array<TipMarkerStyle, 4>& TipMarkerStyles() {
   static const std::array<TipMarkerStyle, 4> styles = {{
-      {outputs::kTipToTracker, "measured tip (EM)", {235, 60, 220}, MarkerShape::kSphere},
-      {outputs::kTipRedundToTracker, "corrected: redundancy", {0, 200, 255}, MarkerShape::kCube},
+      {outputs::kTipToTracker, "measured tip (EM)", {235, 60, 220}, MarkerShape::kDisc},
+      {outputs::kTipRedundToTracker, "corrected: redundancy", {0, 200, 255}, MarkerShape::kSquare},
       {outputs::kTipVisionToTracker, "corrected: vision", {90, 110, 255}, MarkerShape::kDiamond},
       {scene::kTipTrueToTracker, "true tip (simulator)", {255, 255, 255}, MarkerShape::kCross},
   }};

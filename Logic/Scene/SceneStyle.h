@@ -14,7 +14,7 @@ struct SceneColour {
   std::uint8_t blue = 0;
 };
 
-enum class MarkerShape { kSphere, kCube, kDiamond, kCross };
+enum class MarkerShape { kDisc, kSquare, kDiamond, kCross };
 
 // A tip pose marked in the view, with its legend's words.
 struct TipMarkerStyle {

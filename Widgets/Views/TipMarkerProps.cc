@@ -48,9 +48,9 @@ vtkSmartPointer<vtkPolyData> Cross(double radius) {
 vtkSmartPointer<vtkPolyData> Symbol(MarkerShape shape) {
   const double r = kMarkerRadius_px;
   switch (shape) {
-    case MarkerShape::kSphere:
+    case MarkerShape::kDisc:
       return Polygon(20, r, 0.0);
-    case MarkerShape::kCube:
+    case MarkerShape::kSquare:
       return Polygon(4, 1.15 * r, 0.25 * kPi);
     case MarkerShape::kDiamond:
       return Polygon(4, 1.3 * r, 0.0);
