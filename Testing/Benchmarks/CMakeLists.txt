@@ -112,6 +112,15 @@ target_compile_definitions(emtrust_bridge_benchmark PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_bridge_benchmark emtrust)
 
+# The distrust plot widget per appended 40 Hz sample and per repaint; baseline: a full redraw of
+# the 30 s window's history in the same run (offscreen, no display needed).
+if(EMTRUST_BUILD_HOST)
+  emtrust_add_benchmark(emtrust_plot_benchmark
+    SOURCES
+      PlotBenchmark.cc
+    DEPENDS emtrust_widgets)
+endif()
+
 # The host's VTK views (needs a display: run under xvfb-run with LIBGL_ALWAYS_SOFTWARE=1; not in
 # CTest): the 3D view with a new B-scan texture per frame and the video view at 720 × 576;
 # baseline: a render of an empty renderer of the same size.
