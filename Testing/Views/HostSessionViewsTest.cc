@@ -11,10 +11,7 @@
 #include <QTimer>
 
 #include "Host/OnlineSession.h"
-#include "Host/Upstream.h"
-#include "IO/Config/PlusConfiguration.h"
-#include "Simulation/World/TrueCalibration.h"
-#include "Simulation/World/WorldConfigFile.h"
+#include "Host/SimulatorCalibration.h"
 #include "ViewFeeds.h"
 #include "ViewPixels.h"
 #include "Views/qSlicerEMTrustSceneView.h"
@@ -22,14 +19,6 @@
 
 namespace emtrust::testing {
 namespace {
-
-PlusConfiguration SimulatorCalibration() {
-  PlusConfiguration configuration;
-  world::WriteTrueCalibration(
-      world::ReadWorldConfig(PlusConfiguration::Load(DefaultSimulatorConfig())), 0.01,
-      &configuration);
-  return configuration;
-}
 
 void CountRenders(vtkRenderWindow* window, vtkCallbackCommand* command, int* renders) {
   command->SetClientData(renders);
@@ -53,7 +42,7 @@ TEST(HostSessionViews, FollowTheSessionAtTheDisplayRateAndShowItsLastState) {
   CountRenders(RenderWindowOf(&scene), sceneCount, &sceneRenders);
   CountRenders(RenderWindowOf(&video), videoCount, &videoRenders);
 
-  OnlineSession session(SimulatorCalibration(), &model);
+  OnlineSession session(SimulatorCalibration(DefaultSimulatorConfig()), &model);
   UpstreamSpec simulator;
   simulator.kind = UpstreamSpec::Kind::kSimulator;
   simulator.scenario = "freehand";

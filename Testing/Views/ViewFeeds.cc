@@ -1,9 +1,8 @@
 #include "ViewFeeds.h"
 
-#include "Host/Upstream.h"
+#include "Host/SimulatorCalibration.h"
 #include "IGTL/Devices/PlusServerConfig.h"
 #include "IO/Config/PlusConfiguration.h"
-#include "Simulation/World/TrueCalibration.h"
 #include "Simulation/World/WorldConfigFile.h"
 
 namespace emtrust::testing {
@@ -12,10 +11,9 @@ namespace {
 
 constexpr double kSample_s = 0.004;
 
-OnlineSettings TrueSettings(const world::WorldConfig& config) {
-  PlusConfiguration truth;
-  world::WriteTrueCalibration(config, 0.01, &truth);
-  return ReadOnlineSettings(truth, "the simulator's true calibration");
+OnlineSettings TrueSettings() {
+  return ReadOnlineSettings(SimulatorCalibration(DefaultSimulatorConfig()),
+                            "the simulator's true calibration");
 }
 
 }  // namespace
@@ -58,7 +56,7 @@ SimulatorFeed::SimulatorFeed(const std::string& scenario, std::uint64_t seed)
               seed),
       plan_(ServePlan::FromConfig(LoadPlusServerConfig(DefaultSimulatorConfig()), source_,
                                   DefaultSimulatorConfig())),
-      settings_(TrueSettings(source_.world().config())),
+      settings_(TrueSettings()),
       feed_(std::make_unique<PipelineFeed>(settings_)),
       truth_(feed_->model.NewWriter(NodeOrigin::kTruth)) {}
 

@@ -11,8 +11,11 @@ emtrust_add_widget_library(emtrust_views
     qSlicerEMTrustSceneView.cc
     qSlicerEMTrustVideoView.cc
   DEPENDS emtrust_scene Qt5::Widgets)
+# A host of the views sets VTK's OpenGL surface format before its QApplication
+# (QVTKOpenGLNativeWidget::defaultFormat()), so VTK's Qt support comes with them.
+target_link_libraries(emtrust_views PUBLIC VTK::GUISupportQt)
 target_link_libraries(emtrust_views PRIVATE
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::GUISupportQt
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources
   VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingCore VTK::RenderingFreeType
   VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS emtrust_views MODULES
