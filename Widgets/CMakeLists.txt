@@ -36,3 +36,5 @@ emtrust_add_widget_library(emtrust_widgets
   SOURCES ${EMTRUST_WIDGETS_SOURCES}
   FORMS ${EMTRUST_WIDGETS_FORMS}
   DEPENDS Qt5::Widgets emtrust_scene emtrust_host)
+
+add_subdirectory(Views)
