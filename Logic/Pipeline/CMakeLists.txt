@@ -2,6 +2,7 @@
 # runs over recordings.
 emtrust_add_library(emtrust_pipeline
   SOURCES
+    HandEyeSolve.cc
     IgtlSceneSink.cc
     MessageRecorder.cc
     OnlinePipeline.cc

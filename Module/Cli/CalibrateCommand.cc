@@ -4,10 +4,9 @@
 #include <filesystem>
 
 #include "Commands.h"
-#include "Core/Calibration/HandEyeCalibration.h"
 #include "Core/Geometry/InputError.h"
-#include "IO/Config/CalibrationFile.h"
 #include "JsonWriter.h"
+#include "Pipeline/HandEyeSolve.h"
 #include "Pipeline/RecordingDetector.h"
 #include "RecordingInput.h"
 
@@ -55,10 +54,14 @@ std::string SummaryJson(const HandEyeResult& result) {
 }
 
 void RunHandEye(const HandEyeArguments& arguments) {
-  EMTrustCalibration calibration;
-  if (!ParseRedundancyMethod(arguments.redundancyMethod.c_str(), &calibration.redundancyMethod)) {
+  HandEyeSolveSettings settings;
+  if (!ParseRedundancyMethod(arguments.redundancyMethod.c_str(), &settings.redundancyMethod)) {
     throw InputError("--redundancy-method", "", "Paper or Rigid", arguments.redundancyMethod);
   }
+  settings.rotationWeight_mmPerDeg = arguments.rotationWeight_mmPerDeg;
+  settings.maxPoseGap_s = arguments.maxPoseGap_s;
+  settings.opticalNoise = arguments.opticalNoise;
+  settings.emNoise = arguments.emNoise;
   PlusConfiguration configuration = OutputConfiguration(arguments.output);
   const Sequence recording = ReadRecording(arguments.recording, "calibrate");
   RequireTransforms(
@@ -67,26 +70,8 @@ void RunHandEye(const HandEyeArguments& arguments) {
   int skipped = 0;
   const std::vector<HandEyeStation> stations = StationsOf(recording, arguments.recording, &skipped);
 
-  HandEyeOptions options;
-  options.rotationWeight_mmPerDeg = arguments.rotationWeight_mmPerDeg;
-  options.refinement.noise.shaftBody = arguments.opticalNoise;
-  options.refinement.noise.emBody = arguments.opticalNoise;
-  options.refinement.noise.shaftSensor = arguments.emNoise;
-  HandEyeResult result;
-  try {
-    result = CalibrateHandEye(stations, options);
-  } catch (const InputError& error) {
-    throw InputError(arguments.recording + ": " + error.what());
-  }
-
-  calibration.shaftToShaftBody = result.shaftToShaftBody;
-  calibration.emTrackerToEmBody = result.emTrackerToEmBody;
-  calibration.shaftToShaftBodyError_mm = result.residualRms_mm;
-  calibration.emTrackerToEmBodyError_mm = result.residualRms_mm;
-  calibration.distrustThreshold = result.distrustThreshold;
-  calibration.rotationWeight_mmPerDeg = arguments.rotationWeight_mmPerDeg;
-  calibration.maxPoseGap_s = arguments.maxPoseGap_s;
-  WriteCalibration(calibration, &configuration);
+  const HandEyeResult result = SolveHandEye(stations, settings, arguments.recording);
+  WriteHandEyeResult(result, settings, &configuration);
   configuration.Save(arguments.output);
 
   PrintSummary(result, skipped, arguments.output);
