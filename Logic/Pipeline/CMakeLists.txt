@@ -2,7 +2,9 @@
 # runs over recordings.
 emtrust_add_library(emtrust_pipeline
   SOURCES
+    HandEyeCapture.cc
     HandEyeSolve.cc
+    HoldWindow.cc
     IgtlSceneSink.cc
     MessageRecorder.cc
     OnlinePipeline.cc

@@ -196,6 +196,14 @@ AxEqualsXbSolution SolveAxEqualsXbDaniilidis(const std::vector<HandEyeMotion>& m
   return solution;
 }
 
+double StationAxisSpread_deg(const std::vector<HandEyeStation>& stations,
+                             const DaniilidisOptions& options) {
+  AxEqualsXbSolution counts;
+  const std::vector<HandEyeMotion> usable =
+      UsableMotions(StationMotions(stations), options, &counts);
+  return usable.empty() ? 0.0 : AxisSpread_deg(usable);
+}
+
 Rigid3 SolveYGivenX(const std::vector<HandEyeStation>& stations, const Rigid3& shaftToShaftBody) {
   if (stations.empty()) throw InputError("hand-eye calibration", "stations", "at least 1", "0");
   Eigen::Matrix4d rotationSum = Eigen::Matrix4d::Identity();

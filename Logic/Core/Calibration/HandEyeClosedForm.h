@@ -53,6 +53,13 @@ struct AxEqualsXbSolution {
 AxEqualsXbSolution SolveAxEqualsXbDaniilidis(const std::vector<HandEyeMotion>& motions,
                                              const DaniilidisOptions& options = {});
 
+// The axis spread (AxEqualsXbSolution::axisSpread_deg) of the motions between the stations
+// that the closed form keeps (rotating between the options' angle thresholds), without solving:
+// what SolveAxEqualsXbDaniilidis refuses below `options.minAxisSpread_deg`, for a guided capture
+// to show while stations come in. 0 when no motion is kept.
+double StationAxisSpread_deg(const std::vector<HandEyeStation>& stations,
+                             const DaniilidisOptions& options = {});
+
 // Y = EmTrackerToEmBody given X from the stations' P_i X = Y B_i: the rotation is the chordal
 // L2 mean of the per-station R_Y,i = R_P,i R_X R_B,i⁻¹, and the translation the least-squares
 // one given that rotation, mean(R_P,i x + p_i − R_Y b_i).

@@ -152,6 +152,19 @@ TEST(HandEyeClosedFormTest, ParallelAxesAreAnError) {
   }
 }
 
+TEST(HandEyeClosedFormTest, StationAxisSpreadIsTheSpreadTheClosedFormJudges) {
+  Random random(29);
+  const SyntheticSetup setup = SyntheticSetup::Make(random);
+  const auto spread = setup.Stations(random, 12, RadFromDeg(60.0), false);
+  EXPECT_DOUBLE_EQ(StationAxisSpread_deg(spread),
+                   SolveHandEyeClosedForm(spread).axEqualsXb.axisSpread_deg);
+  EXPECT_GT(StationAxisSpread_deg(spread), 20.0);
+  const auto oneAxis = testing::StationsAboutOneAxis(random, setup, 10, true);
+  EXPECT_LT(StationAxisSpread_deg(oneAxis), 1e-6);
+  const std::vector<HandEyeStation> one(1, spread.front());
+  EXPECT_EQ(StationAxisSpread_deg(one), 0.0);
+}
+
 TEST(HandEyeClosedFormTest, TooFewUsableMotionsAreAnError) {
   Random random(28);
   const SyntheticSetup setup = SyntheticSetup::Make(random);
