@@ -4,6 +4,7 @@ emtrust_add_library(emtrust_plusconfig
   SOURCES
     CalibrationExtras.cc
     CalibrationFile.cc
+    CalibrationSummary.cc
     PlusConfiguration.cc
   DEPENDS emtrust_tracking
   PRIVATE_DEPENDS tinyxml2::tinyxml2)

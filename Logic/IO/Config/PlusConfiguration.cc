@@ -166,6 +166,17 @@ std::optional<double> PlusConfiguration::DeviceTimeOffset_s(const std::string& d
   return std::nullopt;
 }
 
+std::vector<std::string> PlusConfiguration::DeviceIds() const {
+  std::vector<std::string> ids;
+  const tinyxml2::XMLElement* collection = Root()->FirstChildElement("DataCollection");
+  if (collection == nullptr) return ids;
+  for (const tinyxml2::XMLElement* d = collection->FirstChildElement("Device"); d != nullptr;
+       d = d->NextSiblingElement("Device")) {
+    if (d->Attribute("Id") != nullptr) ids.push_back(d->Attribute("Id"));
+  }
+  return ids;
+}
+
 void PlusConfiguration::SetDeviceTimeOffset_s(const std::string& deviceId, double offset_s) {
   tinyxml2::XMLElement* collection = ChildOfRoot("DataCollection", true);
   tinyxml2::XMLElement* device = collection->FirstChildElement("Device");

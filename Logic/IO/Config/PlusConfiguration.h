@@ -52,6 +52,8 @@ class PlusConfiguration {
 
   // `LocalTimeOffsetSec` of `<DataCollection><Device Id="deviceId">`, if given.
   std::optional<double> DeviceTimeOffset_s(const std::string& deviceId) const;
+  // The Id of every `<DataCollection><Device>`, in file order (devices without an Id left out).
+  std::vector<std::string> DeviceIds() const;
   // Sets it, creating DataCollection and the Device element when they are absent.
   void SetDeviceTimeOffset_s(const std::string& deviceId, double offset_s);
 

@@ -79,6 +79,17 @@ TEST(PlusConfigurationTest, UpdatesInPlaceAndKeepsTheRest) {
   std::remove(saved.c_str());
 }
 
+TEST(PlusConfigurationTest, ListsItsDevicesInFileOrder) {
+  PlusConfiguration configuration = PlusConfiguration::Parse(
+      "<PlusConfiguration><DataCollection><Device Id=\"Tracker\"/><Device/>"
+      "<Device Id=\"Video\" LocalTimeOffsetSec=\"-0.1\"/></DataCollection></PlusConfiguration>",
+      "set.xml");
+  EXPECT_EQ(configuration.DeviceIds(), (std::vector<std::string>{"Tracker", "Video"}));
+  configuration.SetDeviceTimeOffset_s("Em", 0.02);
+  EXPECT_EQ(configuration.DeviceIds(), (std::vector<std::string>{"Tracker", "Video", "Em"}));
+  EXPECT_TRUE(PlusConfiguration().DeviceIds().empty());
+}
+
 TEST(PlusConfigurationTest, ReplacingATransformReplacesEitherDirection) {
   PlusConfiguration configuration;
   CoordinateDefinition definition;
