@@ -42,6 +42,27 @@ HandEyeCaptureOptions CaptureOptionsFor(const PlusConfiguration& configuration) 
   return options;
 }
 
+std::string Describe(const HandEyeCaptureResult& result) {
+  const HandEyeResult& r = result.handEye;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "%d stations (%d samples): residual RMS %.3f mm, %.3f°; distrust threshold %.3f",
+                result.stations, r.stationsUsed, r.residualRms_mm, r.residualRms_deg,
+                r.distrustThreshold);
+  return text;
+}
+
+std::string Describe(const CapturedStation& station, int number) {
+  char text[96];
+  if (number == 1) {
+    std::snprintf(text, sizeof text, "%d: %zu samples", number, station.samples.size());
+  } else {
+    std::snprintf(text, sizeof text, "%d: %zu samples, %.1f° from the nearest", number,
+                  station.samples.size(), station.nearestAngle_deg);
+  }
+  return text;
+}
+
 HandEyeCapture::HandEyeCapture(const HandEyeCaptureOptions& options)
     : options_(options),
       shaftBodyToTracker_(512, options.opticalTimeOffset_s),

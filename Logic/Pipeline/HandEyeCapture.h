@@ -65,6 +65,11 @@ struct HandEyeCaptureResult {
   int stations = 0;
 };
 
+// For the panel: "24 stations (488 samples): residual RMS 1.614 mm, 0.513°; distrust threshold
+// 6.069", and "3: 20 samples, 37.7° from the nearest" for station number 3.
+std::string Describe(const HandEyeCaptureResult& result);
+std::string Describe(const CapturedStation& station, int number);
+
 // Guided capture of hand-eye stations from the live streams (issue 11's calibration panel): the
 // user holds the transducer still in one orientation after another, and every hold of `hold_s`
 // becomes a station, from the poses looked up at the EM sample times (the optical ones

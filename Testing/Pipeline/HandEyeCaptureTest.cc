@@ -94,12 +94,19 @@ TEST_F(SimulatorCapture, TakesOneStationPerHeldPose) {
     EXPECT_GT(taken_s, 1.5 * i + 0.35) << i;
     EXPECT_LT(taken_s, 1.5 * i + 0.55) << i;
   }
+  EXPECT_THAT(Describe(stations[0], 1), ::testing::MatchesRegex("1: [0-9]+ samples"));
+  EXPECT_THAT(Describe(stations[1], 2),
+              ::testing::MatchesRegex("2: [0-9]+ samples, [0-9]+\\.[0-9]° from the nearest"));
 }
 
 TEST_F(SimulatorCapture, SolveRecoversTheTrueCalibrationWithinTheNoise) {
   const EMTrustCalibration truth = world::TrueCalibration(feed_->worldConfig(), 0.01);
   const HandEyeResult& solved = result_->handEye;
   EXPECT_EQ(result_->stations, 24);
+  EXPECT_THAT(Describe(*result_),
+              ::testing::MatchesRegex("24 stations \\([0-9]+ samples\\): residual "
+                                      "RMS 1\\.[0-9]{3} mm, 0\\.[0-9]{3}°; "
+                                      "distrust threshold [0-9.]+"));
   EXPECT_LT(TranslationError_mm(solved.shaftToShaftBody, *truth.shaftToShaftBody), kBound_mm);
   EXPECT_LT(RotationError_deg(solved.shaftToShaftBody, *truth.shaftToShaftBody), kBound_deg);
   EXPECT_LT(TranslationError_mm(solved.emTrackerToEmBody, *truth.emTrackerToEmBody), kBound_mm);
