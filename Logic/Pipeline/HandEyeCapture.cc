@@ -175,6 +175,7 @@ std::string HandEyeCapture::HintText() const {
                     tooCloseAngle_deg_, tooCloseTo_, options_.minStationAngle_deg);
       return text;
     case Hint::kHold:
+      if (enough) return "enough stations: solve";
       std::snprintf(text, sizeof text, "hold still (%.1f of %.1f s)", hold_.heldFor_s(),
                     options_.hold_s);
       return text;

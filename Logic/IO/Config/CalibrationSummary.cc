@@ -51,14 +51,14 @@ void AddCamera(const std::optional<CameraIntrinsics>& camera, std::vector<Calibr
   }
   items->push_back(Item("Camera intrinsics",
                         Printed("%.0f × %.0f px\n", camera->width_px, camera->height_px) +
-                            Printed("focal length %.2f, %.2f px\n", camera->focalLength_px.x(),
+                            Printed("focal length %.1f, %.1f px\n", camera->focalLength_px.x(),
                                     camera->focalLength_px.y()) +
-                            Printed("principal point %.2f, %.2f px", camera->principalPoint_px.x(),
+                            Printed("principal point %.1f, %.1f px", camera->principalPoint_px.x(),
                                     camera->principalPoint_px.y())));
   const std::array<double, 5>& k = camera->distortion;
   items->push_back(
-      Item("Camera distortion", Printed("k1 %.4f, k2 %.4f, p1 %.4f", k[0], k[1], k[2]) +
-                                    Printed(", p2 %.4f, k3 %.4f", k[3], k[4])));
+      Item("Camera distortion", Printed("k1 %.4f, k2 %.4f, k3 %.4f\n", k[0], k[1], k[4]) +
+                                    Printed("p1 %.4f, p2 %.4f", k[2], k[3])));
 }
 
 }  // namespace
@@ -71,9 +71,9 @@ std::string MatrixLines(const Eigen::Matrix4d& matrix) {
   std::string lines;
   for (int row = 0; row < 4; ++row) {
     if (row > 0) lines += '\n';
-    lines += Printed("%8.4f %8.4f %8.4f", shown(matrix(row, 0), 1e-4), shown(matrix(row, 1), 1e-4),
+    lines += Printed("%7.4f %7.4f %7.4f", shown(matrix(row, 0), 1e-4), shown(matrix(row, 1), 1e-4),
                      shown(matrix(row, 2), 1e-4)) +
-             Printed(" %9.2f", shown(matrix(row, 3), 1e-2));
+             Printed(" %8.2f", shown(matrix(row, 3), 1e-2));
   }
   return lines;
 }
@@ -102,7 +102,7 @@ std::vector<CalibrationItem> SummarizeCalibration(const PlusConfiguration& confi
   if (devices.empty()) items.push_back(Missing("Time offsets"));
   for (const std::string& device : devices) {
     const std::optional<double> offset_s = configuration.DeviceTimeOffset_s(device);
-    std::string name = device + " LocalTimeOffsetSec";
+    std::string name = "Time offset " + device;  // its LocalTimeOffsetSec
     items.push_back(offset_s ? Item(std::move(name), Printed("%.4f s", *offset_s))
                              : Missing(std::move(name)));
   }

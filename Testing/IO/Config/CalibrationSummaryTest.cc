@@ -60,10 +60,10 @@ TEST(CalibrationSummaryTest, ShowsWhatTheFileHolds) {
   const std::vector<CalibrationItem> items = SummarizeCalibration(configuration);
 
   EXPECT_EQ(Find(items, "X = ShaftToShaftBody").value,
-            "  0.3600   0.4800  -0.8000     12.00\n"
-            " -0.8000   0.6000   0.0000    -35.00\n"
-            "  0.4800   0.6400   0.6000    240.00\n"
-            "  0.0000   0.0000   0.0000      1.00\n"
+            " 0.3600  0.4800 -0.8000    12.00\n"
+            "-0.8000  0.6000  0.0000   -35.00\n"
+            " 0.4800  0.6400  0.6000   240.00\n"
+            " 0.0000  0.0000  0.0000     1.00\n"
             "error 1.602 mm");
   EXPECT_FALSE(Find(items, "Y = EmTrackerToEmBody").calibrated);
   EXPECT_EQ(Find(items, "Distrust threshold").value, "5.208");
@@ -71,10 +71,10 @@ TEST(CalibrationSummaryTest, ShowsWhatTheFileHolds) {
   EXPECT_EQ(Find(items, "Tip axis b").value, "1.000, 2.500, -3.000 mm");
   EXPECT_THAT(Find(items, "ImageToTip").value, HasSubstr("\npixel size 0.0500 × 0.1000 mm"));
   EXPECT_EQ(Find(items, "Camera intrinsics").value,
-            "720 × 576 px\nfocal length 620.00, 621.50 px\nprincipal point 360.00, 288.00 px");
+            "720 × 576 px\nfocal length 620.0, 621.5 px\nprincipal point 360.0, 288.0 px");
   EXPECT_EQ(Find(items, "Camera distortion").value,
-            "k1 -0.3200, k2 0.1200, p1 0.0000, p2 0.0000, k3 0.0000");
-  EXPECT_EQ(Find(items, "OpticalTrackerDevice LocalTimeOffsetSec").value, "-0.0040 s");
+            "k1 -0.3200, k2 0.1200, k3 0.0000\np1 0.0000, p2 0.0000");
+  EXPECT_EQ(Find(items, "Time offset OpticalTrackerDevice").value, "-0.0040 s");
 }
 
 TEST(CalibrationSummaryTest, AnInvalidCalibrationIsAnErrorNamingTheFile) {
