@@ -15,9 +15,8 @@ function(emtrust_add_widget_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPENDS} PRIVATE emtrust_warnings)
 endfunction()
 
-# The widgets, one source per line. The calibration panel needs only the pipeline's capture and
-# the session interface.
+# The widgets, one source per line.
 emtrust_add_widget_library(emtrust_widgets
   SOURCES
     qSlicerEMTrustCalibrationWidget.cc
-  DEPENDS Qt5::Widgets emtrust_pipeline emtrust_plusconfig)
+  DEPENDS Qt5::Widgets emtrust_host emtrust_pipeline emtrust_plusconfig)

@@ -6,6 +6,7 @@
 #include <QTreeWidget>
 #include <optional>
 
+#include "Host/OnlineSession.h"
 #include "IO/Config/CalibrationSummary.h"
 #include "Pipeline/HandEyeCapture.h"
 #include "ui_qSlicerEMTrustCalibrationWidget.h"
@@ -126,7 +127,10 @@ qSlicerEMTrustCalibrationWidget::qSlicerEMTrustCalibrationWidget(QWidget* parent
   updateCaptureStatus();
 }
 
-qSlicerEMTrustCalibrationWidget::~qSlicerEMTrustCalibrationWidget() = default;
+qSlicerEMTrustCalibrationWidget::~qSlicerEMTrustCalibrationWidget() {
+  Q_D(qSlicerEMTrustCalibrationWidget);
+  if (d->capturing && d->session != nullptr) d->session->SetHandEyeCapture(nullptr);
+}
 
 void qSlicerEMTrustCalibrationWidget::setSession(emtrust::OnlineSession* session) {
   Q_D(qSlicerEMTrustCalibrationWidget);
@@ -137,6 +141,7 @@ void qSlicerEMTrustCalibrationWidget::setSession(emtrust::OnlineSession* session
 
 void qSlicerEMTrustCalibrationWidget::setCapture(std::shared_ptr<HandEyeCapture> capture) {
   Q_D(qSlicerEMTrustCalibrationWidget);
+  if (d->capturing) stopCapture();
   d->capture = std::move(capture);
   d->result.reset();
   d->resultLabel->clear();
@@ -274,6 +279,7 @@ bool qSlicerEMTrustCalibrationWidget::startCapture() {
     return false;
   }
   setCapture(capture);
+  d->session->SetHandEyeCapture(capture);
   d->capturing = true;
   d->updateButtons();
   return true;
@@ -281,15 +287,29 @@ bool qSlicerEMTrustCalibrationWidget::startCapture() {
 
 void qSlicerEMTrustCalibrationWidget::stopCapture() {
   Q_D(qSlicerEMTrustCalibrationWidget);
+  if (d->capturing && d->session != nullptr) d->session->SetHandEyeCapture(nullptr);
   d->capturing = false;
   updateCaptureStatus();
 }
 
+// The result goes into a copy first: a calibration the session refuses is not kept.
 bool qSlicerEMTrustCalibrationWidget::apply() {
   Q_D(qSlicerEMTrustCalibrationWidget);
   if (!d->result || !d->capture) return false;
-  emtrust::WriteHandEyeResult(d->result->handEye, d->capture->options().solve, &d->configuration);
+  try {
+    PlusConfiguration updated =
+        PlusConfiguration::Parse(d->configuration.ToString(), d->configuration.sourceName());
+    emtrust::WriteHandEyeResult(d->result->handEye, d->capture->options().solve, &updated);
+    if (d->session != nullptr) d->session->SetCalibration(updated);
+    d->configuration = std::move(updated);
+  } catch (const std::exception& error) {
+    d->showMessage(tr("Not applied: %1").arg(QString::fromUtf8(error.what())), true);
+    return false;
+  }
   d->showContents();
-  d->showMessage(tr("Applied the hand-eye result to the calibration (not saved yet)"), false);
+  d->showMessage(d->session != nullptr
+                     ? tr("Applied: the session runs with the new X, Y and threshold (not saved)")
+                     : tr("Applied the hand-eye result to the calibration (not saved yet)"),
+                 false);
   return true;
 }

@@ -25,7 +25,7 @@ class qSlicerEMTrustCalibrationWidget : public QWidget {
   ~qSlicerEMTrustCalibrationWidget() override;
 
   // The session that Start captures from and Apply hands the calibration to; null for none. It
-  // must outlive the panel or be unset first.
+  // must outlive the panel or be unset first (a capture running on it stops).
   void setSession(emtrust::OnlineSession* session);
   // The capture the panel shows and solves; Start makes a new one for the session.
   void setCapture(std::shared_ptr<emtrust::HandEyeCapture> capture);

@@ -4,6 +4,7 @@ emtrust_add_library(emtrust_host
   SOURCES
     MessageQueue.cc
     OnlineSession.cc
+    OnlineSessionCapture.cc
     RecordingThread.cc
     SessionSinks.cc
     SimulatorTruth.cc

@@ -4,3 +4,11 @@ emtrust_add_test(emtrust_host_test
   SOURCES
     OnlineSessionTest.cc
   DEPENDS emtrust_host emtrust_online_rig emtrust_sequence)
+
+# The session's streams into the guided hand-eye capture, with the in-process simulator.
+emtrust_add_test(emtrust_host_capture_test
+  SOURCES
+    HandEyeCaptureSessionTest.cc
+  DEPENDS emtrust_host)
+target_compile_definitions(emtrust_host_capture_test PRIVATE
+  EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")

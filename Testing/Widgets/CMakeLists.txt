@@ -15,4 +15,4 @@ endfunction()
 
 emtrust_add_widget_test(emtrust_calibration_widget_test
   SOURCES qSlicerEMTrustCalibrationWidgetTest.cc
-  DEPENDS emtrust_widgets emtrust_capture_streams emtrust_world)
+  DEPENDS emtrust_widgets emtrust_capture_streams emtrust_host emtrust_world)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QImage>
 #include <QLabel>
@@ -12,13 +13,17 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTreeWidget>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
+#include "Host/OnlineSession.h"
 #include "IO/Config/CalibrationFile.h"
 #include "IO/Config/CalibrationSummary.h"
 #include "Pipeline/HandEyeCapture.h"
 #include "Pipeline/SimulatorFeed.h"
 #include "Pipeline/SyntheticHand.h"
+#include "Scene/SceneModel.h"
 #include "qSlicerEMTrustCalibrationWidget.h"
 
 // QString in GoogleTest's messages as text, not as UTF-16 code units.
@@ -207,6 +212,51 @@ TEST_F(CalibrationPanel, ARefusedSolveIsShownWithItsReason) {
   panel.clearCapture();
   EXPECT_EQ(Label(panel, "stationsLabel"), "0 of 12");
   EXPECT_EQ(Child<QListWidget>(panel, "stationList")->count(), 0);
+}
+
+TEST_F(CalibrationPanel, CapturesFromTheSessionAndAppliesTheResultToIt) {
+  const PlusConfiguration trueCalibration = PlusConfiguration::Load(truePath_.toStdString());
+  SceneModel model;
+  OnlineSession session(trueCalibration, &model);
+  PipelineTuning tuning = session.tuning();
+  tuning.visionCorrection = false;  // it wants the camera's full frame size
+  session.Apply(tuning);
+  UpstreamSpec spec;
+  spec.kind = UpstreamSpec::Kind::kSimulator;
+  spec.scenario = "handeye-calibration";
+  spec.videoWidth_px = 360;
+  spec.videoHeight_px = 288;
+  session.Connect(spec);
+
+  qSlicerEMTrustCalibrationWidget panel;
+  panel.setSession(&session);
+  ASSERT_TRUE(panel.loadCalibration(truePath_));
+  EXPECT_TRUE(Child<QPushButton>(panel, "startButton")->isEnabled());
+  ASSERT_TRUE(panel.startCapture());
+  EXPECT_FALSE(Child<QPushButton>(panel, "startButton")->isEnabled());
+  EXPECT_TRUE(Child<QPushButton>(panel, "stopButton")->isEnabled());
+  // Four holds of the simulator's session, in real time; the panel's timer shows them.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (Child<QListWidget>(panel, "stationList")->count() < 4 &&
+         std::chrono::steady_clock::now() < deadline) {
+    QCoreApplication::processEvents();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_GE(Child<QListWidget>(panel, "stationList")->count(), 4)
+      << Label(panel, "hintLabel").toStdString();
+  panel.stopCapture();
+  EXPECT_TRUE(Child<QPushButton>(panel, "startButton")->isEnabled());
+
+  ASSERT_TRUE(panel.solve()) << Label(panel, "resultLabel").toStdString();
+  const HandEyeCaptureResult result = panel.capture()->Solve();
+  ASSERT_TRUE(panel.apply()) << Label(panel, "messageLabel").toStdString();
+  EXPECT_DOUBLE_EQ(session.tuning().threshold, result.handEye.distrustThreshold);
+  model.DispatchChanges();
+  const std::optional<SceneNode> x = model.Node("ShaftToShaftBody");
+  ASSERT_TRUE(x.has_value());
+  EXPECT_TRUE(x->toParent.isApprox(result.handEye.shaftToShaftBody, 1e-9));
+  EXPECT_EQ(session.status().connections, 1u);  // the link kept
+  session.Disconnect();
 }
 
 }  // namespace
