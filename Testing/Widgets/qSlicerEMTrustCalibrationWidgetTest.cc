@@ -137,6 +137,10 @@ TEST_F(CalibrationPanel, WithoutASessionItLoadsShowsAndSavesOnly) {
   EXPECT_FALSE(Child<QPushButton>(panel, "applyButton")->isEnabled());
   EXPECT_FALSE(panel.startCapture());
   EXPECT_THAT(Label(panel, "messageLabel").toStdString(), HasSubstr("No session"));
+  panel.resize(480, 900);
+  QDir().mkpath(EMTRUST_WIDGET_SCREENSHOTS);
+  EXPECT_TRUE(
+      panel.grab().save(QString(EMTRUST_WIDGET_SCREENSHOTS) + "/calibration-panel-empty.png"));
 }
 
 TEST_F(CalibrationPanel, FollowsACaptureThroughSolveAndApply) {
