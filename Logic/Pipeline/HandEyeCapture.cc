@@ -102,13 +102,12 @@ void HandEyeCapture::OnShaftSample(double time_s, const Rigid3& shaftToEmTracker
     return;
   }
   ++emSamples_;
-  if (!first && time_s - hold_.newestTime_s() > options_.maxSampleGap_s) hold_.Clear();
+  if (!first && time_s - hold_.newestTime_s() > options_.maxSampleGap_s) EndHold();
   HandEyeStation sample;
   sample.shaftToEmTracker = shaftToEmTracker;
   const bool seen = LookUp(shaftBodyToTracker_, time_s, &sample.shaftBodyToTracker);
   if (!seen || !LookUp(emBodyToTracker_, time_s, &sample.emBodyToTracker)) {
-    hold_.Clear();
-    stationTakenThisHold_ = false;
+    EndHold();
     hint_ = seen ? Hint::kNoEmBody : Hint::kNoShaftBody;
     return;
   }
@@ -122,6 +121,11 @@ void HandEyeCapture::OnShaftSample(double time_s, const Rigid3& shaftToEmTracker
   } else {
     hint_ = hold_.size() >= kHoldingSamples ? Hint::kHold : Hint::kMove;
   }
+}
+
+void HandEyeCapture::EndHold() {
+  hold_.Clear();
+  stationTakenThisHold_ = false;
 }
 
 void HandEyeCapture::TakeStation() {
@@ -240,8 +244,7 @@ HandEyeCaptureResult HandEyeCapture::Solve() const {
 
 void HandEyeCapture::Clear() {
   std::lock_guard<std::mutex> lock(mutex_);
-  hold_.Clear();
-  stationTakenThisHold_ = false;
+  EndHold();
   stations_.clear();
   axisSpread_deg_ = 0.0;
   rejectedHolds_ = 0;

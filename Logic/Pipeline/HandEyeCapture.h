@@ -108,6 +108,7 @@ class HandEyeCapture {
 
   void OnShaftSample(double time_s, const Rigid3& shaftToEmTracker);
   bool LookUp(const PoseTrack& track, double time_s, Rigid3* pose) const;
+  void EndHold();  // a gap in the samples: what follows is a new hold
   void TakeStation();
   std::string HintText() const;
 

@@ -305,6 +305,25 @@ TEST(HandEyeCapture, AStalledOpticalBodyEndsTheHoldAndSaysWhich) {
   EXPECT_THAT(status.hint, HasSubstr("ShaftBodyToTracker not seen"));
 }
 
+TEST(HandEyeCapture, AnEmSilenceEndsTheHoldAndWhatFollowsIsJudgedAnew) {
+  SyntheticHand hand(18);
+  HandEyeCapture capture;
+  const Rigid3 held = hand.setup.RandomShaftToEmTracker(hand.random, 0.0);
+  const auto hold = [&](double from_s, double to_s, bool em) {
+    hand.Follow([&](double) { return held; }, from_s, to_s,
+                [&](const TransformMessage& m) {
+                  if (em || m.deviceName != names::kShaftToEmTracker) capture.OnTransform(m);
+                });
+  };
+  hold(0.0, 1.0, true);
+  ASSERT_EQ(capture.status().stations, 1);
+  hold(1.0, 1.4, false);  // longer than maxSampleGap_s
+  hold(1.4, 2.4, true);
+  // The same orientation held again: a new hold, refused as no new station.
+  EXPECT_EQ(capture.status().stations, 1);
+  EXPECT_EQ(capture.status().rejectedHolds, 1u);
+}
+
 TEST(HandEyeCapture, StatusIsReadWhileTheTrackingThreadFeeds) {
   SimulatorFeed feed("handeye-calibration", 5);
   HandEyeCapture capture(CaptureOptionsFor(feed.TrueCalibrationFile()));
