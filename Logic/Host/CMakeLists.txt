@@ -7,6 +7,7 @@ emtrust_add_library(emtrust_host
     OnlineSessionCapture.cc
     RecordingThread.cc
     SessionSinks.cc
+    SimulatorCalibration.cc
     SimulatorTruth.cc
     StreamTable.cc
     Upstream.cc

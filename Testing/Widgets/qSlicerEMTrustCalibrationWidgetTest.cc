@@ -138,9 +138,9 @@ TEST_F(CalibrationPanel, WithoutASessionItLoadsShowsAndSavesOnly) {
   EXPECT_FALSE(panel.startCapture());
   EXPECT_THAT(Label(panel, "messageLabel").toStdString(), HasSubstr("No session"));
   panel.resize(480, 900);
-  QDir().mkpath(EMTRUST_WIDGET_SCREENSHOTS);
+  QDir().mkpath(EMTRUST_SCREENSHOT_DIR);
   EXPECT_TRUE(
-      panel.grab().save(QString(EMTRUST_WIDGET_SCREENSHOTS) + "/calibration-panel-empty.png"));
+      panel.grab().save(QString(EMTRUST_SCREENSHOT_DIR) + "/calibration-panel-empty.png"));
 }
 
 TEST_F(CalibrationPanel, FollowsACaptureThroughSolveAndApply) {
@@ -186,9 +186,9 @@ TEST_F(CalibrationPanel, FollowsACaptureThroughSolveAndApply) {
       HasSubstr(
           QString("error %1 mm").arg(result.handEye.residualRms_mm, 0, 'f', 3).toStdString()));
 
-  QDir().mkpath(EMTRUST_WIDGET_SCREENSHOTS);
+  QDir().mkpath(EMTRUST_SCREENSHOT_DIR);
   const QImage shot = panel.grab().toImage();
-  EXPECT_TRUE(shot.save(QString(EMTRUST_WIDGET_SCREENSHOTS) + "/calibration-panel.png"));
+  EXPECT_TRUE(shot.save(QString(EMTRUST_SCREENSHOT_DIR) + "/calibration-panel.png"));
   // The progress bar is full: its chunk colour runs across it.
   const QProgressBar* bar = Child<QProgressBar>(panel, "captureProgress");
   const QPoint left = bar->mapTo(&panel, QPoint(6, bar->height() / 2));
