@@ -182,8 +182,36 @@ bool qSlicerEMTrustCalibrationWidget::loadCalibration(const QString& path) {
   d->path = path;
   d->filePathEdit->setText(path);
   d->showContents();
-  d->showMessage(tr("Loaded %1").arg(path), false);
+  if (d->session == nullptr) {
+    d->showMessage(tr("Loaded %1").arg(path), false);
+    return true;
+  }
+  try {
+    d->session->SetCalibration(d->configuration);
+  } catch (const std::exception& error) {
+    d->showMessage(tr("Loaded %1; the session keeps its calibration: %2")
+                       .arg(path, QString::fromUtf8(error.what())),
+                   true);
+    return true;
+  }
+  d->showMessage(tr("Loaded %1; the session runs with it").arg(path), false);
   return true;
+}
+
+void qSlicerEMTrustCalibrationWidget::setCalibration(const PlusConfiguration& calibration) {
+  Q_D(qSlicerEMTrustCalibrationWidget);
+  try {
+    d->configuration = PlusConfiguration::Parse(calibration.ToString(), calibration.sourceName());
+  } catch (const std::exception& error) {
+    d->showMessage(QString::fromUtf8(error.what()), true);
+    return;
+  }
+  d->path.clear();
+  d->filePathEdit->clear();
+  d->showContents();
+  d->showMessage(
+      tr("The session's calibration (%1)").arg(QString::fromStdString(calibration.sourceName())),
+      false);
 }
 
 bool qSlicerEMTrustCalibrationWidget::saveCalibration(const QString& path) {

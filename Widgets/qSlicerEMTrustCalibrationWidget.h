@@ -31,12 +31,17 @@ class qSlicerEMTrustCalibrationWidget : public QWidget {
   void setCapture(std::shared_ptr<emtrust::HandEyeCapture> capture);
   std::shared_ptr<emtrust::HandEyeCapture> capture() const;
 
-  // The calibration as loaded and applied to (empty until a file is loaded).
+  // The calibration as loaded and applied to (empty until a file is loaded or set).
   const emtrust::PlusConfiguration& calibration() const;
   QString calibrationPath() const;
+  // Shows `calibration` (a copy) as the panel's, without a file and without handing it to the
+  // session: what the session was started with, so that Apply keeps the rest of it.
+  void setCalibration(const emtrust::PlusConfiguration& calibration);
 
  public slots:
-  // Each returns false, with the reason in the panel, when it did not succeed.
+  // Each returns false, with the reason in the panel, when it did not succeed. A loaded file
+  // also goes to the session; one the session refuses (no X, Y or threshold yet) is still
+  // shown, to be completed by a capture, and the session keeps the calibration it has.
   bool loadCalibration(const QString& path);
   bool saveCalibration(const QString& path);
   bool startCapture();

@@ -104,7 +104,9 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
   d->connection->setSession(d->session.get());
   d->settings->setSession(d->session.get());
   d->calibration->setSession(d->session.get());
-  if (!arguments.calibration.empty()) {
+  if (arguments.calibration.empty()) {
+    d->calibration->setCalibration(calibration);
+  } else {
     d->calibration->loadCalibration(QString::fromStdString(arguments.calibration));
   }
   const double threshold = d->session->tuning().threshold;
@@ -120,8 +122,7 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
   QDockWidget* plot = Dock(this, "Distrust", d->plot, Qt::BottomDockWidgetArea);
   QDockWidget* connection = Dock(this, "Connection", d->connection, Qt::RightDockWidgetArea);
   QDockWidget* settings = Dock(this, "Settings", d->settings, Qt::RightDockWidgetArea);
-  QDockWidget* calibrationDock =
-      Dock(this, "Calibration", d->calibration, Qt::RightDockWidgetArea);
+  QDockWidget* calibrationDock = Dock(this, "Calibration", d->calibration, Qt::RightDockWidgetArea);
   tabifyDockWidget(connection, settings);
   tabifyDockWidget(settings, calibrationDock);
   connection->raise();
@@ -194,8 +195,7 @@ void HostWindow::openCalibration() {
   Q_D(HostWindow);
   const QString path = QFileDialog::getOpenFileName(this, "Open calibration", QString(),
                                                     "PLUS configuration (*.xml)");
-  if (path.isEmpty() || !d->calibration->loadCalibration(path)) return;
-  d->calibration->apply();
+  if (!path.isEmpty()) d->calibration->loadCalibration(path);
 }
 
 void HostWindow::saveCalibration() {

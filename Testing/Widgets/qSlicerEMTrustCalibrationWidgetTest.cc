@@ -139,8 +139,7 @@ TEST_F(CalibrationPanel, WithoutASessionItLoadsShowsAndSavesOnly) {
   EXPECT_THAT(Label(panel, "messageLabel").toStdString(), HasSubstr("No session"));
   panel.resize(480, 900);
   QDir().mkpath(EMTRUST_SCREENSHOT_DIR);
-  EXPECT_TRUE(
-      panel.grab().save(QString(EMTRUST_SCREENSHOT_DIR) + "/calibration-panel-empty.png"));
+  EXPECT_TRUE(panel.grab().save(QString(EMTRUST_SCREENSHOT_DIR) + "/calibration-panel-empty.png"));
 }
 
 TEST_F(CalibrationPanel, FollowsACaptureThroughSolveAndApply) {
@@ -234,7 +233,9 @@ TEST_F(CalibrationPanel, CapturesFromTheSessionAndAppliesTheResultToIt) {
 
   qSlicerEMTrustCalibrationWidget panel;
   panel.setSession(&session);
-  ASSERT_TRUE(panel.loadCalibration(truePath_));
+  panel.setCalibration(trueCalibration);
+  EXPECT_TRUE(panel.calibrationPath().isEmpty());
+  EXPECT_NE(Shown(panel, "ImageToTip"), kNotCalibrated);
   EXPECT_TRUE(Child<QPushButton>(panel, "startButton")->isEnabled());
   ASSERT_TRUE(panel.startCapture());
   EXPECT_FALSE(Child<QPushButton>(panel, "startButton")->isEnabled());
@@ -261,6 +262,32 @@ TEST_F(CalibrationPanel, CapturesFromTheSessionAndAppliesTheResultToIt) {
   EXPECT_TRUE(x->toParent.isApprox(result.handEye.shaftToShaftBody, 1e-9));
   EXPECT_EQ(session.status().connections, 1u);  // the link kept
   session.Disconnect();
+}
+
+TEST_F(CalibrationPanel, ALoadedFileGoesToTheSessionUnlessItRefusesIt) {
+  SceneModel model;
+  OnlineSession session(PlusConfiguration::Load(truePath_.toStdString()), &model);
+  qSlicerEMTrustCalibrationWidget panel;
+  panel.setSession(&session);
+  PlusConfiguration higher = PlusConfiguration::Load(truePath_.toStdString());
+  higher.SetNumberAttribute("EMTrust", "DistrustThreshold", 12.5);
+  const QString higherPath = Path("higher.xml");
+  higher.Save(higherPath.toStdString());
+  ASSERT_TRUE(panel.loadCalibration(higherPath));
+  EXPECT_DOUBLE_EQ(session.tuning().threshold, 12.5);
+  EXPECT_THAT(Label(panel, "messageLabel").toStdString(), HasSubstr("the session runs with it"));
+
+  // Devices and offsets only, to be calibrated by a capture: shown, and the session keeps 12.5.
+  PlusConfiguration bare = PlusConfiguration::Load(testing::SimulatorDeviceSetPath());
+  bare.SetDeviceTimeOffset_s("EmTrackerDevice", -0.035);
+  const QString barePath = Path("bare.xml");
+  bare.Save(barePath.toStdString());
+  ASSERT_TRUE(panel.loadCalibration(barePath));
+  EXPECT_EQ(Shown(panel, "X = ShaftToShaftBody"), kNotCalibrated);
+  EXPECT_EQ(Shown(panel, "Time offset EmTrackerDevice"), "-0.0350 s");
+  EXPECT_THAT(Label(panel, "messageLabel").toStdString(),
+              HasSubstr("the session keeps its calibration"));
+  EXPECT_DOUBLE_EQ(session.tuning().threshold, 12.5);
 }
 
 }  // namespace
