@@ -21,6 +21,7 @@ endfunction()
 
 # The panels (Qt only, no VTK), one line per widget; the qrc brings the icons.
 set(EMTRUST_WIDGETS_SOURCES
+  qSlicerEMTrustCalibrationWidget.cc
   qSlicerEMTrustConnectionWidget.cc
   qSlicerEMTrustDistrustPlotRing.cc
   qSlicerEMTrustDistrustPlotWidget.cc
@@ -29,12 +30,13 @@ set(EMTRUST_WIDGETS_SOURCES
   qSlicerEMTrustStateWidget.cc
   "${PROJECT_SOURCE_DIR}/Resources/qSlicerEMTrustModule.qrc")
 set(EMTRUST_WIDGETS_FORMS
+  qSlicerEMTrustCalibrationWidget.ui
   qSlicerEMTrustConnectionWidget.ui
   qSlicerEMTrustSettingsWidget.ui
   qSlicerEMTrustStateWidget.ui)
 emtrust_add_widget_library(emtrust_widgets
   SOURCES ${EMTRUST_WIDGETS_SOURCES}
   FORMS ${EMTRUST_WIDGETS_FORMS}
-  DEPENDS Qt5::Widgets emtrust_scene emtrust_host)
+  DEPENDS Qt5::Widgets emtrust_scene emtrust_host emtrust_pipeline emtrust_plusconfig)
 
 add_subdirectory(Views)
