@@ -223,6 +223,9 @@ class OnlineSession::Impl {
     status.evaluatedSamples = pipeline_->evaluatedSamples();
     status.skippedMessages = pipeline_->skippedMessages();
     status.supersededImages = superseded_.load();
+    std::lock_guard<std::mutex> errorLock(errorMutex_);
+    status.pipelineErrors = errors_;
+    status.lastPipelineError = lastError_;
     return status;
   }
 
@@ -274,8 +277,12 @@ class OnlineSession::Impl {
       std::optional<Message> message = upstream_->Pop(kPoll);
       // After the wait: a message taken off the queue once Apply() has returned sees its tuning.
       ApplyTuning();
-      if (message) OnUpstream(std::move(*message), clock_.Now());
-      pipeline_->Tick(clock_.Now());
+      try {
+        if (message) OnUpstream(std::move(*message), clock_.Now());
+        pipeline_->Tick(clock_.Now());
+      } catch (const std::exception& error) {
+        CountError(error);
+      }
     }
   }
 
@@ -310,10 +317,14 @@ class OnlineSession::Impl {
       if (images_.PopAll(&batch, kPoll) == 0) continue;
       const auto recorder = std::atomic_load(&recorder_);
       for (std::size_t i = 0; i < batch.size(); ++i) {
-        if (NewestOfItsStream(batch, i)) {
-          pipeline_->OnMessage(batch[i], clock_.Now());
-        } else {
+        if (!NewestOfItsStream(batch, i)) {
           ++superseded_;
+        } else {
+          try {
+            pipeline_->OnMessage(batch[i], clock_.Now());
+          } catch (const std::exception& error) {
+            CountError(error);
+          }
         }
         if (recorder) recorder->Record(std::move(batch[i]));
       }
@@ -326,6 +337,13 @@ class OnlineSession::Impl {
       if (DeviceName(batch[later]) == name) return false;
     }
     return true;
+  }
+
+  // A message the pipeline could not process is skipped and said, never the end of a thread.
+  void CountError(const std::exception& error) {
+    std::lock_guard<std::mutex> lock(errorMutex_);
+    ++errors_;
+    lastError_ = error.what();
   }
 
   void ApplyTuning() {
@@ -364,6 +382,9 @@ class OnlineSession::Impl {
   StreamTable streams_;
   MessageQueue images_{64};
   std::atomic<std::uint64_t> superseded_{0};
+  mutable std::mutex errorMutex_;
+  std::uint64_t errors_ = 0;
+  std::string lastError_;
   std::atomic<bool> stop_{false};
   std::thread tracking_;
   std::thread imaging_;

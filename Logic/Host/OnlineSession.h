@@ -88,6 +88,9 @@ struct SessionStatus {
   std::uint64_t droppedMessages = 0;   // pushed out of the upstream queue (processing behind)
   std::uint64_t supersededImages = 0;  // images replaced by a newer one before they were drawn
   std::uint64_t recordDropped = 0;     // messages the recording could not keep up with
+  // Messages whose processing failed (skipped, the pipeline going on), and the last reason.
+  std::uint64_t pipelineErrors = 0;
+  std::string lastPipelineError;
 };
 
 // What every host runs (ARCHITECTURE §2, Logic/Host): the upstream link (an OpenIGTLink client,

@@ -34,6 +34,8 @@ const char* Describe(VisionCorrectionStatus status) {
       return Describe(EdgeSelectionStatus::kNoCandidates);
     case VisionCorrectionStatus::kWidthOutOfRange:
       return Describe(EdgeSelectionStatus::kWidthOutOfRange);
+    case VisionCorrectionStatus::kFrameSize:
+      return "frame size is not the calibrated camera's";
   }
   return "unknown";
 }
@@ -110,6 +112,12 @@ const VisionCorrectionResult& VisionCorrector::Correct(const Rgb8Image& frame,
   result_.roi = RegionOfInterest(result_.measuredAxis);
   selection_.Clear();
   segments_.clear();
+  const CameraModel& camera = segmenter_.camera();
+  if (frame.width != camera.width_px() || frame.height != camera.height_px()) {
+    // A stream resized after calibration: the edges cannot be measured in calibrated pixels.
+    result_.status = VisionCorrectionStatus::kFrameSize;
+    return result_;
+  }
   if (result_.roi.empty()) {
     result_.status = VisionCorrectionStatus::kTipOutOfView;
     return result_;

@@ -31,6 +31,7 @@ enum class VisionCorrectionStatus {
   kNoSegments,
   kNoCandidates,
   kWidthOutOfRange,
+  kFrameSize,  // the frame is not of the calibrated camera's size
 };
 
 const char* Describe(VisionCorrectionStatus status);

@@ -61,6 +61,11 @@ class LinkReport {
       std::fprintf(stderr, "emtrust run: %llu messages not recorded (the disk is behind)\n",
                    static_cast<unsigned long long>(now.recordDropped - last_.recordDropped));
     }
+    if (now.pipelineErrors > last_.pipelineErrors) {
+      std::fprintf(stderr, "emtrust run: %llu messages skipped in processing; last: %s\n",
+                   static_cast<unsigned long long>(now.pipelineErrors - last_.pipelineErrors),
+                   now.lastPipelineError.c_str());
+    }
     connected_ = connected;
     last_ = now;
   }

@@ -97,6 +97,10 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
   d->scene->setCameraModel(d->camera ? &*d->camera : nullptr);
   views->addWidget(d->video);
   views->addWidget(d->scene);
+  views->setChildrenCollapsible(false);
+  views->setStretchFactor(0, 1);
+  views->setStretchFactor(1, 1);
+  views->setSizes({800, 800});  // half and half; the stretch factors keep it so
   setCentralWidget(views);
 
   d->state = new qSlicerEMTrustStateWidget(this);
@@ -192,9 +196,12 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
 
 HostWindow::~HostWindow() {
   Q_D(HostWindow);
-  // The widgets observe the model and read the session: they go first.
   d->dispatchTimer.stop();
+  d->summaryTimer.stop();
   d->session->Disconnect();
+  // The widgets observe the model and read the session, which the private part owns: they go
+  // before it (QObject would delete them after).
+  qDeleteAll(findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly));
 }
 
 SceneModel& HostWindow::model() { return d_func()->model; }
@@ -257,17 +264,16 @@ bool HostWindow::saveScreenshot(const QString& path) {
   QScreen* screen = windowHandle() ? windowHandle()->screen() : QGuiApplication::primaryScreen();
   const QPixmap shot = screen ? screen->grabWindow(winId()) : grab();
   const emtrust::SessionStatus status = d->session->status();
-  nlohmann::json layout = {
-      {"Window", {0, 0, width(), height()}},
-      {"State", d->shownState ? ToString(*d->shownState) : "none"},
-      {"StateHeld_s", stateHeldFor_s()},
-      {"Dispatches", d->dispatches},
-      {"EvaluatedSamples", status.evaluatedSamples},
-      {"Widgets",
-       {{"Trust", RectIn(this, d->state)},
-        {"Distrust", RectIn(this, d->plot)},
-        {"Video", RectIn(this, d->video)},
-        {"Scene", RectIn(this, d->scene)}}}};
+  nlohmann::json layout = {{"Window", {0, 0, width(), height()}},
+                           {"State", d->shownState ? ToString(*d->shownState) : "none"},
+                           {"StateHeld_s", stateHeldFor_s()},
+                           {"Dispatches", d->dispatches},
+                           {"EvaluatedSamples", status.evaluatedSamples},
+                           {"Widgets",
+                            {{"Trust", RectIn(this, d->state)},
+                             {"Distrust", RectIn(this, d->plot)},
+                             {"Video", RectIn(this, d->video)},
+                             {"Scene", RectIn(this, d->scene)}}}};
   std::ofstream json(path.toStdString() + ".json");
   json << layout.dump(2) << "\n";
   if (shot.isNull() || !shot.save(path, "PNG") || !json) {

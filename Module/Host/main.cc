@@ -1,9 +1,10 @@
 // EMTrustHost: the standalone application (README "EMTrustHost"). Everything it shows comes from
 // the session's scene model; the work is done off the UI thread (Logic/Host/OnlineSession.h).
+#include <QVTKOpenGLNativeWidget.h>
+
 #include <QApplication>
 #include <QSurfaceFormat>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
 #include <cstdlib>
 

@@ -70,8 +70,8 @@ int GreyLevels(const cv::Mat& image, const Rect& rect) {
 }
 
 TrustState StateNamed(const std::string& name) {
-  for (TrustState s : {TrustState::kOk, TrustState::kDistorted, TrustState::kCorrected,
-                       TrustState::kUnknown}) {
+  for (TrustState s :
+       {TrustState::kOk, TrustState::kDistorted, TrustState::kCorrected, TrustState::kUnknown}) {
     if (name == ToString(s)) return s;
   }
   ADD_FAILURE() << "no state " << name;
@@ -98,8 +98,7 @@ void CheckScreenshot(const fs::path& png) {
       << "the video shows the B-scan outlined in the indicator's colour";
   for (TrustState other : {TrustState::kOk, TrustState::kDistorted, TrustState::kCorrected}) {
     if (other == state) continue;
-    EXPECT_LT(CountNear(shot, video, OutlineStyleOf(other), 30),
-              CountNear(shot, video, colour, 30))
+    EXPECT_LT(CountNear(shot, video, OutlineStyleOf(other), 30), CountNear(shot, video, colour, 30))
         << "the video's outline is mostly " << ToString(state) << ", not " << ToString(other);
   }
   const Rect scene = RectOf(layout, "Scene");
@@ -124,8 +123,8 @@ TEST_F(HostApp, OnTheSimulatorItShowsStatePlotVideoAndSceneAlike) {
 
 TEST_F(HostApp, OnARunningDeviceServerItShowsTheSame) {
   SimulatorCalibration(DefaultSimulatorConfig()).Save(File("truth.xml").string());
-  Process devices({"devices", "--config", DefaultSimulatorConfig(), "--scenario",
-                   "paper-protocol", "--seed", "2", "--port", "0"},
+  Process devices({"devices", "--config", DefaultSimulatorConfig(), "--scenario", "paper-protocol",
+                   "--seed", "2", "--port", "0"},
                   File("devices.txt"), kWait);
   const std::uint16_t port = devices.Port();
   ASSERT_NE(port, 0) << devices.Errors();
@@ -147,13 +146,14 @@ TEST_F(HostApp, ItsDownstreamServerFeedsOpenIGTLinksExampleClientAsRunDoes) {
                File("host.txt"), kWait);
   const std::uint16_t port = host.Port();
   ASSERT_NE(port, 0) << host.Errors();
-  Process client(EMTRUST_RECEIVE_CLIENT, {"127.0.0.1", std::to_string(port)},
-                 File("client.txt"), kWait);
+  Process client(EMTRUST_RECEIVE_CLIENT, {"127.0.0.1", std::to_string(port)}, File("client.txt"),
+                 kWait);
   EXPECT_EQ(host.Wait(), 0) << host.Errors();
   client.Kill(SIGTERM);
   std::ifstream in(File("client.txt"));
   const std::string output((std::istreambuf_iterator<char>(in)), {});
-  EXPECT_NE(output.find("Receiving TRANSFORM data type."), std::string::npos) << output.substr(0, 500);
+  EXPECT_NE(output.find("Receiving TRANSFORM data type."), std::string::npos)
+      << output.substr(0, 500);
   EXPECT_NE(output.find("Device Name           : Overlay"), std::string::npos);
   EXPECT_NE(output.find("Device Name           : Ultrasound"), std::string::npos);
   EXPECT_NE(output.find("Receiving STRING data type."), std::string::npos);

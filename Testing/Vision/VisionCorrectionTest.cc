@@ -189,6 +189,19 @@ TEST_F(VisionCorrectionTest, TipOutOfViewGivesNoCorrection) {
       VisionCorrectionStatus::kTipOutOfView);
 }
 
+// A video stream of another size than the calibrated camera's (a simulator run with
+// --video-size) gives no correction with the reason; it once threw, and the image thread with it.
+TEST_F(VisionCorrectionTest, AFrameOfAnotherSizeGivesNoCorrectionNeverAnError) {
+  Rgb8Image small;
+  small.Resize(frame_.width / 2, frame_.height / 2);
+  const Rigid3 em = view_.cameraToTracker * view_.tipToCamera;
+  VisionCorrectionResult result;
+  EXPECT_NO_THROW(result = corrector_.Correct(small, view_.cameraToTracker, em));
+  EXPECT_EQ(result.status, VisionCorrectionStatus::kFrameSize);
+  EXPECT_FALSE(result.corrected());
+  EXPECT_STREQ(Describe(result.status), "frame size is not the calibrated camera's");
+}
+
 // A wide instrument (30 mm) in front of the tip and parallel to it hides the tip's half on one
 // side along its whole length: its own edge lies on the tip's axis, so the outermost candidates
 // are half a diameter apart.
