@@ -24,7 +24,7 @@ constexpr int kTop_px = 22;
 constexpr int kBandGap_px = 3;
 constexpr int kBand_px = 12;
 constexpr int kBottom_px = kBandGap_px + kBand_px + 20;
-constexpr int kValueTicks = 5;
+constexpr int kValueTicks = 6;
 
 const QColor kThresholdColour(200, 0, 160);
 const QColor kGrid(228, 228, 228);
@@ -40,6 +40,18 @@ double TimeStep_s(double window_s) {
 }
 
 QString Tick(double value) { return QString::number(value, 'g', 3); }
+
+// The top of a value axis: kValueTicks round steps (1, 2, 2.5 or 5 × 10^k) reaching at least
+// 2.5 × `reference` (the threshold, the error limit), so that the ticks read as round numbers
+// and what goes beyond the reference has room.
+double AxisTop(double reference) {
+  const double wanted = 2.5 * reference / kValueTicks;
+  const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
+  for (const double factor : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (factor * decade >= wanted * (1.0 - 1e-12)) return kValueTicks * factor * decade;
+  }
+  return kValueTicks * 10.0 * decade;
+}
 
 }  // namespace
 
@@ -81,8 +93,8 @@ Ring::Scale qSlicerEMTrustDistrustPlotWidgetPrivate::wantedScale() const {
   scale.bandGap_px = kBandGap_px;
   scale.bandHeight_px = kBand_px;
   scale.window_s = window_s;
-  scale.distrustTop = threshold > 0.0 ? 3.0 * threshold : 1.0;
-  scale.tipErrorTop_mm = 3.0 * tipErrorLimit_mm;
+  scale.distrustTop = threshold > 0.0 ? AxisTop(threshold) : 1.0;
+  scale.tipErrorTop_mm = AxisTop(tipErrorLimit_mm);
   return scale;
 }
 

@@ -86,7 +86,7 @@ emtrust_add_benchmark(emtrust_vision_correction_benchmark
 emtrust_add_benchmark(emtrust_online_pipeline_benchmark
   SOURCES
     OnlinePipelineBenchmark.cc
-  DEPENDS emtrust_online_rig)
+  DEPENDS emtrust_online_rig emtrust_scene)
 
 # The IMAGE codec on RGB laparoscope frames; baselines: igtl::ImageMessage's pack and unpack, and
 # the library's crc64, on the same frame.
@@ -133,4 +133,14 @@ if(EMTRUST_BUILD_HOST)
             VTK::GUISupportQt VTK::RenderingCore VTK::RenderingOpenGL2)
   target_include_directories(emtrust_views_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Views")
   vtk_module_autoinit(TARGETS emtrust_views_benchmark MODULES VTK::RenderingOpenGL2)
+endif()
+
+# EMTrustHost's window on the in-process simulator (needs a display: run under xvfb-run with
+# LIBGL_ALWAYS_SOFTWARE=1; not in CTest): each view's redraws per second against the display's
+# refresh rate, and every state plotted, no message dropped.
+if(EMTRUST_BUILD_HOST)
+  add_executable(emtrust_host_window_benchmark HostWindowBenchmark.cc)
+  target_link_libraries(emtrust_host_window_benchmark PRIVATE emtrust_host_app benchmark::benchmark
+                        emtrust_warnings)
+  vtk_module_autoinit(TARGETS emtrust_host_window_benchmark MODULES ${VTK_LIBRARIES})
 endif()

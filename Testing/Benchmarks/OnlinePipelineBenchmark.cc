@@ -1,12 +1,18 @@
 // Online pipeline cost in-process: per tracking sample (five transforms: two optical bodies,
-// the laparoscope, two EM sensors) against the bare DistrustMonitor per sample, and per video
-// frame with the overlay drawn (720×576 PAL and 1920×1080) against a memcpy of the frame.
+// the laparoscope, two EM sensors) against the bare DistrustMonitor per sample; the same with a
+// host's UI attached (the scene model as the sink, read by another thread at 60 Hz as the host's
+// widgets read it) against the pipeline without it; and per video frame with the overlay drawn
+// (720×576 PAL and 1920×1080) against a memcpy of the frame.
 // Goal for the tracking path: ≥ 100 000 samples/s on one core.
 #include <benchmark/benchmark.h>
 
+#include <atomic>
 #include <cstring>
+#include <thread>
 
 #include "Pipeline/OnlineRig.h"
+#include "Scene/SceneModel.h"
+#include "SecondsPerCall.h"
 
 namespace emtrust {
 namespace {
@@ -66,6 +72,87 @@ void BM_PipelinePerTrackingSample(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_PipelinePerTrackingSample);
+
+// Feeds `pipeline` one tracking sample after another, the messages re-stamped.
+class SampleFeed {
+ public:
+  SampleFeed(const testing::OnlineRig& rig, OnlinePipeline* pipeline)
+      : samples_(Samples(rig, 1024)), pipeline_(pipeline) {}
+  void Next() {
+    auto& s = samples_[i_++ & 1023];
+    t_ += 0.004;
+    for (Message& m : s) {
+      std::get<TransformMessage>(m).timestamp_s = t_;
+      pipeline_->OnMessage(m, t_);
+    }
+    pipeline_->Tick(t_);
+  }
+
+ private:
+  std::vector<std::vector<Message>> samples_;
+  OnlinePipeline* pipeline_;
+  std::size_t i_ = 0;
+  double t_ = 0.0;
+};
+
+// A host's UI on its own thread: it dispatches the model's changes at 60 Hz to observers that
+// copy what a widget would (every node's value, every state update for the plot).
+class UiReader {
+ public:
+  explicit UiReader(SceneModel* model) : model_(model) {
+    model_->Observe("", [this](const SceneNode& node) { nodes_ += node.updates > 0; });
+    model_->ObserveHistory(
+        [this](const std::vector<DistrustSample>& samples) { plotted_ += samples.size(); });
+    thread_ = std::thread([this] {
+      while (!stop_) {
+        model_->DispatchChanges();
+        std::this_thread::sleep_for(std::chrono::microseconds(16667));
+      }
+      model_->DispatchChanges();
+    });
+  }
+  ~UiReader() { Stop(); }
+  void Stop() {
+    if (!thread_.joinable()) return;
+    stop_ = true;
+    thread_.join();
+  }
+  std::size_t plotted() const { return plotted_; }
+
+ private:
+  SceneModel* model_;
+  std::atomic<bool> stop_{false};
+  std::size_t nodes_ = 0;
+  std::size_t plotted_ = 0;
+  std::thread thread_;
+};
+
+void BM_PipelinePerTrackingSampleWithUi(benchmark::State& state) {
+  testing::OnlineRig rig;
+  NullScene nothing;
+  OnlinePipeline bare(rig.settings, &nothing);
+  SampleFeed bareFeed(rig, &bare);
+  const double bare_s = benchmarks::SecondsPerCall([&] { bareFeed.Next(); }, 0.5);
+  SceneModel model;
+  const std::unique_ptr<SceneSink> writer = model.NewWriter();
+  OnlinePipeline pipeline(rig.settings, writer.get());
+  SampleFeed feed(rig, &pipeline);
+  UiReader ui(&model);
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) feed.Next();
+  const double withUi_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+      double(state.iterations());
+  ui.Stop();
+  state.SetItemsProcessed(state.iterations());
+  state.counters["ratio_to_without_ui"] = withUi_s / bare_s;
+  state.counters["without_ui_ns"] = bare_s * 1e9;
+  state.counters["with_ui_ns"] = withUi_s * 1e9;
+  // Every state update reached the plot's observer: none dropped.
+  state.counters["states_not_plotted"] =
+      double(model.Node(scene::kStatus)->updates) - double(ui.plotted());
+}
+BENCHMARK(BM_PipelinePerTrackingSampleWithUi)->UseRealTime();
 
 void BM_FrameCopyBaseline(benchmark::State& state) {
   testing::OnlineRig rig;

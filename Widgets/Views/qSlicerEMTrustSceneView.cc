@@ -64,6 +64,7 @@ class qSlicerEMTrustSceneViewPrivate {
   // Reset by itself as items appear, until the user moves the camera.
   bool userMoved = false;
   int framedActors = 0;
+  std::uint64_t renders = 0;
 };
 
 qSlicerEMTrustSceneViewPrivate::qSlicerEMTrustSceneViewPrivate(qSlicerEMTrustSceneView& view)
@@ -145,6 +146,7 @@ void qSlicerEMTrustSceneViewPrivate::Draw() {
   if (!userMoved && shown > framedActors) Reset();
   framedActors = std::max(framedActors, shown);
   window->Render();
+  ++renders;
 }
 
 void qSlicerEMTrustSceneViewPrivate::UpdatePoses() {
@@ -182,6 +184,8 @@ qSlicerEMTrustSceneView::qSlicerEMTrustSceneView(QWidget* parent)
     : QWidget(parent), d_ptr(new qSlicerEMTrustSceneViewPrivate(*this)) {}
 
 qSlicerEMTrustSceneView::~qSlicerEMTrustSceneView() = default;
+
+std::uint64_t qSlicerEMTrustSceneView::renders() const { return d_func()->renders; }
 
 void qSlicerEMTrustSceneView::setSceneModel(emtrust::SceneModel* model) {
   Q_D(qSlicerEMTrustSceneView);

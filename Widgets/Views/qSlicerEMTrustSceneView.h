@@ -2,6 +2,7 @@
 
 #include <QScopedPointer>
 #include <QWidget>
+#include <cstdint>
 
 namespace emtrust {
 class CameraModel;
@@ -23,6 +24,9 @@ class qSlicerEMTrustSceneView : public QWidget {
  public:
   explicit qSlicerEMTrustSceneView(QWidget* parent = nullptr);
   ~qSlicerEMTrustSceneView() override;
+
+  // Renders so far (at most one per dispatch that changed what it shows), for the benchmark.
+  std::uint64_t renders() const;
 
   // The model to show (nullptr: none). It must outlive the view, or be replaced first: the view
   // observes it and stops observing when replaced or destroyed.

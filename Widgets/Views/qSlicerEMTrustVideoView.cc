@@ -54,6 +54,7 @@ class qSlicerEMTrustVideoViewPrivate {
   std::shared_ptr<const NodeImage> latest;  // held until the next frame replaces it
   bool fresh = false;                       // latest is not in the picture yet
   quint64 shown = 0;
+  std::uint64_t renders = 0;
 };
 
 qSlicerEMTrustVideoViewPrivate::qSlicerEMTrustVideoViewPrivate(qSlicerEMTrustVideoView& view)
@@ -127,6 +128,7 @@ void qSlicerEMTrustVideoViewPrivate::ShowLatest() {
   actor->SetVisibility(shown > 0);
   noVideo->SetVisibility(shown == 0);
   window->Render();
+  ++renders;
 }
 
 // Texture rows run bottom-up, the frame's top-down: the rows go in reversed. Same size and
@@ -180,6 +182,8 @@ qSlicerEMTrustVideoView::qSlicerEMTrustVideoView(QWidget* parent)
     : QWidget(parent), d_ptr(new qSlicerEMTrustVideoViewPrivate(*this)) {}
 
 qSlicerEMTrustVideoView::~qSlicerEMTrustVideoView() = default;
+
+std::uint64_t qSlicerEMTrustVideoView::renders() const { return d_func()->renders; }
 
 void qSlicerEMTrustVideoView::setSceneModel(emtrust::SceneModel* model) {
   Q_D(qSlicerEMTrustVideoView);

@@ -2,6 +2,7 @@
 
 #include <QScopedPointer>
 #include <QWidget>
+#include <cstdint>
 
 namespace emtrust {
 class SceneModel;
@@ -18,6 +19,9 @@ class qSlicerEMTrustVideoView : public QWidget {
  public:
   explicit qSlicerEMTrustVideoView(QWidget* parent = nullptr);
   ~qSlicerEMTrustVideoView() override;
+
+  // Renders so far (at most one per dispatch that changed what it shows), for the benchmark.
+  std::uint64_t renders() const;
 
   // The model whose Overlay is shown (nullptr: none). It must outlive the view, or be replaced
   // first: the view observes it and stops observing when replaced or destroyed.
