@@ -1,6 +1,7 @@
 #include "Scene/SceneModel.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 
 #include "Core/Geometry/TransformName.h"
@@ -218,10 +219,16 @@ void SceneModel::CommitScalar(std::string_view name, NodeOrigin origin, double v
 
 void SceneModel::CommitState(const DistrustSample& sample, std::string_view reason, bool* wake) {
   Entry& entry = Find(scene::kStatus, NodeKind::kStatus, NodeOrigin::kOutput);
-  entry.node.state = sample.state;
+  DistrustSample shown = sample;
+  if (sample.state == TrustState::kCorrected) lastCorrection_s_ = sample.time_s;
+  if (sample.state == TrustState::kDistorted &&
+      std::abs(sample.time_s - lastCorrection_s_) <= scene::kCorrectionHold_s) {
+    shown.state = TrustState::kCorrected;
+  }
+  entry.node.state = shown.state;
   entry.node.reason.assign(reason);
-  entry.status = sample;
-  history_.Append(sample);
+  entry.status = shown;
+  history_.Append(shown);
   Touch(entry, sample.time_s, wake);
 }
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -24,6 +25,9 @@ inline constexpr const char* kRoot = "Tracker";          // the tracker frame, r
 inline constexpr const char* kStatus = "EMTrustStatus";  // the state node, named as its STRING
 inline constexpr const char* kTipTrueToTracker = "TipTrueToTracker";  // simulator truth
 inline constexpr const char* kTipError = "TipError_mm";  // |TipToTracker − truth|, simulator only
+// How long a vision-based correction keeps the state shown CORRECTED while the EM samples stay
+// DISTORTED: the corrections come per laparoscope frame (25 fps), the samples at 40 Hz.
+inline constexpr double kCorrectionHold_s = 0.2;
 }  // namespace scene
 
 // The host-neutral scene (ARCHITECTURE §3, Logic/Scene): the latest value of every published
@@ -39,6 +43,10 @@ inline constexpr const char* kTipError = "TipError_mm";  // |TipToTracker − tr
 //    thread's scalars with its state, so that one update's distrust and state go into the
 //    history together. Writes hold the model's lock for a copy; after the first value of each
 //    node nothing is allocated.
+//  - The state shown (`EMTrustStatus` and the history): each update's own, except that a DISTORTED
+//    sample within kCorrectionHold_s of a vision-based correction is shown CORRECTED, with its
+//    distrust, so that the indicator, the plot's band and the overlay's outline agree while the
+//    frames are being corrected (the OpenIGTLink status stream keeps each sample's own state).
 //  - Readers: the host reads on its own thread. DispatchChanges() calls the observers of every
 //    node changed since its last call, once each however often it changed (coalesced), and the
 //    history observers with every state update since (none lost within the history's length).
@@ -110,6 +118,7 @@ class SceneModel {
   std::map<std::string, std::size_t, std::less<>> index_;
   std::vector<std::size_t> dirty_;
   DistrustHistory history_;
+  double lastCorrection_s_ = -std::numeric_limits<double>::infinity();
   bool wakePending_ = false;
   std::function<void()> wake_;
 

@@ -132,6 +132,7 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
   QDockWidget* connection = Dock(this, "Connection", d->connection, Qt::RightDockWidgetArea);
   QDockWidget* settings = Dock(this, "Settings", d->settings, Qt::RightDockWidgetArea);
   QDockWidget* calibrationDock = Dock(this, "Calibration", d->calibration, Qt::RightDockWidgetArea);
+  resizeDocks({plot}, {200}, Qt::Vertical);  // room for the plot's ticks
   tabifyDockWidget(connection, settings);
   tabifyDockWidget(settings, calibrationDock);
   connection->raise();

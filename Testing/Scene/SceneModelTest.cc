@@ -176,6 +176,29 @@ TEST(SceneModel, TheHistoryKeepsEveryUpdateWithItsOwnThreadsValues) {
   EXPECT_EQ(model.Node("TipError_mm")->origin, NodeOrigin::kTruth);
 }
 
+TEST(SceneModel, ADistortedSampleJustAfterAVisionCorrectionIsShownCorrected) {
+  SceneModel model;
+  const auto tracking = model.NewWriter();
+  const auto images = model.NewWriter();
+  images->SetState(TrustState::kCorrected, "", 10.0);
+  tracking->SetScalar("Distrust", 9.0, 10.1);
+  tracking->SetState(TrustState::kDistorted, "", 10.1);
+  EXPECT_EQ(model.Node("EMTrustStatus")->state, TrustState::kCorrected);
+  tracking->SetState(TrustState::kOk, "", 10.15);  // an OK sample is OK whatever came before
+  EXPECT_EQ(model.Node("EMTrustStatus")->state, TrustState::kOk);
+  tracking->SetState(TrustState::kDistorted, "", 10.2);
+  EXPECT_EQ(model.Node("EMTrustStatus")->state, TrustState::kCorrected);
+  tracking->SetState(TrustState::kDistorted, "", 10.21);  // beyond the hold
+  EXPECT_EQ(model.Node("EMTrustStatus")->state, TrustState::kDistorted);
+  std::uint64_t cursor = 0;
+  std::vector<DistrustSample> history;
+  model.ReadHistory(&cursor, &history);
+  ASSERT_EQ(history.size(), 5u);
+  EXPECT_EQ(history[1].state, TrustState::kCorrected);
+  EXPECT_DOUBLE_EQ(history[1].distrust, 9.0);  // the sample's own values
+  EXPECT_EQ(history[4].state, TrustState::kDistorted);
+}
+
 TEST(SceneModel, AHistoryReaderThatFallsBehindTheRingIsToldHowManyItLost) {
   DistrustHistory history(8);
   for (int i = 0; i < 20; ++i) history.Append({double(i), TrustState::kOk});
