@@ -43,34 +43,28 @@ class LinkReport {
       std::fprintf(stderr, "emtrust run: upstream %s\n",
                    connected ? "connected" : ("lost (" + now.lastError + ")").c_str());
     }
-    if (now.droppedMessages > last_.droppedMessages) {
-      std::fprintf(stderr, "emtrust run: %llu upstream messages dropped (processing behind)\n",
-                   static_cast<unsigned long long>(now.droppedMessages - last_.droppedMessages));
-    }
-    if (now.decodeErrors > last_.decodeErrors) {
-      std::fprintf(stderr, "emtrust run: %llu upstream messages skipped; last: %s\n",
-                   static_cast<unsigned long long>(now.decodeErrors - last_.decodeErrors),
-                   now.lastError.c_str());
-    }
-    if (now.downstreamDropped > last_.downstreamDropped) {
-      std::fprintf(
-          stderr, "emtrust run: %llu messages dropped for slow downstream clients\n",
-          static_cast<unsigned long long>(now.downstreamDropped - last_.downstreamDropped));
-    }
-    if (now.recordDropped > last_.recordDropped) {
-      std::fprintf(stderr, "emtrust run: %llu messages not recorded (the disk is behind)\n",
-                   static_cast<unsigned long long>(now.recordDropped - last_.recordDropped));
-    }
-    if (now.pipelineErrors > last_.pipelineErrors) {
-      std::fprintf(stderr, "emtrust run: %llu messages skipped in processing; last: %s\n",
-                   static_cast<unsigned long long>(now.pipelineErrors - last_.pipelineErrors),
-                   now.lastPipelineError.c_str());
-    }
+    Grown(now.droppedMessages, last_.droppedMessages,
+          "upstream messages dropped (processing behind)");
+    Grown(now.decodeErrors, last_.decodeErrors, "upstream messages skipped", now.lastError);
+    Grown(now.downstreamDropped, last_.downstreamDropped,
+          "messages dropped for slow downstream clients");
+    Grown(now.recordDropped, last_.recordDropped, "messages not recorded (the disk is behind)");
+    Grown(now.pipelineErrors, last_.pipelineErrors, "messages skipped in processing",
+          now.lastPipelineError);
     connected_ = connected;
     last_ = now;
   }
 
  private:
+  // "emtrust run: N WHAT[; last: WHY]" when a counter grew since the last report.
+  static void Grown(std::uint64_t now, std::uint64_t before, const char* what,
+                    const std::string& why = "") {
+    if (now <= before) return;
+    std::fprintf(stderr, "emtrust run: %llu %s%s%s\n",
+                 static_cast<unsigned long long>(now - before), what,
+                 why.empty() ? "" : "; last: ", why.c_str());
+  }
+
   bool connected_ = false;
   SessionStatus last_;
 };

@@ -33,11 +33,7 @@ template <typename Ours, typename Baseline>
 void AgainstBaseline(benchmark::State& state, const char* counter, std::size_t bytes,
                      const Ours& ours, const Baseline& baseline) {
   const double baseline_s = benchmarks::SecondsPerCall(baseline, 0.2);
-  const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) ours();
-  const double ours_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
-      double(state.iterations());
+  const double ours_s = benchmarks::SecondsPerIteration(state, ours);
   state.counters[counter] = ours_s / baseline_s;
   state.counters["baseline_ms"] = baseline_s * 1e3;
   state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(bytes));

@@ -138,11 +138,7 @@ void BM_PipelinePerTrackingSampleWithUi(benchmark::State& state) {
   OnlinePipeline pipeline(rig.settings, writer.get());
   SampleFeed feed(rig, &pipeline);
   UiReader ui(&model);
-  const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) feed.Next();
-  const double withUi_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
-      double(state.iterations());
+  const double withUi_s = benchmarks::SecondsPerIteration(state, [&] { feed.Next(); });
   ui.Stop();
   state.SetItemsProcessed(state.iterations());
   state.counters["ratio_to_without_ui"] = withUi_s / bare_s;

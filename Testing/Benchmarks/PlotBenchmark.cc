@@ -58,11 +58,7 @@ template <typename Ours, typename Baseline>
 void AgainstFullRedraw(benchmark::State& state, const char* counter, const Ours& ours,
                        const Baseline& baseline) {
   const double baseline_s = benchmarks::SecondsPerCall(baseline, 0.3);
-  const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) ours();
-  const double ours_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
-      double(state.iterations());
+  const double ours_s = benchmarks::SecondsPerIteration(state, ours);
   state.counters[counter] = ours_s / baseline_s;
   state.counters["full_redraw_us"] = baseline_s * 1e6;
 }

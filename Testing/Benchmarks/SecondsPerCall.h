@@ -1,5 +1,7 @@
 #pragma once
 
+#include <benchmark/benchmark.h>
+
 #include <chrono>
 
 namespace emtrust::benchmarks {
@@ -19,6 +21,16 @@ double SecondsPerCall(const Run& run, double minimum_s) {
     elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   }
   return elapsed_s / calls;
+}
+
+// Mean wall seconds per iteration of `run` in the case's own loop, for the ratio to a baseline
+// timed beside it with SecondsPerCall.
+template <typename Run>
+double SecondsPerIteration(benchmark::State& state, const Run& run) {
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) run();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+         double(state.iterations());
 }
 
 }  // namespace emtrust::benchmarks

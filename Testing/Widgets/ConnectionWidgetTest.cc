@@ -22,17 +22,11 @@
 namespace emtrust {
 namespace {
 
+using testing::Find;
 using testing::Grab;
 using testing::SaveScreenshot;
 using testing::UpstreamRig;
 using testing::WaitUntil;
-
-template <typename Control>
-Control* Find(qSlicerEMTrustConnectionWidget& widget, const char* name) {
-  Control* control = widget.findChild<Control*>(name);
-  EXPECT_NE(control, nullptr) << name;
-  return control;
-}
 
 QString Text(qSlicerEMTrustConnectionWidget& widget, const char* label) {
   return Find<QLabel>(widget, label)->text();

@@ -18,17 +18,11 @@
 namespace emtrust {
 namespace {
 
+using testing::Find;
 using testing::Grab;
 using testing::SaveScreenshot;
 using testing::UpstreamRig;
 using testing::WaitUntil;
-
-template <typename Control>
-Control* Find(qSlicerEMTrustSettingsWidget& widget, const char* name) {
-  Control* control = widget.findChild<Control*>(name);
-  EXPECT_NE(control, nullptr) << name;
-  return control;
-}
 
 TEST(SettingsWidget, AloneItShowsTheDefaultsDisabled) {
   qSlicerEMTrustSettingsWidget widget;

@@ -1,15 +1,25 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <QColor>
 #include <QImage>
 #include <QRect>
 #include <QString>
+#include <QWidget>
 
 #include "Core/Tracking/TrustState.h"
 
-class QWidget;
-
 namespace emtrust::testing {
+
+// The child control of `widget` named `name` (its objectName, as the form names it), failing the
+// test when there is none.
+template <typename Control>
+Control* Find(QWidget& widget, const char* name) {
+  Control* control = widget.findChild<Control*>(name);
+  EXPECT_NE(control, nullptr) << name;
+  return control;
+}
 
 // The widget as it is on screen (shown, laid out, painted), one RGB32 pixel per widget pixel.
 QImage Grab(QWidget& widget);
