@@ -25,7 +25,8 @@ using Process = testing::ChildProcess;
 struct Measurement {
   Percentiles tracking;
   Percentiles video;
-  std::string bridgeDrops;  // the first line of run's standard error that reports drops
+  std::size_t superseded = 0;  // frames the bridge did not draw: a newer one was waiting
+  std::string bridgeDrops;     // the first line of run's standard error that reports drops
 };
 
 // Waits, bounded, until the bridge's server has taken our client: its UNKNOWN statuses (no
@@ -56,13 +57,14 @@ Measurement Measure(const Schedule& schedule, bool throughBridge) {
   if (bridge) RequireBridgeServes(collector);
   UpstreamSender sender(BridgeSetup::Get().rig(), schedule);
   const std::vector<Clock::time_point> sent = SendPaced(schedule, sender, *upstream);
-  collector.WaitMatched(
+  collector.WaitAnswered(
       CountedEvents(schedule, EventKind::kTracking) + CountedEvents(schedule, EventKind::kVideo),
       std::chrono::seconds(5));
   collector.Stop();
   Measurement m;
   m.tracking = LatencyOf(schedule, EventKind::kTracking, sent, collector.arrivals());
   m.video = LatencyOf(schedule, EventKind::kVideo, sent, collector.arrivals());
+  m.superseded = collector.superseded();
   if (bridge) m.bridgeDrops = FirstDropReport(*bridge);
   return m;
 }
@@ -108,15 +110,30 @@ BENCHMARK(BM_TrackingLatency)->Iterations(1)->Unit(benchmark::kMillisecond)->Use
 
 // Video at Args' size and frame rate with B-scans at 30 Hz and tracking at 250 Hz: the frames'
 // latency, and the tracking's among the frames. 1080p at 10 fps as well, a rate below
-// saturation for machines slower than this one.
+// saturation for machines slower than this one. The tracking's second baseline, in the same
+// run: the same samples through the bridge without the images (`tracking_vs_alone_*`), which the
+// video should not slow.
 void BM_VideoLatency(benchmark::State& state) {
   const VideoStream video{int(state.range(0)), int(state.range(1)), double(state.range(2))};
   // 250 frames after the warm-up
-  const Schedule schedule = RealTimeSchedule(0.4 + 250 / video.framesPerSecond, video);
-  Measurement direct, bridge;
+  const double duration_s = 0.4 + 250 / video.framesPerSecond;
+  const Schedule schedule = RealTimeSchedule(duration_s, video);
+  Measurement direct, bridge, alone;
   if (!MeasureBoth(state, schedule, &direct, &bridge)) return;
+  try {
+    alone = Measure(RealTimeSchedule(duration_s), true);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
   ReportLatency(state, "video", bridge.video, direct.video);
   ReportLatency(state, "tracking", bridge.tracking, direct.tracking);
+  benchmark::UserCounters& c = state.counters;
+  c["tracking_vs_alone_p50_ratio"] = bridge.tracking.p50_us / alone.tracking.p50_us;
+  c["tracking_vs_alone_p99_ratio"] = bridge.tracking.p99_us / alone.tracking.p99_us;
+  c["tracking_alone_p50_us"] = alone.tracking.p50_us;
+  c["tracking_alone_p99_us"] = alone.tracking.p99_us;
+  c["video_bridge_superseded"] = double(bridge.superseded);
 }
 BENCHMARK(BM_VideoLatency)
     ->Args({720, 576, 25})
@@ -146,6 +163,7 @@ struct Growth {
   double end_kB = 0.0;
   double samples_per_s = 0.0;  // after the warm-up
   std::size_t dropped = 0;
+  std::size_t superseded = 0;  // frames answered by a newer frame's Overlay
   std::string bridgeDrops;
 };
 
@@ -168,22 +186,23 @@ Growth MeasureGrowth(const Schedule& schedule) {
   Clock::time_point warmAt;
   for (std::size_t i = 0; i < schedule.events.size(); ++i) {
     if (i == warmEnd) {
-      Require(collector.WaitMatched(sentResults, bound), "results lost in the warm-up");
+      Require(collector.WaitAnswered(sentResults, bound), "results lost in the warm-up");
       growth.warm_kB = ResidentKilobytes(bridge->pid());
       warmAt = Clock::now();
     }
-    Require(collector.WaitMatched(sentResults - std::min(sentResults, kWindow), bound),
+    Require(collector.WaitAnswered(sentResults - std::min(sentResults, kWindow), bound),
             "the bridge stopped returning results");
     sender.Send(i, *upstream);
     const EventKind kind = schedule.events[i].kind;
     if (kind != EventKind::kBScan) ++sentResults;
     if (kind == EventKind::kTracking && i >= warmEnd) ++samplesAfterWarmup;
   }
-  collector.WaitMatched(sentResults, bound);
+  collector.WaitAnswered(sentResults, bound);
   const std::chrono::duration<double> elapsed = Clock::now() - warmAt;
   growth.end_kB = ResidentKilobytes(bridge->pid());
   growth.samples_per_s = samplesAfterWarmup / elapsed.count();
-  growth.dropped = sentResults - collector.matched();
+  growth.dropped = sentResults - collector.answered();
+  growth.superseded = collector.superseded();
   collector.Stop();
   growth.bridgeDrops = FirstDropReport(*bridge);
   return growth;
@@ -209,6 +228,7 @@ void BM_MemoryGrowthLongRun(benchmark::State& state) {
   c["growth_per_100k_samples_kB"] = growth_kB / (0.9 * 200000 / 1e5);
   c["samples_per_s"] = growth.samples_per_s;
   c["dropped"] = double(growth.dropped);
+  c["superseded_frames"] = double(growth.superseded);
   c["bridge_reported_drops"] = !growth.bridgeDrops.empty();
   state.SetLabel(growth.bridgeDrops);
 }

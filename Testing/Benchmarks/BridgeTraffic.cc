@@ -104,6 +104,7 @@ ResultCollector::ResultCollector(std::uint16_t port, ResultNames names, const Sc
   for (std::size_t i = 0; i < schedule.events.size(); ++i) {
     if (!Counted(schedule, i)) continue;
     eventOfStamp_us_[StampKey_us(kEpoch_s + schedule.events[i].time_s)] = i;
+    if (schedule.events[i].kind == EventKind::kVideo) frameEvents_.push_back(i);
   }
   client_.Start();
   thread_ = std::thread([this] { Run(); });
@@ -128,11 +129,18 @@ void ResultCollector::Note(const Message& message, Clock::time_point at) {
   if (found == eventOfStamp_us_.end() || arrivals_[found->second] != Clock::time_point{}) return;
   arrivals_[found->second] = at;
   ++matched_;
+  if (image) PassOverFramesBefore(found->second);
 }
 
-bool ResultCollector::WaitMatched(std::size_t count, Clock::duration timeout) const {
+void ResultCollector::PassOverFramesBefore(std::size_t event) {
+  for (; nextFrame_ < frameEvents_.size() && frameEvents_[nextFrame_] <= event; ++nextFrame_) {
+    if (arrivals_[frameEvents_[nextFrame_]] == Clock::time_point{}) ++superseded_;
+  }
+}
+
+bool ResultCollector::WaitAnswered(std::size_t count, Clock::duration timeout) const {
   const auto deadline = Clock::now() + timeout;
-  while (matched_ < count) {
+  while (answered() < count) {
     if (Clock::now() > deadline) return false;
     std::this_thread::sleep_for(std::chrono::microseconds(50));
   }

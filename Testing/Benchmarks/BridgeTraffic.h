@@ -91,8 +91,13 @@ class ResultCollector {
 
   bool WaitConnected() const { return client_.WaitConnected(std::chrono::seconds(20)); }
   std::size_t matched() const { return matched_; }
-  // Waits, bounded by `timeout`, until `count` results have arrived; whether they did.
-  bool WaitMatched(std::size_t count, Clock::duration timeout) const;
+  // Video frames whose Overlay will never come: a later frame's came first. The bridge draws only
+  // the newest of the frames queued while it drew the last one, and keeps their order.
+  std::size_t superseded() const { return superseded_; }
+  // Events answered: by their result, or, for a frame, by a newer frame's.
+  std::size_t answered() const { return matched_ + superseded_; }
+  // Waits, bounded by `timeout`, until `count` events have been answered; whether they were.
+  bool WaitAnswered(std::size_t count, Clock::duration timeout) const;
   // Joins the thread; arrivals() is complete after it.
   void Stop();
   // Per event; Clock::time_point{} for a result that never arrived.
@@ -102,12 +107,16 @@ class ResultCollector {
  private:
   void Run();
   void Note(const Message& message, Clock::time_point at);
+  void PassOverFramesBefore(std::size_t event);
 
   ResultNames names_;
   std::unordered_map<long long, std::size_t> eventOfStamp_us_;
   std::vector<Clock::time_point> arrivals_;
+  std::vector<std::size_t> frameEvents_;  // the counted video events, in order
+  std::size_t nextFrame_ = 0;             // in frameEvents_: the first not yet passed over
   IgtlClient client_;
   std::atomic<std::size_t> matched_{0};
+  std::atomic<std::size_t> superseded_{0};
   std::atomic<bool> stopping_{false};
   std::thread thread_;
 };
