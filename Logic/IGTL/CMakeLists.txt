@@ -5,6 +5,7 @@ emtrust_add_library(emtrust_igtl
   SOURCES
     BufferPool.cc
     Crc64.cc
+    Crc64Folding.cc
     DecodeError.cc
     HostPort.cc
     IgtlClient.cc

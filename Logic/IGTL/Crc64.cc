@@ -5,8 +5,6 @@
 namespace emtrust {
 namespace {
 
-constexpr std::uint64_t kPolynomial = 0x42F0E1EBA9EA3693ull;
-
 // table[0][b]: the CRC register after shifting byte b through it from the top; table[k][b]: the
 // same followed by k zero bytes, so that eight bytes can be folded in with eight look-ups.
 using Tables = std::array<std::array<std::uint64_t, 256>, 8>;
@@ -16,7 +14,7 @@ Tables MakeTables() {
   for (std::uint64_t b = 0; b < 256; ++b) {
     std::uint64_t crc = b << 56;
     for (int bit = 0; bit < 8; ++bit) {
-      crc = (crc & (1ull << 63)) != 0 ? (crc << 1) ^ kPolynomial : crc << 1;
+      crc = (crc & (1ull << 63)) != 0 ? (crc << 1) ^ kCrc64Polynomial : crc << 1;
     }
     table[0][b] = crc;
   }
@@ -42,7 +40,7 @@ std::uint64_t BigEndian64(const std::uint8_t* p) {
 
 }  // namespace
 
-std::uint64_t Crc64(const std::uint8_t* data, std::size_t size, std::uint64_t crc) {
+std::uint64_t Crc64BySlicing(const std::uint8_t* data, std::size_t size, std::uint64_t crc) {
   const Tables& t = CrcTables();
   for (; size >= 8; size -= 8, data += 8) {
     const std::uint64_t x = crc ^ BigEndian64(data);
@@ -51,6 +49,11 @@ std::uint64_t Crc64(const std::uint8_t* data, std::size_t size, std::uint64_t cr
   }
   for (; size > 0; --size, ++data) crc = (crc << 8) ^ t[0][(crc >> 56) ^ *data];
   return crc;
+}
+
+std::uint64_t Crc64(const std::uint8_t* data, std::size_t size, std::uint64_t crc) {
+  static const bool folding = Crc64ByFoldingAvailable();
+  return folding ? Crc64ByFolding(data, size, crc) : Crc64BySlicing(data, size, crc);
 }
 
 }  // namespace emtrust

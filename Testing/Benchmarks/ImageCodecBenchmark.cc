@@ -1,7 +1,7 @@
 // The IMAGE codec on laparoscope frames (RGB, 720x576 and 1920x1080), which the bridge decodes
 // and encodes 25 times a second each. Baselines, measured in the same run on the same frame:
 // OpenIGTLink's igtl::ImageMessage packing and unpacking it (with its CRC), and the library's
-// byte-wise crc64 for the sum alone.
+// byte-wise crc64 and our slicing-by-eight for the sum alone.
 #include <benchmark/benchmark.h>
 #include <igtl_util.h>
 
@@ -43,6 +43,8 @@ void AgainstBaseline(benchmark::State& state, const char* counter, std::size_t b
   state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(bytes));
 }
 
+// Crc64 as the codec calls it (folding where the processor can, else slicing), against the
+// library's crc64 and, in the same run, the slicing way alone (`vs_slicing`).
 void BM_Crc64(benchmark::State& state) {
   ImageMessage image = Frame(int(state.range(0)), int(state.range(1)));
   std::uint8_t* data = image.pixels.data();
@@ -50,6 +52,12 @@ void BM_Crc64(benchmark::State& state) {
   AgainstBaseline(
       state, "vs_igtl_crc64", size, [&] { benchmark::DoNotOptimize(Crc64(data, size)); },
       [&] { benchmark::DoNotOptimize(crc64(data, size, 0)); });
+  const double slicing_s = benchmarks::SecondsPerCall(
+      [&] { benchmark::DoNotOptimize(Crc64BySlicing(data, size)); }, 0.2);
+  const double ours_s = state.counters["vs_igtl_crc64"] * state.counters["baseline_ms"] * 1e-3;
+  state.counters["vs_slicing"] = ours_s / slicing_s;
+  state.counters["slicing_ms"] = slicing_s * 1e3;
+  state.counters["folding"] = Crc64ByFoldingAvailable();
 }
 
 // Into a reused buffer, as the bridge sends its frames (IgtlSceneSink): a fresh 6 MB buffer per

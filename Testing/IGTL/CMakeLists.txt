@@ -7,7 +7,7 @@ emtrust_add_library(emtrust_igtl_library_image
 target_include_directories(emtrust_igtl_library_image PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 emtrust_add_test(emtrust_igtl_codec_test
-  SOURCES CodecTest.cc ImageWireTest.cc
+  SOURCES CodecTest.cc Crc64Test.cc ImageWireTest.cc
   DEPENDS emtrust_igtl emtrust_igtl_library_image emtrust::OpenIGTLink)
 
 emtrust_add_test(emtrust_igtl_network_test

@@ -1,12 +1,10 @@
 // The IMAGE codec lays out its bytes with OpenIGTLink's C layer and its own CRC (ImageCodec.cc);
-// here both are held to the library's C++ message class and byte-wise crc64.
+// here they are held to the library's C++ message class (the CRC alone: Crc64Test.cc).
 #include <gtest/gtest.h>
-#include <igtl_util.h>
 
 #include <random>
 
 #include "IGTL/BufferPool.h"
-#include "IGTL/Crc64.h"
 #include "IGTL/MessageCodec.h"
 #include "LibraryImage.h"
 
@@ -20,25 +18,6 @@ Bytes RandomBytes(std::size_t size, std::mt19937_64& random) {
   Bytes bytes(size);
   for (std::uint8_t& b : bytes) b = static_cast<std::uint8_t>(random());
   return bytes;
-}
-
-TEST(Crc64, EqualsTheLibrarysCrcForEveryLengthAndStart) {
-  std::mt19937_64 random(5);
-  for (std::size_t size : {0, 1, 7, 8, 9, 15, 16, 17, 63, 64, 65, 1000, 1 << 20}) {
-    Bytes bytes = RandomBytes(size, random);
-    const std::uint64_t start = random();
-    EXPECT_EQ(Crc64(bytes.data(), size, start), crc64(bytes.data(), size, start)) << size;
-  }
-}
-
-TEST(Crc64, SplitAnywhereItContinuesTheSameSum) {
-  std::mt19937_64 random(6);
-  const Bytes bytes = RandomBytes(1237, random);
-  const std::uint64_t whole = Crc64(bytes.data(), bytes.size());
-  for (std::size_t split : {0, 1, 8, 13, 600, 1237}) {
-    const std::uint64_t first = Crc64(bytes.data(), split);
-    EXPECT_EQ(Crc64(bytes.data() + split, bytes.size() - split, first), whole) << split;
-  }
 }
 
 ImageMessage RandomImage(PixelFormat format, int width, int height, std::mt19937_64& random) {
