@@ -7,6 +7,18 @@ std::shared_ptr<BufferPool> BufferPool::Create(std::size_t maxKept) {
 }
 
 std::shared_ptr<Bytes> BufferPool::Take() {
+  std::shared_ptr<Bytes> buffer = TakeAsItWas();
+  buffer->clear();
+  return buffer;
+}
+
+std::shared_ptr<Bytes> BufferPool::TakeSized(std::size_t size) {
+  std::shared_ptr<Bytes> buffer = TakeAsItWas();
+  buffer->resize(size);
+  return buffer;
+}
+
+std::shared_ptr<Bytes> BufferPool::TakeAsItWas() {
   std::unique_ptr<Bytes> buffer;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -16,7 +28,6 @@ std::shared_ptr<Bytes> BufferPool::Take() {
     }
   }
   if (!buffer) buffer = std::make_unique<Bytes>();
-  buffer->clear();
   std::weak_ptr<BufferPool> pool = weak_from_this();
   return std::shared_ptr<Bytes>(buffer.release(), [pool](Bytes* released) {
     if (const std::shared_ptr<BufferPool> owner = pool.lock()) {

@@ -9,8 +9,11 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <unordered_map>
+#include <variant>
 
 #include "IGTL/MessageCodec.h"
+#include "IGTL/MessageFramer.h"
 
 namespace emtrust {
 
@@ -18,6 +21,10 @@ struct IgtlClientOptions {
   std::string host = "127.0.0.1";
   std::uint16_t port = kDefaultIgtlPort;
   std::size_t maxQueued = 1024;  // decoded messages; beyond it the oldest is dropped
+  // Messages from this size on (header and body: a B-scan, a video frame) are decoded on a thread
+  // of their own, so that the small ones behind them in the stream are queued at once.
+  std::size_t decodeAsideBytes = 64 * 1024;
+  std::size_t maxAside = 16;  // messages waiting for that thread; beyond it the oldest is dropped
   DecodeLimits limits;
   std::chrono::milliseconds connectTimeout{1000};
   std::chrono::milliseconds firstRetryDelay{50};  // doubles after each failed attempt...
@@ -34,8 +41,14 @@ struct IgtlClientStats {
 };
 
 // An OpenIGTLink client (as Slicer's OpenIGTLinkIF connects to PlusServer). Its receive thread
-// only decodes into a bounded queue that the host's thread drains; when the server goes away it
-// reconnects with exponential backoff until stopped.
+// cuts the stream into messages and decodes the small ones into a bounded queue that the host's
+// thread drains; large ones (decodeAsideBytes) are received into buffers of their own and
+// decoded, CRC included, on a second thread. When the server goes away it reconnects with
+// exponential backoff until stopped.
+//
+// Order: the messages of one device (one device name) are popped in the order they were sent,
+// whatever their sizes. Across devices a small message may overtake a large one sent before it:
+// a TRANSFORM right behind a 6 MB IMAGE is popped while that image is still being checked.
 class IgtlClient {
  public:
   explicit IgtlClient(IgtlClientOptions options);
@@ -53,18 +66,37 @@ class IgtlClient {
   bool WaitConnected(std::chrono::milliseconds timeout) const;
 
  private:
+  using Framed = std::variant<DecodeResult, UndecodedMessage>;
+  // A message for the second thread: a large one to decode, or one of a device that has a large
+  // one there (to follow it).
+  struct Aside {
+    std::string deviceName;
+    Framed framed;
+  };
+
   void Run();
   void ReadUntilClosed(int fd);
+  void Route(Framed framed);
+  void PutAside(Aside aside);
+  void DecodeAside();
   void Push(DecodeResult result);
   void SetConnected(bool connected);
 
   IgtlClientOptions options_;
+  std::shared_ptr<BufferPool> largeBuffers_;
   std::atomic<bool> stopping_{false};
   std::thread thread_;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   std::deque<Message> queue_;
   IgtlClientStats stats_;
+
+  std::thread decoder_;
+  std::mutex asideMutex_;  // never held with mutex_
+  std::condition_variable asideChanged_;
+  std::deque<Aside> aside_;
+  // Messages per device in aside_ or being decoded; only the receive thread adds to it.
+  std::unordered_map<std::string, int> asideOfDevice_;
 };
 
 }  // namespace emtrust

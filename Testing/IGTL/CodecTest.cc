@@ -3,6 +3,7 @@
 #include <igtl_image.h>
 #include <igtl_util.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -307,6 +308,76 @@ TEST(IgtlCodec, FramerStopsAtGarbage) {
   EXPECT_EQ(result->error().kind, DecodeErrorKind::kBadHeader);
   EXPECT_TRUE(framer.Broken());
   EXPECT_FALSE(framer.Next().has_value());
+}
+
+// A transform, a 100×100 B-scan and another transform, as one stream.
+Bytes StreamWithAnImageBetweenTwoTransforms(Bytes* image) {
+  ImageMessage bscan = SampleImage(PixelFormat::kGray8);
+  bscan.width = bscan.height = 100;
+  bscan.pixels.assign(100 * 100, 0);
+  for (std::size_t i = 0; i < bscan.pixels.size(); ++i) bscan.pixels[i] = std::uint8_t(i % 251);
+  *image = Encode(bscan);
+  Bytes stream = Encode(SampleTransform());
+  stream.insert(stream.end(), image->begin(), image->end());
+  const Bytes second = Encode(SampleTransform());
+  stream.insert(stream.end(), second.begin(), second.end());
+  return stream;
+}
+
+// Received straight into the framer `chunk` bytes at a time, as IgtlClient receives.
+std::vector<std::variant<DecodeResult, UndecodedMessage>> ReceivedInChunks(MessageFramer& framer,
+                                                                           const Bytes& stream,
+                                                                           std::size_t chunk) {
+  std::vector<std::variant<DecodeResult, UndecodedMessage>> out;
+  for (std::size_t at = 0; at < stream.size();) {
+    std::size_t room = 0;
+    std::uint8_t* into = framer.ReceiveBuffer(&room);
+    EXPECT_GT(room, 0u);
+    const std::size_t n = std::min({room, chunk, stream.size() - at});
+    std::memcpy(into, stream.data() + at, n);
+    framer.Commit(n);
+    at += n;
+    while (auto framed = framer.NextFramed()) out.push_back(std::move(*framed));
+  }
+  return out;
+}
+
+TEST(IgtlCodec, FramerReceivesALargeMessageIntoABufferOfItsOwnAndHandsItOverUndecoded) {
+  Bytes image;
+  const Bytes stream = StreamWithAnImageBetweenTwoTransforms(&image);
+  for (const std::size_t chunk :
+       {std::size_t{1}, std::size_t{61}, std::size_t{777}, stream.size()}) {
+    MessageFramer framer({}, 5000, BufferPool::Create());
+    const auto framed = ReceivedInChunks(framer, stream, chunk);
+    ASSERT_EQ(framed.size(), 3u) << chunk;
+    EXPECT_TRUE(std::get<DecodeResult>(framed[0]).ok());
+    // Exactly the image's bytes: none of the next message was received into its buffer.
+    EXPECT_EQ(*std::get<UndecodedMessage>(framed[1]), image) << chunk;
+    EXPECT_NEAR(DecodedAs<TransformMessage>(std::get<DecodeResult>(framed[2])).timestamp_s, 1234.5,
+                1e-6);
+    EXPECT_EQ(framer.PendingBytes(), 0u);
+  }
+}
+
+TEST(IgtlCodec, FramerDecodesTheSameWhetherOrNotLargeMessagesGetTheirOwnBuffer) {
+  Bytes image;
+  const Bytes stream = StreamWithAnImageBetweenTwoTransforms(&image);
+  MessageFramer plain;
+  MessageFramer owning({}, 100);
+  std::vector<Message> fromPlain, fromOwning;
+  for (std::size_t at = 0; at < stream.size(); at += 1000) {
+    const std::size_t n = std::min<std::size_t>(1000, stream.size() - at);
+    plain.Append(stream.data() + at, n);
+    owning.Append(stream.data() + at, n);
+    while (auto result = plain.Next()) fromPlain.push_back(result->message());
+    while (auto result = owning.Next()) fromOwning.push_back(result->message());
+  }
+  ASSERT_EQ(fromPlain.size(), 3u);
+  ASSERT_EQ(fromOwning.size(), 3u);
+  EXPECT_EQ(std::get<ImageMessage>(fromOwning[1]).pixels,
+            std::get<ImageMessage>(fromPlain[1]).pixels);
+  EXPECT_EQ(std::get<ImageMessage>(fromOwning[1]).width, 100);
+  EXPECT_EQ(std::get<TransformMessage>(fromOwning[2]).deviceName, "ProbeToTracker");
 }
 
 }  // namespace

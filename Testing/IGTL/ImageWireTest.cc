@@ -2,6 +2,7 @@
 // here they are held to the library's C++ message class (the CRC alone: Crc64Test.cc).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "IGTL/BufferPool.h"
@@ -72,6 +73,19 @@ TEST(BufferPool, AReleasedBufferIsTakenAgainWithItsCapacity) {
   EXPECT_TRUE(again->empty());
   EXPECT_GE(again->capacity(), std::size_t(1) << 20);
   EXPECT_EQ(again->data(), data);
+}
+
+// Received into, a frame-sized buffer taken again at the same size is not zero-filled again (6 MB
+// of memset per 1080p frame); only what it grows by is.
+TEST(BufferPool, ABufferTakenSizedKeepsItsEarlierBytesAndZeroesItsGrowth) {
+  const std::shared_ptr<BufferPool> pool = BufferPool::Create(1);
+  std::shared_ptr<Bytes> first = pool->TakeSized(1000);
+  ASSERT_EQ(first->size(), 1000u);
+  std::fill(first->begin(), first->end(), std::uint8_t{7});
+  first.reset();
+  const std::shared_ptr<Bytes> again = pool->TakeSized(1500);
+  EXPECT_EQ(std::count(again->begin(), again->begin() + 1000, 7), 1000) << "not zeroed again";
+  EXPECT_EQ(std::count(again->begin() + 1000, again->end(), 0), 500) << "its growth is";
 }
 
 // A buffer in a server's queue must not keep its pool (and the sink that owns it) alive; released

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -155,6 +156,72 @@ TEST(IgtlServerClient, TenClientsKeepUpWith250HzTrackingAnd25FpsVideo) {
     EXPECT_EQ(clients[c]->stats().droppedMessages, 0u) << "client " << c;
   }
   EXPECT_EQ(server.stats().droppedMessages, 0u);
+}
+
+// Large messages are decoded on the client's second thread, small ones at once, but a device's
+// messages keep their order: each 120 kB frame is followed by a STRING of the same device, which
+// must not overtake it, and by a transform of another device, which may.
+TEST(IgtlServerClient, MessagesOfOneDeviceStayInOrderWhateverTheirSizes) {
+  constexpr int kRounds = 60;
+  IgtlServer server(AnyPort(4096));
+  server.Start();
+  IgtlClient client(ClientOf(server));
+  client.Start();
+  ASSERT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 1; }, kWait));
+  for (int i = 0; i < kRounds; ++i) {
+    server.Broadcast(Frame(400, 300, i));
+    server.Broadcast(StringMessage{"Image_Reference", 3000.0 + i, std::to_string(i)});
+    server.Broadcast(Numbered(i));
+  }
+  std::vector<std::string> imageDevice;  // "image i" and "text i" as popped
+  std::vector<int> transforms;
+  for (int popped = 0; popped < 3 * kRounds; ++popped) {
+    const auto message = client.Pop(kWait);
+    ASSERT_TRUE(message.has_value()) << popped << " popped";
+    if (const auto* image = std::get_if<ImageMessage>(&*message)) {
+      imageDevice.push_back("image " + std::to_string(image->pixels[0]));
+    } else if (const auto* text = std::get_if<StringMessage>(&*message)) {
+      imageDevice.push_back("text " + text->text);
+    } else {
+      transforms.push_back(
+          int(std::lround(std::get<TransformMessage>(*message).transform.translation().x())));
+    }
+  }
+  std::vector<std::string> sent;
+  std::vector<int> numbers;
+  for (int i = 0; i < kRounds; ++i) {
+    sent.push_back("image " + std::to_string(i));
+    sent.push_back("text " + std::to_string(i));
+    numbers.push_back(i);
+  }
+  EXPECT_EQ(imageDevice, sent);
+  EXPECT_EQ(transforms, numbers);
+  EXPECT_EQ(client.stats().droppedMessages, 0u);
+}
+
+// A frame that fails its CRC on the decoding thread is counted, and the stream goes on.
+TEST(IgtlServerClient, ALargeMessageFailingItsCrcIsCountedAndWhatFollowsArrives) {
+  IgtlServer server(AnyPort(64));
+  server.Start();
+  IgtlClient client(ClientOf(server));
+  client.Start();
+  ASSERT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 1; }, kWait));
+  auto corrupt = std::make_shared<Bytes>(Encode(Frame(400, 300, 1)));
+  corrupt->back() ^= 0x40;
+  server.Broadcast(corrupt);
+  server.Broadcast(Frame(400, 300, 2));
+  server.Broadcast(Numbered(3));
+  std::vector<int> received;
+  for (int i = 0; i < 2; ++i) {
+    const auto message = client.Pop(kWait);
+    ASSERT_TRUE(message.has_value());
+    const auto* image = std::get_if<ImageMessage>(&*message);
+    received.push_back(image ? image->pixels[0] : 3);
+  }
+  std::sort(received.begin(), received.end());  // the transform may overtake the frame
+  EXPECT_EQ(received, (std::vector<int>{2, 3}));
+  EXPECT_EQ(client.stats().decodeErrors, 1u);
+  EXPECT_NE(client.stats().lastError.find("CRC"), std::string::npos) << client.stats().lastError;
 }
 
 TEST(IgtlServerClient, StalledVanishingAndGarbageClientsDoNotDisturbTheOthers) {
