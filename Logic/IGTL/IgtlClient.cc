@@ -119,7 +119,7 @@ void IgtlClient::PutAside(Aside aside) {
   bool dropped = false;
   {
     std::lock_guard<std::mutex> lock(asideMutex_);
-    if (aside_.size() >= options_.maxAside) {
+    if (aside_.size() >= options_.maxQueued) {
       auto oldest = asideOfDevice_.find(aside_.front().deviceName);
       if (--oldest->second == 0) asideOfDevice_.erase(oldest);
       aside_.pop_front();

@@ -23,8 +23,8 @@ struct IgtlClientOptions {
   std::size_t maxQueued = 1024;  // decoded messages; beyond it the oldest is dropped
   // Messages from this size on (header and body: a B-scan, a video frame) are decoded on a thread
   // of their own, so that the small ones behind them in the stream are queued at once.
+  // Messages waiting for that thread are bounded by maxQueued as well.
   std::size_t decodeAsideBytes = 64 * 1024;
-  std::size_t maxAside = 16;  // messages waiting for that thread; beyond it the oldest is dropped
   DecodeLimits limits;
   std::chrono::milliseconds connectTimeout{1000};
   std::chrono::milliseconds firstRetryDelay{50};  // doubles after each failed attempt...

@@ -5,6 +5,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <deque>
@@ -17,13 +18,29 @@ namespace emtrust {
 
 struct IgtlServer::Client {
   Client(Socket s, const DecodeLimits& limits) : socket(std::move(s)), framer(limits) {}
+  std::size_t queued() const { return small.size() + large.size(); }
+
   Socket socket;
-  std::deque<std::shared_ptr<const Bytes>> queue;
+  std::deque<std::shared_ptr<const Bytes>> small;  // sent before any of `large`
+  std::deque<std::shared_ptr<const Bytes>> large;  // and the small ones that follow one of theirs
   std::shared_ptr<const Bytes> sending;  // never dropped once begun: the stream stays framed
   std::size_t sent = 0;
   MessageFramer framer;
   bool closed = false;
 };
+
+namespace {
+
+// Whether two encoded messages name the same device (the header's 20 bytes after version and
+// type).
+bool SameDevice(const Bytes& a, const Bytes& b) {
+  constexpr std::size_t kNameOffset = 2 + 12;
+  constexpr std::size_t kNameBytes = 20;
+  return a.size() >= kNameOffset + kNameBytes && b.size() >= kNameOffset + kNameBytes &&
+         std::memcmp(a.data() + kNameOffset, b.data() + kNameOffset, kNameBytes) == 0;
+}
+
+}  // namespace
 
 IgtlServer::IgtlServer(IgtlServerOptions options) : options_(std::move(options)) {}
 
@@ -68,15 +85,23 @@ void IgtlServer::Broadcast(const Message& message) {
 void IgtlServer::Broadcast(std::shared_ptr<const Bytes> encoded) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (auto& client : clients_) {
-      if (client->queue.size() >= options_.maxQueuedPerClient) {
-        client->queue.pop_front();
-        ++stats_.droppedMessages;
-      }
-      client->queue.push_back(encoded);
-    }
+    for (auto& client : clients_) Queue(*client, encoded);
   }
   Wake();
+}
+
+// Under mutex_. A small message goes ahead of the large ones unless one of its device's is among
+// them: then it follows that one.
+void IgtlServer::Queue(Client& client, const std::shared_ptr<const Bytes>& encoded) {
+  if (client.queued() >= options_.maxQueuedPerClient) {
+    (client.large.empty() ? client.small : client.large).pop_front();
+    ++stats_.droppedMessages;
+  }
+  const bool small =
+      encoded->size() < options_.smallMessageBytes &&
+      std::none_of(client.large.begin(), client.large.end(),
+                   [&](const std::shared_ptr<const Bytes>& q) { return SameDevice(*q, *encoded); });
+  (small ? client.small : client.large).push_back(encoded);
 }
 
 IgtlServerStats IgtlServer::stats() const {
@@ -85,7 +110,7 @@ IgtlServerStats IgtlServer::stats() const {
   stats.connectedClients = clients_.size();
   stats.pendingMessages = 0;
   for (const auto& client : clients_) {
-    stats.pendingMessages += client->queue.size() + (client->sending ? 1 : 0);
+    stats.pendingMessages += client->queued() + (client->sending ? 1 : 0);
   }
   return stats;
 }
@@ -97,7 +122,7 @@ void IgtlServer::Run() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (const auto& client : clients_) {
-        const bool hasData = client->sending || !client->queue.empty();
+        const bool hasData = client->sending || client->queued() > 0;
         fds.push_back(
             {client->socket.fd(), static_cast<short>(POLLIN | (hasData ? POLLOUT : 0)), 0});
       }
@@ -108,13 +133,13 @@ void IgtlServer::Run() {
     while (::read(wakeRead_.fd(), drain, sizeof drain) > 0) {
     }
     if (fds[0].revents & POLLIN) Accept();
-    std::lock_guard<std::mutex> lock(mutex_);
     std::size_t index = 2;
     for (auto& client : clients_) {
       // Clients accepted during this round have no poll entry yet; try to flush them anyway.
       const short events = index < fds.size() ? fds[index++].revents : short{POLLOUT};
       Serve(*client, static_cast<short>(events | POLLOUT));
     }
+    std::lock_guard<std::mutex> lock(mutex_);
     for (auto it = clients_.begin(); it != clients_.end();) {
       if ((*it)->closed) {
         ++stats_.closedClients;
@@ -145,14 +170,21 @@ void IgtlServer::Serve(Client& client, short events) {
   if (events & (POLLERR | POLLNVAL)) client.closed = true;
 }
 
+bool IgtlServer::TakeNext(Client& client) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& from = client.small.empty() ? client.large : client.small;
+  if (from.empty()) return false;
+  client.sending = std::move(from.front());
+  from.pop_front();
+  client.sent = 0;
+  return true;
+}
+
+// Sends without holding mutex_ (a send copies up to a socket buffer's worth of a frame), so that
+// Broadcast never waits for one; only this thread touches what is being sent.
 void IgtlServer::Flush(Client& client) {
   while (!client.closed) {
-    if (!client.sending) {
-      if (client.queue.empty()) return;
-      client.sending = std::move(client.queue.front());
-      client.queue.pop_front();
-      client.sent = 0;
-    }
+    if (!client.sending && !TakeNext(client)) return;
     const Bytes& bytes = *client.sending;
     const ssize_t n = ::send(client.socket.fd(), bytes.data() + client.sent,
                              bytes.size() - client.sent, MSG_NOSIGNAL | MSG_DONTWAIT);
@@ -162,7 +194,10 @@ void IgtlServer::Flush(Client& client) {
       continue;
     }
     client.sent += static_cast<std::size_t>(n);
-    if (client.sent == bytes.size()) client.sending.reset();
+    if (client.sent == bytes.size()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      client.sending.reset();
+    }
   }
 }
 
@@ -175,12 +210,13 @@ void IgtlServer::Receive(Client& client) {
   }
   if (n < 0) return;
   client.framer.Append(buffer, static_cast<std::size_t>(n));
-  while (auto result = client.framer.Next()) {
-    if (result->ok()) {
-      ++stats_.receivedMessages;
-    } else {
-      ++stats_.rejectedInputs;
-    }
+  std::uint64_t received = 0;
+  std::uint64_t rejected = 0;
+  while (auto result = client.framer.Next()) ++(result->ok() ? received : rejected);
+  if (received + rejected > 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stats_.receivedMessages += received;
+    stats_.rejectedInputs += rejected;
   }
   if (client.framer.Broken()) client.closed = true;  // garbage: framing is lost for good
 }

@@ -17,7 +17,14 @@ namespace emtrust {
 struct IgtlServerOptions {
   std::string address = "127.0.0.1";      // loopback unless asked: tracking data is not for the LAN
   std::uint16_t port = kDefaultIgtlPort;  // 0: the system picks a free port (see port())
-  std::size_t maxQueuedPerClient = 256;   // messages; beyond it the oldest unsent one is dropped
+  // Messages queued per client; beyond it the oldest unsent large one is dropped, or, with none,
+  // the oldest small one.
+  std::size_t maxQueuedPerClient = 256;
+  // Messages under this size (header and body: TRANSFORM, STRING, STATUS) go to a client before
+  // the larger ones queued for it (images), so that a status is not sent behind megabytes of
+  // video; a device's messages still go in order, and a message being sent is finished first.
+  // 0: one queue, first in first out (as PlusServer sends).
+  std::size_t smallMessageBytes = 64 * 1024;
   std::size_t maxClients = 64;
   DecodeLimits limits;  // for what clients send us
 };
@@ -35,7 +42,8 @@ struct IgtlServerStats {
 // A PlusServer-style OpenIGTLink server: every broadcast message goes to every connected client.
 // One thread polls the listening socket and all clients with non-blocking sends, so a client
 // that stalls only fills its own bounded queue, one that vanishes mid-message or sends garbage
-// is closed alone, and nothing ever waits on one client.
+// is closed alone, and nothing ever waits on one client. Broadcast only queues: it never waits
+// for a send.
 class IgtlServer {
  public:
   explicit IgtlServer(IgtlServerOptions options = {});
@@ -64,6 +72,8 @@ class IgtlServer {
   void Run();
   void Accept();
   void Serve(Client& client, short events);
+  void Queue(Client& client, const std::shared_ptr<const Bytes>& encoded);
+  bool TakeNext(Client& client);
   void Flush(Client& client);
   void Receive(Client& client);
   void Wake();
@@ -75,6 +85,8 @@ class IgtlServer {
   std::uint16_t port_ = 0;
   std::atomic<bool> stopping_{false};
   std::thread thread_;
+  // Guards the clients' queues, what they are sending (for stats()) and the list itself, which
+  // only the poll thread changes: it reads the list without the lock and sends without it.
   mutable std::mutex mutex_;
   std::list<std::unique_ptr<Client>> clients_;
   IgtlServerStats stats_;

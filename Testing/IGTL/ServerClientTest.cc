@@ -13,6 +13,7 @@
 
 #include "IGTL/IgtlClient.h"
 #include "IGTL/IgtlServer.h"
+#include "IGTL/MessageFramer.h"
 
 namespace emtrust {
 namespace {
@@ -222,6 +223,88 @@ TEST(IgtlServerClient, ALargeMessageFailingItsCrcIsCountedAndWhatFollowsArrives)
   EXPECT_EQ(received, (std::vector<int>{2, 3}));
   EXPECT_EQ(client.stats().decodeErrors, 1u);
   EXPECT_NE(client.stats().lastError.find("CRC"), std::string::npos) << client.stats().lastError;
+}
+
+// What a raw client reads once it starts reading, `count` messages, each as "frame N" (an
+// IMAGE's first pixel) or "text T".
+std::vector<std::string> ReadAsWords(int fd, std::size_t count) {
+  MessageFramer framer;
+  std::vector<std::string> words;
+  std::uint8_t buffer[65536];
+  while (words.size() < count) {
+    const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
+    if (n <= 0) break;
+    framer.Append(buffer, static_cast<std::size_t>(n));
+    while (auto result = framer.Next()) {
+      if (!result->ok()) return words;
+      if (const auto* image = std::get_if<ImageMessage>(&result->message())) {
+        words.push_back("frame " + std::to_string(image->pixels[0]));
+      } else {
+        words.push_back("text " + std::get<StringMessage>(result->message()).text);
+      }
+    }
+  }
+  return words;
+}
+
+// Three 9 MB frames queued for a client that has not read yet (the first one is being sent, or
+// about to be), then a status, then a STRING of the frames' own device: the status goes ahead of
+// the frames not yet begun, the STRING follows its device's frames.
+std::vector<std::string> SentToAClientThatReadsLate(std::size_t smallMessageBytes) {
+  IgtlServerOptions options = AnyPort(64);
+  options.smallMessageBytes = smallMessageBytes;
+  IgtlServer server(options);
+  server.Start();
+  const int fd = RawConnect(server.port(), 4096);
+  EXPECT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 1; }, kWait));
+  // Encoded first and broadcast at once: far more than the socket buffers hold.
+  std::vector<std::shared_ptr<const Bytes>> messages;
+  for (int i = 1; i <= 3; ++i)
+    messages.push_back(std::make_shared<Bytes>(Encode(Frame(3000, 3000, i))));
+  messages.push_back(
+      std::make_shared<Bytes>(Encode(StringMessage{"EMTrustStatus", 1.0, "status"})));
+  messages.push_back(std::make_shared<Bytes>(Encode(StringMessage{"Image_Reference", 1.0, "own"})));
+  for (const auto& message : messages) server.Broadcast(message);
+  const std::vector<std::string> words = ReadAsWords(fd, 5);
+  ::close(fd);
+  return words;
+}
+
+TEST(IgtlServer, SmallMessagesGoAheadOfQueuedFramesAndAfterTheirOwnDevices) {
+  const std::vector<std::string> words = SentToAClientThatReadsLate(64 * 1024);
+  const std::vector<std::string> whileTheFirstWasSent = {"frame 1", "text status", "frame 2",
+                                                         "frame 3", "text own"};
+  const std::vector<std::string> beforeTheFirstWasBegun = {"text status", "frame 1", "frame 2",
+                                                           "frame 3", "text own"};
+  EXPECT_TRUE(words == whileTheFirstWasSent || words == beforeTheFirstWasBegun)
+      << ::testing::PrintToString(words);
+}
+
+TEST(IgtlServer, WithoutSmallMessagesFirstItSendsInTheOrderBroadcast) {
+  EXPECT_EQ(SentToAClientThatReadsLate(0),
+            (std::vector<std::string>{"frame 1", "frame 2", "frame 3", "text status", "text own"}));
+}
+
+// A client that reads nothing fills its queue: frames are dropped before any status.
+TEST(IgtlServer, AFullQueueDropsFramesBeforeSmallMessages) {
+  IgtlServer server(AnyPort(4));
+  server.Start();
+  const int fd = RawConnect(server.port(), 4096);
+  ASSERT_TRUE(server.WaitFor([](const auto& s) { return s.connectedClients == 1; }, kWait));
+  const auto frame = std::make_shared<Bytes>(Encode(Frame(3000, 3000, 1)));
+  for (int i = 1; i <= 6; ++i) server.Broadcast(frame);
+  for (int i = 1; i <= 3; ++i)
+    server.Broadcast(StringMessage{"EMTrustStatus", 1.0, std::to_string(i)});
+  const std::uint64_t dropped = server.stats().droppedMessages;
+  const std::vector<std::string> words = ReadAsWords(fd, 9 - dropped);
+  ::close(fd);
+  std::vector<std::string> texts;
+  for (const std::string& word : words) {
+    if (word.rfind("text", 0) == 0) texts.push_back(word);
+  }
+  EXPECT_EQ(texts, (std::vector<std::string>{"text 1", "text 2", "text 3"}));
+  EXPECT_EQ(words.size() + dropped, 9u);
+  EXPECT_GE(dropped, 2u);
 }
 
 TEST(IgtlServerClient, StalledVanishingAndGarbageClientsDoNotDisturbTheOthers) {
