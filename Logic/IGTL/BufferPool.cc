@@ -7,24 +7,34 @@ std::shared_ptr<BufferPool> BufferPool::Create(std::size_t maxKept) {
 }
 
 std::shared_ptr<Bytes> BufferPool::Take() {
-  std::shared_ptr<Bytes> buffer = TakeAsItWas();
+  std::shared_ptr<Bytes> buffer = TakeAsItWas(0);
   buffer->clear();
   return buffer;
 }
 
 std::shared_ptr<Bytes> BufferPool::TakeSized(std::size_t size) {
-  std::shared_ptr<Bytes> buffer = TakeAsItWas();
+  std::shared_ptr<Bytes> buffer = TakeAsItWas(size);
   buffer->resize(size);
   return buffer;
 }
 
-std::shared_ptr<Bytes> BufferPool::TakeAsItWas() {
+// With `size` 0 the free buffer released last; else the smallest of those at least `size` long
+// (B-scans and video frames take turns in one pool: each gets one of its own size back), or the
+// longest.
+std::shared_ptr<Bytes> BufferPool::TakeAsItWas(std::size_t size) {
   std::unique_ptr<Bytes> buffer;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!free_.empty()) {
-      buffer = std::move(free_.back());
-      free_.pop_back();
+    const auto fits = [size](const std::unique_ptr<Bytes>& b) { return b->size() >= size; };
+    auto best = free_.empty() ? free_.end() : free_.end() - 1;
+    for (auto it = free_.begin(); size > 0 && it != free_.end(); ++it) {
+      const bool better = fits(*it) ? !fits(*best) || (*it)->size() < (*best)->size()
+                                    : !fits(*best) && (*it)->size() > (*best)->size();
+      if (better) best = it;
+    }
+    if (best != free_.end()) {
+      buffer = std::move(*best);
+      free_.erase(best);
     }
   }
   if (!buffer) buffer = std::make_unique<Bytes>();

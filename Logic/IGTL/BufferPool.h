@@ -22,12 +22,13 @@ class BufferPool : public std::enable_shared_from_this<BufferPool> {
   // is freed, if the pool is gone by then).
   std::shared_ptr<Bytes> Take();
   // A buffer of `size` bytes to be written over (received into): what they hold is left from
-  // its earlier use, and only bytes beyond that use's size are zeroed.
+  // its earlier use, and only bytes beyond that use's size are zeroed. Of the free buffers it
+  // takes one at least that long where it can.
   std::shared_ptr<Bytes> TakeSized(std::size_t size);
 
  private:
   explicit BufferPool(std::size_t maxKept) : maxKept_(maxKept) {}
-  std::shared_ptr<Bytes> TakeAsItWas();
+  std::shared_ptr<Bytes> TakeAsItWas(std::size_t size);
   void Give(Bytes* buffer);
 
   std::mutex mutex_;

@@ -63,6 +63,7 @@ std::unique_ptr<IgtlServer> StartUpstream(std::uint16_t port) {
   IgtlServerOptions options;
   options.port = port;
   options.maxQueuedPerClient = 1 << 14;
+  options.smallMessageBytes = 0;  // first in first out, as PlusServer sends
   options.limits.maxBodyBytes = 64u << 20;
   auto server = std::make_unique<IgtlServer>(options);
   server->Start();

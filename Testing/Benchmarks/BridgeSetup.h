@@ -32,7 +32,8 @@ class BridgeSetup {
   std::filesystem::path folder_;
 };
 
-// An upstream server as PlusServer, which drops nothing, on `port` (0: the system picks).
+// An upstream server as PlusServer, which drops nothing and sends in order, on `port` (0: the
+// system picks).
 std::unique_ptr<IgtlServer> StartUpstream(std::uint16_t port);
 // Waits, bounded, for the server's first client.
 bool ConnectedOnce(const IgtlServer& server);

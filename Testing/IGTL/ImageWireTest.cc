@@ -88,6 +88,20 @@ TEST(BufferPool, ABufferTakenSizedKeepsItsEarlierBytesAndZeroesItsGrowth) {
   EXPECT_EQ(std::count(again->begin() + 1000, again->end(), 0), 500) << "its growth is";
 }
 
+// Frames of two sizes taking turns each get a buffer of their own size back: no zeroing.
+TEST(BufferPool, ABufferTakenSizedIsOneOfItsSizeWhenThePoolHasOne) {
+  const std::shared_ptr<BufferPool> pool = BufferPool::Create(4);
+  std::shared_ptr<Bytes> large = pool->TakeSized(6000);
+  std::shared_ptr<Bytes> small = pool->TakeSized(500);
+  const Bytes* largeAddress = large.get();
+  const Bytes* smallAddress = small.get();
+  large.reset();
+  small.reset();  // released last: Take() would give this one
+  EXPECT_EQ(pool->TakeSized(6000).get(), largeAddress);
+  EXPECT_EQ(pool->TakeSized(400).get(), smallAddress);
+  EXPECT_EQ(pool->TakeSized(9000).get(), largeAddress) << "none fits: the longest";
+}
+
 // A buffer in a server's queue must not keep its pool (and the sink that owns it) alive; released
 // after the pool is gone, it is simply freed.
 TEST(BufferPool, ABufferDoesNotKeepItsPoolAlive) {
