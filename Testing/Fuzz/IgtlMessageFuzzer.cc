@@ -3,9 +3,14 @@
 // decodes every message; Decode also gets the whole input as one message. Errors are values
 // here, so anything thrown, a crash or a sanitizer report is a bug. What decodes must encode
 // and decode again to the same kind of message. The text of every STRING, and the input itself,
-// go through the EMTrustStatus parser of `emtrust report`.
+// go through the EMTrustStatus parser of `emtrust report`. A second framer receives the stream
+// straight into itself in small chunks, most messages into buffers of their own (as IgtlClient
+// does), and must cut and decode exactly what the first one does.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <vector>
 
 #include "Core/Geometry/InputError.h"
 #include "IGTL/MessageCodec.h"
@@ -32,6 +37,33 @@ void CheckRoundTrip(const emtrust::Message& message) {
   if (!back.ok() || back.message().index() != message.index()) __builtin_trap();
 }
 
+// What a framer cut: the message's variant index, or 100 + the error's kind.
+int Kind(const emtrust::DecodeResult& result) {
+  return result.ok() ? int(result.message().index()) : 100 + int(result.error().kind);
+}
+
+std::vector<int> ReceivedIntoOwnBuffers(const std::uint8_t* data, std::size_t size,
+                                        std::size_t chunk, const emtrust::DecodeLimits& limits) {
+  emtrust::MessageFramer framer(limits, 100);
+  std::vector<int> cut;
+  for (std::size_t at = 0; at < size;) {
+    std::size_t room = 0;
+    std::uint8_t* into = framer.ReceiveBuffer(&room);
+    const std::size_t n = std::min({room, chunk, size - at});
+    std::memcpy(into, data + at, n);
+    framer.Commit(n);
+    at += n;
+    while (auto framed = framer.NextFramed()) {
+      if (auto* undecoded = std::get_if<emtrust::UndecodedMessage>(&*framed)) {
+        cut.push_back(Kind(emtrust::Decode(**undecoded, limits)));
+      } else {
+        cut.push_back(Kind(std::get<emtrust::DecodeResult>(*framed)));
+      }
+    }
+  }
+  return cut;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -43,13 +75,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   emtrust::MessageFramer framer(limits);
   const std::size_t split = size == 0 ? 0 : data[0] % (size + 1);
+  std::vector<int> cut;
   framer.Append(data, split);
   while (auto result = framer.Next()) {
+    cut.push_back(Kind(*result));
     if (result->ok()) CheckRoundTrip(result->message());
   }
   framer.Append(data + split, size - split);
   while (auto result = framer.Next()) {
+    cut.push_back(Kind(*result));
     if (result->ok()) CheckRoundTrip(result->message());
   }
+  const std::size_t chunk = size < 2 ? 1 : data[1] % 64 + 1;
+  if (ReceivedIntoOwnBuffers(data, size, chunk, limits) != cut) __builtin_trap();
   return 0;
 }
