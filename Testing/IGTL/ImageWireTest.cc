@@ -1,12 +1,11 @@
 // The IMAGE codec lays out its bytes with OpenIGTLink's C layer and its own CRC (ImageCodec.cc);
-// here both are held to the library's C++ message class and byte-wise crc64.
+// here they are held to the library's C++ message class (the CRC alone: Crc64Test.cc).
 #include <gtest/gtest.h>
-#include <igtl_util.h>
 
+#include <algorithm>
 #include <random>
 
 #include "IGTL/BufferPool.h"
-#include "IGTL/Crc64.h"
 #include "IGTL/MessageCodec.h"
 #include "LibraryImage.h"
 
@@ -20,25 +19,6 @@ Bytes RandomBytes(std::size_t size, std::mt19937_64& random) {
   Bytes bytes(size);
   for (std::uint8_t& b : bytes) b = static_cast<std::uint8_t>(random());
   return bytes;
-}
-
-TEST(Crc64, EqualsTheLibrarysCrcForEveryLengthAndStart) {
-  std::mt19937_64 random(5);
-  for (std::size_t size : {0, 1, 7, 8, 9, 15, 16, 17, 63, 64, 65, 1000, 1 << 20}) {
-    Bytes bytes = RandomBytes(size, random);
-    const std::uint64_t start = random();
-    EXPECT_EQ(Crc64(bytes.data(), size, start), crc64(bytes.data(), size, start)) << size;
-  }
-}
-
-TEST(Crc64, SplitAnywhereItContinuesTheSameSum) {
-  std::mt19937_64 random(6);
-  const Bytes bytes = RandomBytes(1237, random);
-  const std::uint64_t whole = Crc64(bytes.data(), bytes.size());
-  for (std::size_t split : {0, 1, 8, 13, 600, 1237}) {
-    const std::uint64_t first = Crc64(bytes.data(), split);
-    EXPECT_EQ(Crc64(bytes.data() + split, bytes.size() - split, first), whole) << split;
-  }
 }
 
 ImageMessage RandomImage(PixelFormat format, int width, int height, std::mt19937_64& random) {
@@ -93,6 +73,33 @@ TEST(BufferPool, AReleasedBufferIsTakenAgainWithItsCapacity) {
   EXPECT_TRUE(again->empty());
   EXPECT_GE(again->capacity(), std::size_t(1) << 20);
   EXPECT_EQ(again->data(), data);
+}
+
+// Received into, a frame-sized buffer taken again at the same size is not zero-filled again (6 MB
+// of memset per 1080p frame); only what it grows by is.
+TEST(BufferPool, ABufferTakenSizedKeepsItsEarlierBytesAndZeroesItsGrowth) {
+  const std::shared_ptr<BufferPool> pool = BufferPool::Create(1);
+  std::shared_ptr<Bytes> first = pool->TakeSized(1000);
+  ASSERT_EQ(first->size(), 1000u);
+  std::fill(first->begin(), first->end(), std::uint8_t{7});
+  first.reset();
+  const std::shared_ptr<Bytes> again = pool->TakeSized(1500);
+  EXPECT_EQ(std::count(again->begin(), again->begin() + 1000, 7), 1000) << "not zeroed again";
+  EXPECT_EQ(std::count(again->begin() + 1000, again->end(), 0), 500) << "its growth is";
+}
+
+// Frames of two sizes taking turns each get a buffer of their own size back: no zeroing.
+TEST(BufferPool, ABufferTakenSizedIsOneOfItsSizeWhenThePoolHasOne) {
+  const std::shared_ptr<BufferPool> pool = BufferPool::Create(4);
+  std::shared_ptr<Bytes> large = pool->TakeSized(6000);
+  std::shared_ptr<Bytes> small = pool->TakeSized(500);
+  const Bytes* largeAddress = large.get();
+  const Bytes* smallAddress = small.get();
+  large.reset();
+  small.reset();  // released last: Take() would give this one
+  EXPECT_EQ(pool->TakeSized(6000).get(), largeAddress);
+  EXPECT_EQ(pool->TakeSized(400).get(), smallAddress);
+  EXPECT_EQ(pool->TakeSized(9000).get(), largeAddress) << "none fits: the longest";
 }
 
 // A buffer in a server's queue must not keep its pool (and the sink that owns it) alive; released
