@@ -17,6 +17,22 @@ bool MessageQueue::Push(Message message) {
   return kept;
 }
 
+std::optional<Message> MessageQueue::PushReplacing(Message message) {
+  std::optional<Message> replaced;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (Message& queued : queue_) {
+      if (DeviceName(queued) != DeviceName(message)) continue;
+      replaced = std::move(queued);
+      queued = std::move(message);
+      break;
+    }
+  }
+  if (replaced) return replaced;
+  Push(std::move(message));
+  return std::nullopt;
+}
+
 std::optional<Message> MessageQueue::Pop(std::chrono::milliseconds timeout) {
   std::unique_lock<std::mutex> lock(mutex_);
   pushed_.wait_for(lock, timeout, [this] { return !queue_.empty() || interrupted_; });

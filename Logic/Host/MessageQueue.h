@@ -20,6 +20,9 @@ class MessageQueue {
 
   // Returns false when it dropped the oldest message to make room.
   bool Push(Message message);
+  // Latest value per device: a queued message of the same device name is replaced by `message`
+  // and handed back (not counted as dropped); otherwise as Push.
+  std::optional<Message> PushReplacing(Message message);
   std::optional<Message> Pop(std::chrono::milliseconds timeout);
   // Moves every queued message to the end of `out`, waiting up to `timeout` for the first;
   // returns how many it moved.

@@ -292,7 +292,13 @@ class OnlineSession::Impl {
       const OnlineSettings& settings = calibration_.settings;
       if (image->deviceName == settings.ultrasoundImageName ||
           image->deviceName == settings.videoImageName) {
-        images_.Push(std::move(message));
+        // Latest value: a frame of the same stream still waiting is superseded (and recorded).
+        if (std::optional<Message> superseded = images_.PushReplacing(std::move(message))) {
+          ++superseded_;
+          if (const auto recorder = std::atomic_load(&recorder_)) {
+            recorder->Record(std::move(*superseded));
+          }
+        }
         return;
       }
     }
@@ -307,36 +313,24 @@ class OnlineSession::Impl {
     if (const auto recorder = std::atomic_load(&recorder_)) recorder->Record(std::move(message));
   }
 
-  // The image thread: of the images queued while it drew the last one, it draws only the newest
-  // of each stream (latest value), in arrival order; all are recorded.
+  // The image thread: the newest frame of each stream (the queue keeps one per stream while the
+  // last is drawn), in arrival order, then recorded.
   void ImageLoop() {
     std::vector<Message> batch;
-    batch.reserve(64);
+    batch.reserve(8);
     while (!stop_) {
       batch.clear();
       if (images_.PopAll(&batch, kPoll) == 0) continue;
       const auto recorder = std::atomic_load(&recorder_);
-      for (std::size_t i = 0; i < batch.size(); ++i) {
-        if (!NewestOfItsStream(batch, i)) {
-          ++superseded_;
-        } else {
-          try {
-            pipeline_->OnMessage(batch[i], clock_.Now());
-          } catch (const std::exception& error) {
-            CountError(error);
-          }
+      for (Message& image : batch) {
+        try {
+          pipeline_->OnMessage(image, clock_.Now());
+        } catch (const std::exception& error) {
+          CountError(error);
         }
-        if (recorder) recorder->Record(std::move(batch[i]));
+        if (recorder) recorder->Record(std::move(image));
       }
     }
-  }
-
-  static bool NewestOfItsStream(const std::vector<Message>& batch, std::size_t index) {
-    const std::string& name = DeviceName(batch[index]);
-    for (std::size_t later = index + 1; later < batch.size(); ++later) {
-      if (DeviceName(batch[later]) == name) return false;
-    }
-    return true;
   }
 
   // A message the pipeline could not process is skipped and said, never the end of a thread.
@@ -380,7 +374,7 @@ class OnlineSession::Impl {
   std::shared_ptr<const TransformTap> tap_;    // atomic_load/store: read by the tracking thread
 
   StreamTable streams_;
-  MessageQueue images_{64};
+  MessageQueue images_{8};  // at most one per stream (PushReplacing)
   std::atomic<std::uint64_t> superseded_{0};
   mutable std::mutex errorMutex_;
   std::uint64_t errors_ = 0;

@@ -124,6 +124,9 @@ void Run(const DevicesArguments& arguments) {
   IgtlServerOptions options;
   options.address = arguments.address;
   options.port = ListeningPort(arguments, config);
+  // As PlusServer sends: first in first out, tracking and images alike (a stand-in that put its
+  // transforms ahead of its frames would be kinder to its clients than the peer it replaces).
+  options.smallMessageBytes = 0;
   IgtlServer server(options);
   SystemStreamClock clock;
   Streamer streamer(

@@ -84,6 +84,7 @@ void CheckScreenshot(const fs::path& png) {
   ASSERT_FALSE(shot.empty()) << png;
   std::ifstream in(png.string() + ".json");
   const nlohmann::json layout = nlohmann::json::parse(in);
+  SCOPED_TRACE(png.string() + ": " + layout.dump());
   const auto& window = layout.at("Window");
   EXPECT_EQ(shot.cols, window[2].get<int>()) << "the screenshot is the whole window";
   EXPECT_EQ(shot.rows, window[3].get<int>());

@@ -163,12 +163,13 @@ TEST_F(PlotWidgetTest, UnknownValuesLeaveAGap) {
 
 TEST_F(PlotWidgetTest, CorrectedAnnouncementsColourTheBandWithoutBreakingTheLine) {
   plot_.setThreshold(1.0);
-  // DISTORTED EM samples at 40 Hz, and the images thread's CORRECTED updates (no values) at
-  // 25 Hz between them, some a little older than the newest EM sample.
+  // DISTORTED EM samples at 40 Hz, and for the first 5 s the images thread's CORRECTED updates
+  // (no values) at 25 Hz between them, some a little older than the newest EM sample: shown
+  // CORRECTED while the frames are corrected, DISTORTED after (SceneModel's correction hold).
   double frame_s = 0.013;
   for (double t = 0.0; t < 10.0 - 1e-9; t += kSample_s) {
     Write(t, TrustState::kDistorted, 2.0);
-    for (; frame_s < t + 0.01; frame_s += 0.04)
+    for (; frame_s < t + 0.01 && frame_s < 5.0; frame_s += 0.04)
       writer_->SetState(TrustState::kCorrected, "", frame_s);
   }
   model_.DispatchChanges();
