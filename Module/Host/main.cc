@@ -1,6 +1,6 @@
 // EMTrustHost: the standalone application (README "EMTrustHost"). Everything it shows comes from
 // the session's scene model; the work is done off the UI thread (Logic/Host/OnlineSession.h).
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
 #include <QApplication>
 #include <QSurfaceFormat>
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
                  "`emtrust run`\n");
     return 1;
   }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   QApplication application(argc, argv);
   qSlicerEMTrustInitResources();
   try {

@@ -4,7 +4,7 @@
 // not in CTest): how often each view is redrawn, as a ratio to the display's refresh rate (the
 // most the window draws), and whether every state update reached the plot and every upstream
 // message the pipeline (goal: ≥ 25 redraws per second, none dropped).
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
@@ -74,7 +74,7 @@ BENCHMARK(BM_WindowOnTheSimulator)->Iterations(1)->Unit(benchmark::kMillisecond)
 }  // namespace emtrust
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   QApplication application(argc, argv);
   qSlicerEMTrustInitResources();
   benchmark::Initialize(&argc, argv);

@@ -8,7 +8,7 @@
 // observers, and the event loop runs until the view has rendered; glFinish (WaitForCompletion)
 // makes the software renderer's work count. Figures per frame: wall time and fps, the process's
 // CPU time, and both as ratios to the empty render.
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <benchmark/benchmark.h>
 #include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -62,7 +62,7 @@ class RenderCounter {
 };
 
 vtkRenderWindow* WindowOf(QWidget* view) {
-  return view->findChild<QVTKOpenGLNativeWidget*>()->renderWindow();
+  return view->findChild<QVTKOpenGLStereoWidget*>()->renderWindow();
 }
 
 // An empty renderer in a window of the given size, rendered and put on the screen as the views
@@ -81,7 +81,7 @@ class EmptyView {
   }
 
  private:
-  QVTKOpenGLNativeWidget widget_;
+  QVTKOpenGLStereoWidget widget_;
   vtkNew<vtkGenericOpenGLRenderWindow> window_;
   vtkNew<vtkRenderer> renderer_;
   RenderCounter renders_;
@@ -203,7 +203,7 @@ BENCHMARK(BM_VideoView720x576)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace emtrust
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   QApplication application(argc, argv);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

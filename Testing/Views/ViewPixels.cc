@@ -1,12 +1,16 @@
 #include "ViewPixels.h"
 
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <gtest/gtest.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <QCoreApplication>
 #include <QTest>
 #include <cstdlib>
+#include <cstring>
 
 namespace emtrust::testing {
 
@@ -22,13 +26,30 @@ void ProcessEvents() {
 }
 
 vtkRenderWindow* RenderWindowOf(QWidget* view) {
-  return view->findChild<QVTKOpenGLNativeWidget*>()->renderWindow();
+  return view->findChild<QVTKOpenGLStereoWidget*>()->renderWindow();
 }
 
+// What the view's render window drew last, read back from its frame buffer (the views render into
+// native child windows: a widget grab would not see them).
 QImage Grab(QWidget* view) {
   ProcessEvents();
-  return view->findChild<QVTKOpenGLNativeWidget*>()->grabFramebuffer().convertToFormat(
-      QImage::Format_RGB888);
+  vtkRenderWindow* window = RenderWindowOf(view);
+  vtkNew<vtkWindowToImageFilter> reader;
+  reader->SetInput(window);
+  reader->SetInputBufferTypeToRGB();
+  reader->ReadFrontBufferOff();
+  reader->ShouldRerenderOn();
+  reader->Update();
+  vtkImageData* pixels = reader->GetOutput();
+  int dimensions[3];
+  pixels->GetDimensions(dimensions);
+  QImage image(dimensions[0], dimensions[1], QImage::Format_RGB888);
+  const auto* rows = static_cast<const unsigned char*>(pixels->GetScalarPointer());
+  for (int y = 0; y < dimensions[1]; ++y) {  // VTK's rows run bottom-up
+    std::memcpy(image.scanLine(dimensions[1] - 1 - y), rows + std::size_t(y) * dimensions[0] * 3,
+                std::size_t(dimensions[0]) * 3);
+  }
+  return image;
 }
 
 void SaveScreenshot(const QImage& image, const std::string& name) {

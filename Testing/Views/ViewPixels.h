@@ -13,7 +13,7 @@ namespace emtrust::testing {
 void ShowAt(QWidget* view, int width, int height);
 // Lets the event loop run: the views render from a zero-delay timer.
 void ProcessEvents();
-// The view's VTK render window (its QVTKOpenGLNativeWidget child's).
+// The view's VTK render window (its QVTKOpenGLStereoWidget child's).
 vtkRenderWindow* RenderWindowOf(QWidget* view);
 // What the view's OpenGL child shows, as RGB.
 QImage Grab(QWidget* view);

@@ -12,7 +12,7 @@ emtrust_add_widget_library(emtrust_views
     qSlicerEMTrustVideoView.cc
   DEPENDS emtrust_scene Qt5::Widgets)
 # A host of the views sets VTK's OpenGL surface format before its QApplication
-# (QVTKOpenGLNativeWidget::defaultFormat()), so VTK's Qt support comes with them.
+# (QVTKOpenGLStereoWidget::defaultFormat()), so VTK's Qt support comes with them.
 target_link_libraries(emtrust_views PUBLIC VTK::GUISupportQt)
 target_link_libraries(emtrust_views PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources

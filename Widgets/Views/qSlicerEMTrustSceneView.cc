@@ -1,6 +1,6 @@
 #include "Views/qSlicerEMTrustSceneView.h"
 
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -40,7 +40,7 @@ class qSlicerEMTrustSceneViewPrivate {
   void UpdatePoses();
   void Reset();
 
-  QVTKOpenGLNativeWidget* vtkWidget;
+  QVTKOpenGLStereoWidget* vtkWidget;
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkRenderer> scene;
   vtkNew<vtkInteractorStyleTrackballCamera> style;
@@ -68,7 +68,7 @@ class qSlicerEMTrustSceneViewPrivate {
 };
 
 qSlicerEMTrustSceneViewPrivate::qSlicerEMTrustSceneViewPrivate(qSlicerEMTrustSceneView& view)
-    : vtkWidget(new QVTKOpenGLNativeWidget(&view)) {
+    : vtkWidget(new QVTKOpenGLStereoWidget(&view)) {
   markerTimes_s.fill(std::numeric_limits<double>::quiet_NaN());
   auto* reset = new QToolButton(&view);
   reset->setText(QObject::tr("Reset view"));

@@ -1,6 +1,6 @@
 #include "Views/qSlicerEMTrustVideoView.h"
 
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -38,7 +38,7 @@ class qSlicerEMTrustVideoViewPrivate {
   void CopyIntoPicture(const NodeImage& image);
   void FitCamera();
 
-  QVTKOpenGLNativeWidget* vtkWidget;
+  QVTKOpenGLStereoWidget* vtkWidget;
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkImageData> picture;
@@ -58,7 +58,7 @@ class qSlicerEMTrustVideoViewPrivate {
 };
 
 qSlicerEMTrustVideoViewPrivate::qSlicerEMTrustVideoViewPrivate(qSlicerEMTrustVideoView& view)
-    : vtkWidget(new QVTKOpenGLNativeWidget(&view)) {
+    : vtkWidget(new QVTKOpenGLStereoWidget(&view)) {
   auto* layout = new QVBoxLayout(&view);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(vtkWidget);

@@ -13,7 +13,7 @@ class qSlicerEMTrustVideoViewPrivate;
 // `Overlay` image, shown whole in the widget with its aspect ratio kept (bars where the widget's
 // shape differs), or "no video" until a frame has come. Rendered at most once per
 // SceneModel::DispatchChanges() (the host's display-rate timer), from the model's observers;
-// same-size frames reuse one image buffer. VTK stays inside (a QVTKOpenGLNativeWidget child).
+// same-size frames reuse one image buffer. VTK stays inside (a QVTKOpenGLStereoWidget child).
 class qSlicerEMTrustVideoView : public QWidget {
   Q_OBJECT
  public:
