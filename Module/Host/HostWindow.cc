@@ -17,6 +17,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "Host/HostClock.h"
 #include "Host/OnlineSession.h"
 #include "Host/SimulatorCalibration.h"
 #include "IO/Config/PlusConfiguration.h"
@@ -36,7 +37,9 @@ using emtrust::SceneModel;
 
 class HostWindowPrivate {
  public:
-  SceneModel model;
+  // Stamped on the epoch scale, as PLUS stamps messages: a value's updatedAt_s less the send
+  // stamp of its sample is its latency through the host.
+  SceneModel model{[clock = emtrust::HostClock()] { return clock.Now(); }};
   std::unique_ptr<OnlineSession> session;
   std::optional<emtrust::CameraModel> camera;  // the calibration's, for the 3D view's frustum
   qSlicerEMTrustVideoView* video = nullptr;

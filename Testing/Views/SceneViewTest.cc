@@ -3,7 +3,6 @@
 // changes, the tips are marked side by side, reset frames the scene, one render per dispatch and
 // nothing new per frame.
 #include <gtest/gtest.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkRenderWindow.h>
@@ -211,20 +210,16 @@ TEST_F(SceneView, RendersOncePerDispatchAndCreatesNothingPerFrame) {
   vtkImageData* texels = vtkImageData::SafeDownCast(texture->GetInputDataObject(0, 0));
   ASSERT_NE(texels, nullptr);
   void* buffer = texels->GetScalarPointer();
-  int renders = 0;
-  vtkNew<vtkCallbackCommand> count;
-  count->SetClientData(&renders);
-  count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
-  RenderWindowOf(&view)->AddObserver(vtkCommand::EndEvent, count);
+  const RenderCount renders(&view);
   for (int i = 1; i <= 3; ++i) {
     // 50 tracking samples and a B-scan between two dispatches: one render.
     Run(0.2 * i);
     ProcessEvents();
-    EXPECT_EQ(renders, i);
+    EXPECT_EQ(renders.value(), i);
   }
   model().DispatchChanges();
   ProcessEvents();
-  EXPECT_EQ(renders, 3) << "nothing changed, nothing drawn";
+  EXPECT_EQ(renders.value(), 3) << "nothing changed, nothing drawn";
   EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), actors);
   EXPECT_EQ(texels->GetScalarPointer(), buffer);
 }

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
-#include <vtkCallbackCommand.h>
 #include <vtkImageData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -129,17 +128,13 @@ TEST_F(VideoView, ReusesItsPictureForFramesOfTheSameSizeAndRendersOncePerDispatc
   vtkImageData* picture = Picture(&view);
   ASSERT_NE(picture, nullptr);
   void* buffer = picture->GetScalarPointer();
-  int renders = 0;
-  vtkNew<vtkCallbackCommand> count;
-  count->SetClientData(&renders);
-  count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
-  RenderWindowOf(&view)->AddObserver(vtkCommand::EndEvent, count);
+  const RenderCount renders(&view);
   for (int i = 1; i <= 3; ++i) {
     // Three frames between two dispatches: only the newest is drawn, once.
     for (int k = 0; k < 3; ++k) feed.Video(Frame(feed.rig, 1.0 + 0.04 * (3 * i + k)));
     feed.feed.model.DispatchChanges();
     ProcessEvents();
-    EXPECT_EQ(renders, i);
+    EXPECT_EQ(renders.value(), i);
   }
   EXPECT_EQ(view.framesShown(), 4u);
   EXPECT_EQ(Picture(&view), picture);

@@ -29,6 +29,12 @@ vtkRenderWindow* RenderWindowOf(QWidget* view) {
   return view->findChild<QVTKOpenGLStereoWidget*>()->renderWindow();
 }
 
+RenderCount::RenderCount(QWidget* view) {
+  count_->SetClientData(&renders_);
+  count_->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  RenderWindowOf(view)->AddObserver(vtkCommand::EndEvent, count_);
+}
+
 // What the view's render window drew last, read back from its frame buffer (the views render into
 // native child windows: a widget grab would not see them).
 QImage Grab(QWidget* view) {

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <vtkCallbackCommand.h>
+#include <vtkNew.h>
+
 #include <QImage>
 #include <QRect>
 #include <QWidget>
@@ -15,6 +18,16 @@ void ShowAt(QWidget* view, int width, int height);
 void ProcessEvents();
 // The view's VTK render window (its QVTKOpenGLStereoWidget child's).
 vtkRenderWindow* RenderWindowOf(QWidget* view);
+// The renders of a view's VTK window from now on, as the window reports them (its EndEvent).
+class RenderCount {
+ public:
+  explicit RenderCount(QWidget* view);
+  int value() const { return renders_; }
+
+ private:
+  int renders_ = 0;
+  vtkNew<vtkCallbackCommand> count_;
+};
 // What the view's OpenGL child shows, as RGB.
 QImage Grab(QWidget* view);
 // Saves `image` as NAME.png in the test's working folder, for a person to look at.
