@@ -4,6 +4,7 @@ include(EMTrustOpenIGTLink)
 emtrust_add_library(emtrust_igtl
   SOURCES
     BufferPool.cc
+    CommandCodec.cc
     Crc64.cc
     Crc64Folding.cc
     DecodeError.cc
@@ -17,6 +18,7 @@ emtrust_add_library(emtrust_igtl
     Socket.cc
     TextCodecs.cc
     TransformCodec.cc
+    Version2Codec.cc
   DEPENDS emtrust_geometry
   PRIVATE_DEPENDS emtrust::OpenIGTLink)
 add_subdirectory(Devices)

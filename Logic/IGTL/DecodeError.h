@@ -10,12 +10,12 @@
 namespace emtrust {
 
 enum class DecodeErrorKind {
-  kBadHeader,           // not an OpenIGTLink v1 header: the stream cannot be trusted further
+  kBadHeader,           // not an OpenIGTLink header: the stream cannot be trusted further
   kBodyTooLarge,        // the header announces more than the configured limit
   kTruncated,           // fewer bytes than the header announced
   kCrcMismatch,         // the body does not match the header's CRC
   kUnknownType,         // a device type this codec does not decode; body can be skipped
-  kUnsupportedVersion,  // header version 2 or later (metadata), which 1.11 cannot read
+  kUnsupportedVersion,  // header version 3 or later, which no protocol defines yet
   kBadContent,          // framing fine, content invalid (NaN, non-rigid, size mismatch...)
 };
 

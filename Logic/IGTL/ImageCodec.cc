@@ -92,7 +92,7 @@ DecodeResult DecodeImage(const Body& body, const DecodeLimits& limits) {
     return ContentError(body, "body size", "at least " + ByteCount(IGTL_IMAGE_HEADER_SIZE),
                         ByteCount(body.size));
   }
-  if (Crc64(body.data, body.size) != body.info.bodyCrc) return CrcError(body);
+  if (!body.crcChecked && Crc64(body.data, body.size) != body.info.bodyCrc) return CrcError(body);
   igtl_image_header header;
   std::memcpy(&header, body.data, IGTL_IMAGE_HEADER_SIZE);
   igtl_image_convert_byte_order(&header);

@@ -104,7 +104,7 @@ std::variant<MessageHeaderInfo, DecodeError> DecodeHeader(const std::uint8_t* by
                        "printable ASCII text", "control characters (not an OpenIGTLink header)");
   }
   if (info.version < 1 || info.version > 3) {
-    return HeaderError(DecodeErrorKind::kBadHeader, info, "header version", "1",
+    return HeaderError(DecodeErrorKind::kBadHeader, info, "header version", "1 or 2",
                        std::to_string(info.version));
   }
   if (info.bodyBytes > limits.maxBodyBytes) {
@@ -123,9 +123,63 @@ DecodeResult DecodeBody(const codec_detail::Body& body, const DecodeLimits& limi
   if (type == "IMAGE") return codec_detail::DecodeImage(body, limits);
   if (type == "STRING") return codec_detail::DecodeString(body);
   if (type == "STATUS") return codec_detail::DecodeStatus(body);
-  return DecodeError{
-      DecodeErrorKind::kUnknownType,        type, body.info.deviceName, "device type",
-      "TRANSFORM, IMAGE, STRING or STATUS", type};
+  if (type == "COMMAND") return codec_detail::DecodeCommand(body, false);
+  if (type == "RTS_COMMAND") return codec_detail::DecodeCommand(body, true);
+  return DecodeError{DecodeErrorKind::kUnknownType,
+                     type,
+                     body.info.deviceName,
+                     "device type",
+                     "TRANSFORM, IMAGE, STRING, STATUS, COMMAND or RTS_COMMAND",
+                     type};
+}
+
+// The content of one message (a v1 body, or the part of a v2 body between extended header and
+// metadata) decoded with a header that describes it alone, as the library's classes want it.
+DecodeResult DecodeContent(const std::uint8_t* headerBytes, const MessageHeaderInfo& info,
+                           const std::uint8_t* content, std::size_t contentSize, bool crcChecked,
+                           const DecodeLimits& limits) {
+  igtl_header raw;
+  std::memcpy(&raw, headerBytes, sizeof raw);
+  igtl_header_convert_byte_order(&raw);
+  raw.version = IGTL_HEADER_VERSION;
+  raw.body_size = contentSize;
+  igtl_header_convert_byte_order(&raw);
+  igtl::MessageHeader::Pointer header = igtl::MessageHeader::New();
+  header->InitPack();
+  std::memcpy(header->GetPackPointer(), &raw, kIgtlHeaderSize);
+  header->Unpack();
+  igtl::TimeStamp::Pointer stamp = igtl::TimeStamp::New();
+  header->GetTimeStamp(stamp);
+  const codec_detail::Body body{info,        header.GetPointer(),   content,
+                                contentSize, stamp->GetTimeStamp(), crcChecked};
+  return DecodeBody(body, limits);
+}
+
+// Header version 2: the CRC over the whole body first, so that no size in it is trusted before.
+DecodeResult DecodeVersion2(const std::uint8_t* bytes, const MessageHeaderInfo& info,
+                            const DecodeLimits& limits) {
+  const std::uint8_t* body = bytes + kIgtlHeaderSize;
+  const std::size_t bodySize = static_cast<std::size_t>(info.bodyBytes);
+  if (Crc64(body, bodySize) != info.bodyCrc) {
+    return DecodeError{DecodeErrorKind::kCrcMismatch,
+                       info.deviceType,
+                       info.deviceName,
+                       "body",
+                       "the CRC-64 given in the header",
+                       "a body with a different CRC"};
+  }
+  auto layout = codec_detail::ReadVersion2Layout(info, body, bodySize);
+  if (auto* error = std::get_if<DecodeError>(&layout)) return *error;
+  const auto& parts = std::get<codec_detail::Version2Layout>(layout);
+  auto metadata = codec_detail::ReadMetadata(info, body, parts);
+  if (auto* error = std::get_if<DecodeError>(&metadata)) return *error;
+  DecodeResult result =
+      DecodeContent(bytes, info, body + parts.contentOffset, parts.contentSize, true, limits);
+  if (result.ok()) {
+    std::visit([&](auto& m) { m.metadata = std::move(std::get<Metadata>(metadata)); },
+               result.message());
+  }
+  return result;
 }
 
 }  // namespace
@@ -139,10 +193,8 @@ DecodeResult Decode(const std::uint8_t* bytes, std::size_t size, const DecodeLim
   auto parsed = DecodeHeader(bytes, limits);
   if (auto* error = std::get_if<DecodeError>(&parsed)) return *error;
   const auto& info = std::get<MessageHeaderInfo>(parsed);
-  if (info.version != IGTL_HEADER_VERSION) {
-    // Versions 2 and 3 put metadata around the body, which OpenIGTLink 1.11 cannot parse.
-    return HeaderError(DecodeErrorKind::kUnsupportedVersion, info, "header version",
-                       "1 (this OpenIGTLink library has no v2 metadata)",
+  if (info.version > 2) {
+    return HeaderError(DecodeErrorKind::kUnsupportedVersion, info, "header version", "1 or 2",
                        std::to_string(info.version));
   }
   const std::size_t bodySize = size - kIgtlHeaderSize;
@@ -152,21 +204,18 @@ DecodeResult Decode(const std::uint8_t* bytes, std::size_t size, const DecodeLim
     return HeaderError(kind, info, "body", codec_detail::ByteCount(info.bodyBytes),
                        codec_detail::ByteCount(bodySize));
   }
-  igtl::MessageHeader::Pointer header = igtl::MessageHeader::New();
-  header->InitPack();
-  std::memcpy(header->GetPackPointer(), bytes, kIgtlHeaderSize);
-  header->Unpack();
-  igtl::TimeStamp::Pointer stamp = igtl::TimeStamp::New();
-  header->GetTimeStamp(stamp);
-  const codec_detail::Body body{info, header.GetPointer(), bytes + kIgtlHeaderSize, bodySize,
-                                stamp->GetTimeStamp()};
-  return DecodeBody(body, limits);
+  if (info.version == 2) return DecodeVersion2(bytes, info, limits);
+  return DecodeContent(bytes, info, bytes + kIgtlHeaderSize, bodySize, false, limits);
 }
 
 void EncodeImageInto(const ImageMessage& image, const std::uint8_t* pixels, std::size_t pixelBytes,
                      Bytes* message) {
   RequireWireName(image.deviceName, "IGTL IMAGE");
   codec_detail::EncodeImageInto(image, pixels, pixelBytes, message);
+  if (!image.metadata.empty()) {
+    *message = codec_detail::WrapVersion2(*message, image.metadata,
+                                          "IGTL IMAGE '" + image.deviceName + "'");
+  }
 }
 
 Bytes Encode(const Message& message) {
@@ -175,9 +224,15 @@ Bytes Encode(const Message& message) {
     Bytes operator()(const ImageMessage& m) const { return codec_detail::EncodeImage(m); }
     Bytes operator()(const StringMessage& m) const { return codec_detail::EncodeString(m); }
     Bytes operator()(const StatusMessage& m) const { return codec_detail::EncodeStatus(m); }
+    Bytes operator()(const CommandMessage& m) const { return codec_detail::EncodeCommand(m); }
   };
-  RequireWireName(DeviceName(message), std::string("IGTL ") + std::string(DeviceType(message)));
-  return std::visit(Encoder{}, message);
+  const std::string source = std::string("IGTL ") + std::string(DeviceType(message));
+  RequireWireName(DeviceName(message), source);
+  Bytes version1 = std::visit(Encoder{}, message);
+  // COMMAND exists only in OpenIGTLink 3, which always sends it with header version 2.
+  const Metadata& metadata = MetadataOf(message);
+  if (metadata.empty() && !std::holds_alternative<CommandMessage>(message)) return version1;
+  return codec_detail::WrapVersion2(version1, metadata, source + " '" + DeviceName(message) + "'");
 }
 
 }  // namespace emtrust

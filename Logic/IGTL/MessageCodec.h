@@ -12,9 +12,12 @@
 
 namespace emtrust {
 
-// Stateless OpenIGTLink codecs (header version 1, as PlusServer sends), built on the
-// OpenIGTLink library's own message classes for packing, unpacking and CRC. The library trusts
-// the sizes in what it unpacks, so every size is checked here before it is handed over.
+// Stateless OpenIGTLink codecs, built on the OpenIGTLink library's own message classes for
+// packing, unpacking and CRC. Header version 1 (as PlusServer sends) and header version 2
+// (OpenIGTLink 3, Slicer's OpenIGTLinkIF: an extended header and metadata around the content),
+// which OpenIGTLink 1.11 cannot read, are both decoded: the library sees the content alone. The
+// library trusts the sizes in what it unpacks, so every size is checked here before it is handed
+// over.
 
 using Bytes = std::vector<std::uint8_t>;
 
@@ -36,20 +39,23 @@ struct MessageHeaderInfo {
 
 // Reads a header from the first kIgtlHeaderSize bytes of `bytes` (which must hold that many).
 // Errors: kBadHeader (not a header: a version other than 1 to 3, unprintable type or name) and
-// kBodyTooLarge. Versions 2 and 3 pass here (their body size frames the stream as well) and are
-// reported by Decode() as kUnsupportedVersion.
+// kBodyTooLarge. Version 3, which no protocol defines yet, passes here (its body size frames the
+// stream as well) and is reported by Decode() as kUnsupportedVersion.
 std::variant<MessageHeaderInfo, DecodeError> DecodeHeader(const std::uint8_t* bytes,
                                                           const DecodeLimits& limits = {});
 
-// Decodes one whole message (header and body, nothing more). Never throws for bad input.
+// Decodes one whole message (header and body, nothing more). Never throws for bad input. A
+// header-v2 message has its CRC checked over the whole body, its metadata in the message's
+// `metadata`.
 DecodeResult Decode(const std::uint8_t* bytes, std::size_t size, const DecodeLimits& limits = {});
 inline DecodeResult Decode(const Bytes& bytes, const DecodeLimits& limits = {}) {
   return Decode(bytes.data(), bytes.size(), limits);
 }
 
-// Encodes one message. Throws InputError for a value that cannot go on the wire (a name over
-// 20 characters, pixels not matching the image size, ...): those are the caller's bugs or bad
-// configuration, not network input.
+// Encodes one message: header version 1, unless it has metadata or is a COMMAND (OpenIGTLink 3
+// only), which go as header version 2. Throws InputError for a value that cannot go on the wire
+// (a name over 20 characters, pixels not matching the image size, ...): those are the caller's
+// bugs or bad configuration, not network input.
 Bytes Encode(const Message& message);
 
 // Encodes an IMAGE whose `pixelBytes` pixels are borrowed from `pixels` (`image.pixels` is not

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -17,10 +18,20 @@ namespace emtrust {
 // Default OpenIGTLink port of PlusServer and Slicer's OpenIGTLinkIF.
 constexpr std::uint16_t kDefaultIgtlPort = 18944;
 
+// The key-value pairs a header-v2 message (OpenIGTLink 3) carries after its content, in the
+// order they came: PlusServer's "TransformStatus" of a pose, Slicer's "MRMLNodeName", a command
+// reply's "Status" and "Message". Empty for header-v1 messages, and what we send goes as
+// header v1 unless it has some. Values are UTF-8 text.
+using Metadata = std::vector<std::pair<std::string, std::string>>;
+
+// The value of `key` (compared exactly), or nullptr.
+const std::string* FindMetadata(const Metadata& metadata, std::string_view key);
+
 struct TransformMessage {
   std::string deviceName;  // e.g. "ProbeToTracker", at most 20 characters on the wire
   Rigid3 transform = Rigid3::Identity();
   double timestamp_s = 0.0;
+  Metadata metadata = {};
 };
 
 enum class PixelFormat { kGray8, kRgb8 };
@@ -41,12 +52,14 @@ struct ImageMessage {
   Eigen::Vector3d spacing_mm = Eigen::Vector3d::Ones();
   Rigid3 imageToReference = Rigid3::Identity();
   std::vector<std::uint8_t> pixels;  // row-major, width·height·components bytes (RGB interleaved)
+  Metadata metadata = {};
 };
 
 struct StringMessage {
   std::string deviceName;
   double timestamp_s = 0.0;
   std::string text;  // UTF-8
+  Metadata metadata = {};
 };
 
 // STATUS as the protocol defines it: code 1 is OK, 2 a generic error, and so on.
@@ -57,12 +70,28 @@ struct StatusMessage {
   std::int64_t subCode = 0;
   std::string errorName;  // at most 20 characters on the wire
   std::string statusText;
+  Metadata metadata = {};
 };
 
-using Message = std::variant<TransformMessage, ImageMessage, StringMessage, StatusMessage>;
+// COMMAND and its answer RTS_COMMAND (OpenIGTLink 3): a command id the answer repeats, a name of
+// at most 128 bytes, and a text, for PLUS's remote control the XML `<Command Name=".." ../>` or
+// `<CommandReply Status=".." ../>`.
+struct CommandMessage {
+  std::string deviceName;
+  double timestamp_s = 0.0;
+  bool reply = false;  // RTS_COMMAND
+  std::uint32_t commandId = 0;
+  std::string commandName;
+  std::string text;  // UTF-8
+  Metadata metadata = {};
+};
 
-// "TRANSFORM", "IMAGE", "STRING" or "STATUS": the header's device type.
+using Message =
+    std::variant<TransformMessage, ImageMessage, StringMessage, StatusMessage, CommandMessage>;
+
+// "TRANSFORM", "IMAGE", "STRING", "STATUS", "COMMAND" or "RTS_COMMAND": the header's device type.
 std::string_view DeviceType(const Message& message);
 const std::string& DeviceName(const Message& message);
+const Metadata& MetadataOf(const Message& message);
 
 }  // namespace emtrust

@@ -12,13 +12,11 @@
 namespace emtrust::codec_detail {
 
 namespace {
-
-constexpr std::uint16_t kMibUsAscii = 3;
-constexpr std::uint16_t kMibUtf8 = 106;
 constexpr std::size_t kStatusFixedBytes = 30;  // code (2), sub-code (8), error name (20)
+}  // namespace
 
-// Byte offset of the first malformed UTF-8 sequence, or npos. Overlongs and surrogates are
-// accepted: what matters here is that the text can be shown, not its canonical form.
+// Overlongs and surrogates are accepted: what matters here is that the text can be shown, not
+// its canonical form.
 std::size_t FirstBadUtf8(const std::string& text) {
   for (std::size_t i = 0; i < text.size();) {
     const auto lead = static_cast<unsigned char>(text[i]);
@@ -35,8 +33,6 @@ std::size_t FirstBadUtf8(const std::string& text) {
   }
   return std::string::npos;
 }
-
-}  // namespace
 
 DecodeResult DecodeString(const Body& body) {
   // igtl::StringMessage reads as many bytes as its own 4-byte header says.

@@ -1,11 +1,12 @@
-// libFuzzer target for OpenIGTLink message decoding: the input bytes are a stream as a socket
-// delivers it. MessageFramer cuts it (in two chunks, split where the first byte says) and
-// decodes every message; Decode also gets the whole input as one message. Errors are values
-// here, so anything thrown, a crash or a sanitizer report is a bug. What decodes must encode
-// and decode again to the same kind of message. The text of every STRING, and the input itself,
-// go through the EMTrustStatus parser of `emtrust report`. A second framer receives the stream
-// straight into itself in small chunks, most messages into buffers of their own (as IgtlClient
-// does), and must cut and decode exactly what the first one does.
+// libFuzzer target for OpenIGTLink message decoding, header v1 and v2 (extended header,
+// metadata, COMMAND): the input bytes are a stream as a socket delivers it. MessageFramer cuts it
+// (in two chunks, split where the first byte says) and decodes every message; Decode also gets the
+// whole input as one message. Errors are values here, so anything thrown, a crash or a sanitizer
+// report is a bug. What decodes must encode and decode again to the same kind of message. The text
+// of every STRING, and the input itself, go through the EMTrustStatus parser of `emtrust report`. A
+// second framer receives the stream straight into itself in small chunks, most messages into
+// buffers of their own (as IgtlClient does), and must cut and decode exactly what the first one
+// does.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -35,6 +36,7 @@ void CheckRoundTrip(const emtrust::Message& message) {
   }
   const emtrust::DecodeResult back = emtrust::Decode(again);
   if (!back.ok() || back.message().index() != message.index()) __builtin_trap();
+  if (emtrust::MetadataOf(back.message()) != emtrust::MetadataOf(message)) __builtin_trap();
 }
 
 // What a framer cut: the message's variant index, or 100 + the error's kind.

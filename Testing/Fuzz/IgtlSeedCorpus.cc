@@ -1,6 +1,7 @@
 // Writes the message fuzzer's seed corpus into the folder given as argument: one encoded message
-// of each type the codec decodes, a stream of several, and damaged variants, so that fuzzing
-// starts inside the body parsers rather than at the header check.
+// of each type the codec decodes, header v1 and header v2 (extended header and metadata, as
+// OpenIGTLink 3 sends; COMMAND and RTS_COMMAND), a stream of several, and damaged variants, so
+// that fuzzing starts inside the body and metadata parsers rather than at the header check.
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -34,6 +35,19 @@ int main(int argc, char** argv) {
   emtrust::ImageMessage rgb = gray;
   rgb.format = emtrust::PixelFormat::kRgb8;
   rgb.pixels.assign(36, 200);
+  emtrust::TransformMessage tagged{"ProbeToTracker", pose, 3.5};
+  tagged.metadata = {{"TransformStatus", "OK"}, {"MRMLNodeName", "Probe\xc3\xa9"}};
+  emtrust::ImageMessage taggedImage = gray;
+  taggedImage.metadata = {{"Probe", "L14-5"}};
+  emtrust::CommandMessage command;
+  command.deviceName = "Slicer";
+  command.commandId = 17;
+  command.commandName = "StartRecording";
+  command.text = "<Command Name=\"StartRecording\" CaptureDeviceId=\"CaptureDevice\" />";
+  emtrust::CommandMessage reply = command;
+  reply.reply = true;
+  reply.text = "<CommandReply Name=\"StartRecording\" Status=\"SUCCESS\" Message=\"ok\"/>";
+  reply.metadata = {{"Status", "SUCCESS"}, {"Message", "ok"}};
   const emtrust::Bytes messages[] = {
       emtrust::Encode(emtrust::TransformMessage{"ShaftToEmTracker", pose, 12.5}),
       emtrust::Encode(gray),
@@ -43,6 +57,12 @@ int main(int argc, char** argv) {
           "{\"Timestamp\": 1.0, \"State\": \"DISTORTED\", \"Distrust\": 6.2, "
           "\"DistrustTranslation_mm\": 2.1, \"DistrustRotation_deg\": null, \"Reason\": \"\"}"}),
       emtrust::Encode(emtrust::StatusMessage{"Tracker", 2.0, 1, 0, "", "fine"}),
+      emtrust::Encode(emtrust::StringMessage{
+          "CMD_4", 2.0, "<Command Name=\"RequestDeviceIds\" DeviceType=\"VirtualCapture\"/>"}),
+      emtrust::Encode(tagged),
+      emtrust::Encode(taggedImage),
+      emtrust::Encode(command),
+      emtrust::Encode(reply),
   };
   emtrust::Bytes stream;
   int index = 0;

@@ -7,8 +7,8 @@ emtrust_add_library(emtrust_igtl_library_image
 target_include_directories(emtrust_igtl_library_image PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 emtrust_add_test(emtrust_igtl_codec_test
-  SOURCES CodecTest.cc Crc64Test.cc ImageWireTest.cc
-  DEPENDS emtrust_igtl emtrust_igtl_library_image emtrust::OpenIGTLink)
+  SOURCES CodecTest.cc Crc64Test.cc ImageWireTest.cc Version2CodecTest.cc
+  DEPENDS emtrust_igtl emtrust_igtl_library_image emtrust_igtl_wire emtrust::OpenIGTLink)
 
 emtrust_add_test(emtrust_igtl_network_test
   SOURCES ServerClientTest.cc

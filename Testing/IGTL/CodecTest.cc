@@ -164,7 +164,7 @@ TEST(IgtlCodec, GarbageHeaderIsBadHeaderAndNotSkippable) {
   Bytes wrongVersion = Encode(SampleTransform());
   wrongVersion[1] = 9;
   EXPECT_EQ(ErrorOf(wrongVersion).kind, DecodeErrorKind::kBadHeader);
-  EXPECT_NE(ErrorOf(wrongVersion).Describe().find("header version: expected 1, got 9"),
+  EXPECT_NE(ErrorOf(wrongVersion).Describe().find("header version: expected 1 or 2, got 9"),
             std::string::npos)
       << ErrorOf(wrongVersion).Describe();
 }

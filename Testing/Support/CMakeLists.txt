@@ -43,3 +43,12 @@ emtrust_add_library(emtrust_handeye_accuracy
     HandEyeAccuracy.cc
   DEPENDS emtrust_calibration emtrust_synthetic ${OpenCV_LIBS})
 target_include_directories(emtrust_handeye_accuracy SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# OpenIGTLink messages built byte by byte from the protocol's description, and a plain-socket
+# peer that sends and receives them whole: for the codec, server, client and command tests.
+emtrust_add_library(emtrust_igtl_wire
+  SOURCES
+    HandBuiltIgtl.cc
+    RawIgtlPeer.cc
+  DEPENDS emtrust_igtl emtrust::OpenIGTLink Eigen3::Eigen)
+target_include_directories(emtrust_igtl_wire PUBLIC "${PROJECT_SOURCE_DIR}/Testing")
