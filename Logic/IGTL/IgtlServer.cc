@@ -17,9 +17,11 @@
 namespace emtrust {
 
 struct IgtlServer::Client {
-  Client(Socket s, const DecodeLimits& limits) : socket(std::move(s)), framer(limits) {}
+  Client(IgtlClientId i, Socket s, const DecodeLimits& limits)
+      : id(i), socket(std::move(s)), framer(limits) {}
   std::size_t queued() const { return small.size() + large.size(); }
 
+  IgtlClientId id;
   Socket socket;
   std::deque<std::shared_ptr<const Bytes>> small;  // sent before any of `large`
   std::deque<std::shared_ptr<const Bytes>> large;  // and the small ones that follow one of theirs
@@ -88,6 +90,27 @@ void IgtlServer::Broadcast(std::shared_ptr<const Bytes> encoded) {
     for (auto& client : clients_) Queue(*client, encoded);
   }
   Wake();
+}
+
+bool IgtlServer::SendTo(IgtlClientId client, const Message& message) {
+  return SendTo(client, std::make_shared<const Bytes>(Encode(message)));
+}
+
+bool IgtlServer::SendTo(IgtlClientId client, std::shared_ptr<const Bytes> encoded) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto to = std::find_if(clients_.begin(), clients_.end(),
+                                 [client](const auto& c) { return c->id == client; });
+    if (to == clients_.end() || (*to)->closed) return false;
+    Queue(**to, encoded);
+  }
+  Wake();
+  return true;
+}
+
+void IgtlServer::SetReceiveHandler(ReceiveHandler handler) {
+  std::atomic_store(&handler_, handler ? std::make_shared<const ReceiveHandler>(std::move(handler))
+                                       : std::shared_ptr<const ReceiveHandler>());
 }
 
 // Under mutex_. A small message goes ahead of the large ones unless one of its device's is among
@@ -159,7 +182,8 @@ void IgtlServer::Accept() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (clients_.size() >= options_.maxClients) continue;  // closes it: too many peers
     MakeNonBlocking(fd);
-    clients_.push_back(std::make_unique<Client>(std::move(socket), options_.limits));
+    clients_.push_back(
+        std::make_unique<Client>(nextClientId_++, std::move(socket), options_.limits));
     ++stats_.acceptedClients;
   }
 }
@@ -210,13 +234,24 @@ void IgtlServer::Receive(Client& client) {
   }
   if (n < 0) return;
   client.framer.Append(buffer, static_cast<std::size_t>(n));
+  const auto handler = std::atomic_load(&handler_);
   std::uint64_t received = 0;
   std::uint64_t rejected = 0;
-  while (auto result = client.framer.Next()) ++(result->ok() ? received : rejected);
+  std::string lastRejection;
+  while (auto result = client.framer.Next()) {
+    if (!result->ok()) {
+      ++rejected;
+      lastRejection = result->error().Describe();
+      continue;
+    }
+    ++received;
+    if (handler) (*handler)(client.id, std::move(result->message()));
+  }
   if (received + rejected > 0) {
     std::lock_guard<std::mutex> lock(mutex_);
     stats_.receivedMessages += received;
     stats_.rejectedInputs += rejected;
+    if (rejected > 0) stats_.lastRejectedInput = std::move(lastRejection);
   }
   if (client.framer.Broken()) client.closed = true;  // garbage: framing is lost for good
 }

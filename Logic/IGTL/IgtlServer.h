@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <list>
 #include <memory>
 #include <mutex>
@@ -35,11 +36,19 @@ struct IgtlServerStats {
   std::uint64_t closedClients = 0;
   std::uint64_t droppedMessages = 0;   // oldest-first drops from full client queues
   std::uint64_t pendingMessages = 0;   // queued or partly sent, over all clients
-  std::uint64_t receivedMessages = 0;  // valid messages clients sent (not used further yet)
+  std::uint64_t receivedMessages = 0;  // valid messages clients sent (to the receive handler)
   std::uint64_t rejectedInputs = 0;    // decode errors in what clients sent
+  std::string lastRejectedInput;       // the latest of them, as Describe() words it
 };
 
-// A PlusServer-style OpenIGTLink server: every broadcast message goes to every connected client.
+// Which connection a message came from, for an answer to it alone; never reused by a server.
+using IgtlClientId = std::uint64_t;
+// What a client sent: every decoded message, in the order that client sent them.
+using ReceiveHandler = std::function<void(IgtlClientId client, Message message)>;
+
+// A PlusServer-style OpenIGTLink server: every broadcast message goes to every connected client,
+// and what clients send (header v1 or v2) goes to a receive handler, which may answer one client
+// alone (SendTo), as PlusServer answers a remote-control command.
 // One thread polls the listening socket and all clients with non-blocking sends, so a client
 // that stalls only fills its own bounded queue, one that vanishes mid-message or sends garbage
 // is closed alone, and nothing ever waits on one client. Broadcast only queues: it never waits
@@ -61,6 +70,16 @@ class IgtlServer {
   // Encodes once and queues for every client; throws InputError for an unencodable message.
   void Broadcast(const Message& message);
   void Broadcast(std::shared_ptr<const Bytes> encoded);
+  // Queues for one client only, behind what is already queued for it; false when it is gone.
+  // Throws InputError for an unencodable message.
+  bool SendTo(IgtlClientId client, const Message& message);
+  bool SendTo(IgtlClientId client, std::shared_ptr<const Bytes> encoded);
+
+  // Called on the server's thread for every valid message a client sends, so it must be quick and
+  // never wait (every client's sending waits for it): hand the message on to a thread of your
+  // own. Null: received messages are only counted. May be set or replaced at any time; a call
+  // under way when it is replaced still finishes.
+  void SetReceiveHandler(ReceiveHandler handler);
 
   IgtlServerStats stats() const;
   // Polls stats() until `done` holds or `timeout` passes; returns whether it held.
@@ -85,6 +104,8 @@ class IgtlServer {
   std::uint16_t port_ = 0;
   std::atomic<bool> stopping_{false};
   std::thread thread_;
+  std::shared_ptr<const ReceiveHandler> handler_;  // atomic_load/store
+  IgtlClientId nextClientId_ = 1;
   // Guards the clients' queues, what they are sending (for stats()) and the list itself, which
   // only the poll thread changes: it reads the list without the lock and sends without it.
   mutable std::mutex mutex_;

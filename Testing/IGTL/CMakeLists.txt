@@ -11,8 +11,8 @@ emtrust_add_test(emtrust_igtl_codec_test
   DEPENDS emtrust_igtl emtrust_igtl_library_image emtrust_igtl_wire emtrust::OpenIGTLink)
 
 emtrust_add_test(emtrust_igtl_network_test
-  SOURCES ServerClientTest.cc
-  DEPENDS emtrust_igtl)
+  SOURCES ServerClientTest.cc ServerReceiveTest.cc
+  DEPENDS emtrust_igtl emtrust_igtl_wire)
 
 # The real peer: OpenIGTLink's own example client, built from the Debian package's source where
 # it is installed (never copied into this repository; a gzipped copy is unpacked into the build
