@@ -22,3 +22,4 @@ emtrust_add_library(emtrust_igtl
   DEPENDS emtrust_geometry
   PRIVATE_DEPENDS emtrust::OpenIGTLink)
 add_subdirectory(Devices)
+add_subdirectory(Remote)

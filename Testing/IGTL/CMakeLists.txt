@@ -45,3 +45,9 @@ if(receiveClientSource)
 else()
   target_compile_definitions(emtrust_igtl_real_peer_test PRIVATE EMTRUST_RECEIVE_CLIENT="")
 endif()
+
+# PLUS's remote control: commands built by hand from PLUS's command descriptions and the
+# protocol, parsed, dispatched and answered over loopback.
+emtrust_add_test(emtrust_igtl_remote_test
+  SOURCES RemoteCommandTest.cc CommandServiceTest.cc
+  DEPENDS emtrust_remote emtrust_igtl_wire tinyxml2::tinyxml2)

@@ -11,6 +11,12 @@
 
 namespace emtrust {
 
+// A recorded sequence file and the frames it holds, as a recording reports what it wrote.
+struct RecordedFile {
+  std::string path;
+  std::size_t frames = 0;
+};
+
 struct SequenceAppenderOptions {
   // While frames come, the header is rewritten at most this often (and at Flush and Close):
   // if the process dies, the frames after the last rewrite are lost. 0 rewrites it after every
