@@ -1,5 +1,6 @@
 #include "Pipeline/MessageRecorder.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <stdexcept>
@@ -20,6 +21,77 @@ std::string OneLine(std::string text) {
     if (c == '\n' || c == '\r') c = ' ';
   }
   return text;
+}
+
+// A reader trims values, so blanks around one would not read back.
+std::string Trimmed(const std::string& text) {
+  const std::size_t first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return {};
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+bool IsStatusKey(const std::string& key) {
+  return key == "TransformStatus" || key == "TransformValid";
+}
+
+// PLUS's metadata on a pose (PlusServer and Slicer send "TransformStatus"; PLUS "TransformValid"
+// too): the status to record it with.
+TransformStatus StatusOf(const TransformMessage& transform) {
+  if (const std::string* text = FindMetadata(transform.metadata, "TransformStatus")) {
+    TransformStatus status = TransformStatus::kUnknown;
+    ParseTransformStatus(*text, &status);
+    return status;
+  }
+  const std::string* valid = FindMetadata(transform.metadata, "TransformValid");
+  if (valid && (*valid == "0" || *valid == "false" || *valid == "FALSE")) {
+    return TransformStatus::kInvalid;
+  }
+  return TransformStatus::kOk;
+}
+
+bool EndsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool Named(const std::vector<SequenceField>& fields, const std::string& name) {
+  return std::any_of(fields.begin(), fields.end(),
+                     [&](const SequenceField& f) { return f.name == name; });
+}
+
+// Adds the metadata to `out` as fields, but for names PLUS gives its transforms' fields and names
+// already in `taken` or `out`: those are counted in `skipped`.
+void AddMetadataFields(const std::string& deviceName, const Metadata& metadata, bool transform,
+                       const std::vector<SequenceField>& taken, std::vector<SequenceField>* out,
+                       std::uint64_t* skipped) {
+  for (const auto& [key, value] : metadata) {
+    if (transform && IsStatusKey(key)) continue;
+    std::string name = FieldName(deviceName, "") + FieldName(key, "");
+    if (EndsWith(name, "Transform") || EndsWith(name, "TransformStatus") || Named(taken, name) ||
+        Named(*out, name)) {
+      ++*skipped;
+      continue;
+    }
+    out->push_back({std::move(name), Trimmed(OneLine(value))});
+  }
+}
+
+// Appends `frame` with `metadata` among its fields, or, should those not be writable, without.
+// Throws std::invalid_argument when the frame itself cannot be written.
+void AppendWithMetadata(SequenceAppender* appender, SequenceFrame frame,
+                        const std::vector<SequenceField>& metadata, const std::uint8_t* pixels,
+                        std::uint64_t* skippedFields) {
+  if (!metadata.empty()) {
+    SequenceFrame tagged = frame;
+    tagged.fields.insert(tagged.fields.end(), metadata.begin(), metadata.end());
+    try {
+      appender->Append(tagged, pixels);
+      return;
+    } catch (const std::invalid_argument&) {
+      *skippedFields += metadata.size();
+    }
+  }
+  appender->Append(frame, pixels);
 }
 
 std::string Stem(const std::string& path) {
@@ -68,9 +140,10 @@ void MessageRecorder::Record(const Message& message) {
     return;
   }
   SequenceFrame& frame = FrameAt(t);
+  const std::size_t ownFields = frame.fields.size();
   if (const auto* transform = std::get_if<TransformMessage>(&message)) {
     frame.transforms.push_back(
-        {transform->deviceName, transform->transform.matrix(), TransformStatus::kOk});
+        {transform->deviceName, transform->transform.matrix(), StatusOf(*transform)});
   } else if (const auto* text = std::get_if<StringMessage>(&message)) {
     frame.fields.push_back({FieldName(text->deviceName, "Text"), OneLine(text->text)});
   } else if (const auto* status = std::get_if<StatusMessage>(&message)) {
@@ -78,18 +151,37 @@ void MessageRecorder::Record(const Message& message) {
         {FieldName(status->deviceName, "Status"),
          OneLine(std::to_string(status->code) + " " + std::to_string(status->subCode) + " " +
                  status->errorName + ": " + status->statusText)});
+  } else if (const auto* command = std::get_if<CommandMessage>(&message)) {
+    frame.fields.push_back(
+        {FieldName(command->deviceName, command->reply ? "Reply" : "Command"),
+         Trimmed(OneLine(command->commandName + " " + std::to_string(command->commandId) + ": " +
+                         command->text))});
   }
+  // The message's own field wins over metadata of the same name recorded before it.
+  for (std::size_t k = ownFields; k < frame.fields.size(); ++k) {
+    const auto clash =
+        std::find_if(pendingMetadata_.begin(), pendingMetadata_.end(),
+                     [&](const SequenceField& f) { return f.name == frame.fields[k].name; });
+    if (clash == pendingMetadata_.end()) continue;
+    pendingMetadata_.erase(clash);
+    ++skippedFields_;
+  }
+  AddMetadataFields(DeviceName(message), MetadataOf(message),
+                    std::holds_alternative<TransformMessage>(message), frame.fields,
+                    &pendingMetadata_, &skippedFields_);
 }
 
 void MessageRecorder::AppendPending() {
   if (!pending_) return;
   try {
-    tracking_.Append(*pending_);
+    AppendWithMetadata(&tracking_, std::move(*pending_), pendingMetadata_, nullptr,
+                       &skippedFields_);
     ++recorded_;
   } catch (const std::invalid_argument&) {
     ++skipped_;  // e.g. a name twice in one frame: nothing the reader could read back
   }
   pending_.reset();
+  pendingMetadata_.clear();
 }
 
 void MessageRecorder::RecordImage(const ImageMessage& image) {
@@ -114,11 +206,23 @@ void MessageRecorder::RecordImage(const ImageMessage& image) {
   frame.transforms.push_back(
       {"ImageToReference", image.imageToReference.matrix(), TransformStatus::kOk});
   try {
-    appender->Append(frame, image.pixels.data());
+    std::vector<SequenceField> metadata;
+    AddMetadataFields(image.deviceName, image.metadata, false, frame.fields, &metadata,
+                      &skippedFields_);
+    AppendWithMetadata(appender.get(), std::move(frame), metadata, image.pixels.data(),
+                       &skippedFields_);
     ++recorded_;
   } catch (const std::invalid_argument&) {
     ++skipped_;
   }
+}
+
+std::vector<RecordedFile> MessageRecorder::Files() const {
+  std::vector<RecordedFile> files{{path_, tracking_.frameCount()}};
+  for (const auto& [device, appender] : images_) {
+    files.push_back({ImagePath(device), appender->frameCount()});
+  }
+  return files;
 }
 
 void MessageRecorder::Flush() {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "IGTL/Messages.h"
 #include "IO/Sequence/SequenceAppender.h"
@@ -16,9 +17,15 @@ namespace emtrust {
 // default). A sequence file has one image geometry, so:
 //  - TRANSFORM, STRING and STATUS go to `path` (tracker-only): messages with the same
 //    timestamp make one frame, as PLUS records one tracker sample; STRING text is the frame
-//    field `<Device>Text`, STATUS the field `<Device>Status` ("code subcode name: text").
+//    field `<Device>Text`, STATUS the field `<Device>Status` ("code subcode name: text"),
+//    COMMAND and RTS_COMMAND `<Device>Command` and `<Device>Reply` ("name id: text").
 //  - each IMAGE device goes to `<path without .igs.mha>_<Device>.igs.mha`, one frame per image;
 //    an image whose size or format differs from that device's first one is counted and skipped.
+//  - a header-v2 message's metadata (OpenIGTLink 3) goes into its frame as fields `<Device><Key>`
+//    (non-alphanumerics as '_'), PLUS's naming of per-frame fields; a TRANSFORM's
+//    "TransformStatus" (and "TransformValid") is the transform's status instead, as PLUS records
+//    it in `<Device>TransformStatus`. A field that cannot be written (a reserved or repeated name)
+//    is left out and counted, never its frame.
 // A message that cannot be recorded (a non-finite timestamp, ...) is counted, never thrown.
 class MessageRecorder {
  public:
@@ -34,7 +41,10 @@ class MessageRecorder {
 
   std::uint64_t recorded() const { return recorded_; }
   std::uint64_t skipped() const { return skipped_; }
+  std::uint64_t skippedFields() const { return skippedFields_; }
   std::string ImagePath(const std::string& deviceName) const;
+  // The files written so far and their frames: the tracking file first, then each image device's.
+  std::vector<RecordedFile> Files() const;
 
  private:
   void AppendPending();
@@ -45,10 +55,12 @@ class MessageRecorder {
   SequenceAppenderOptions options_;
   SequenceAppender tracking_;
   std::optional<SequenceFrame> pending_;
+  std::vector<SequenceField> pendingMetadata_;  // of pending_, left out if they cannot be written
   std::map<std::string, std::unique_ptr<SequenceAppender>> images_;
   std::map<std::string, ImageGeometry> geometries_;
   std::uint64_t recorded_ = 0;
   std::uint64_t skipped_ = 0;
+  std::uint64_t skippedFields_ = 0;
 };
 
 }  // namespace emtrust
