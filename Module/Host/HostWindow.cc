@@ -108,6 +108,7 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
 
   d->state = new qSlicerEMTrustStateWidget(this);
   d->plot = new qSlicerEMTrustDistrustPlotWidget(this);
+  d->plot->setMinimumHeight(150);  // room for the value axes' ticks
   d->connection = new qSlicerEMTrustConnectionWidget(this);
   d->settings = new qSlicerEMTrustSettingsWidget(this);
   d->calibration = new qSlicerEMTrustCalibrationWidget(this);
@@ -135,7 +136,6 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
   QDockWidget* connection = Dock(this, "Connection", d->connection, Qt::RightDockWidgetArea);
   QDockWidget* settings = Dock(this, "Settings", d->settings, Qt::RightDockWidgetArea);
   QDockWidget* calibrationDock = Dock(this, "Calibration", d->calibration, Qt::RightDockWidgetArea);
-  resizeDocks({plot}, {200}, Qt::Vertical);  // room for the plot's ticks
   tabifyDockWidget(connection, settings);
   tabifyDockWidget(settings, calibrationDock);
   connection->raise();
@@ -195,7 +195,8 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
     d->connection->setUpstream(*arguments.upstream);
     d->session->Connect(*arguments.upstream);
   }
-  resize(1600, 1000);
+  const QScreen* screen = QGuiApplication::primaryScreen();
+  resize(screen ? QSize(1600, 1000).boundedTo(screen->availableSize()) : QSize(1600, 1000));
 }
 
 HostWindow::~HostWindow() {
