@@ -219,6 +219,8 @@ class OnlineSession::Impl {
       status.recordPath = recorder->path();
       status.recordedMessages = recorder->recorded();
       status.recordDropped = recorder->dropped();
+      status.recordSkipped = recorder->skipped();
+      status.recordNotes = recorder->notes();
     }
     status.evaluatedSamples = pipeline_->evaluatedSamples();
     status.skippedMessages = pipeline_->skippedMessages();

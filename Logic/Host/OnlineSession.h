@@ -82,6 +82,8 @@ struct SessionStatus {
   bool recording = false;
   std::string recordPath;
   std::uint64_t recordedMessages = 0;
+  std::uint64_t recordSkipped = 0;  // messages no file could hold (a non-finite timestamp, …)
+  std::vector<std::string> recordNotes;  // new image files for changes of geometry, in order
 
   std::uint64_t evaluatedSamples = 0;
   std::uint64_t skippedMessages = 0;   // out of order, bad images

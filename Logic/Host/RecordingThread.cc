@@ -14,9 +14,15 @@ RecordingThread::~RecordingThread() {
   recorder_.Close();
 }
 
+std::vector<std::string> RecordingThread::notes() const {
+  std::lock_guard<std::mutex> lock(notesMutex_);
+  return notes_;
+}
+
 void RecordingThread::Run() {
   using Clock = std::chrono::steady_clock;
   std::vector<Message> batch;
+  std::size_t notesSize = 0;
   Clock::time_point nextFlush = Clock::now() + std::chrono::milliseconds(500);
   for (;;) {
     const bool stopping = stop_.load();
@@ -24,6 +30,12 @@ void RecordingThread::Run() {
     queue_.PopAll(&batch, std::chrono::milliseconds(stopping ? 0 : 100));
     for (const Message& message : batch) recorder_.Record(message);
     recorded_ = recorder_.recorded();
+    skipped_ = recorder_.skipped();
+    if (recorder_.notes().size() != notesSize) {
+      std::lock_guard<std::mutex> lock(notesMutex_);
+      notes_ = recorder_.notes();
+      notesSize = notes_.size();
+    }
     if (Clock::now() >= nextFlush) {
       recorder_.Flush();
       nextFlush = Clock::now() + std::chrono::milliseconds(500);

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -27,6 +28,10 @@ class RecordingThread {
   const std::string& path() const { return path_; }
   std::uint64_t recorded() const { return recorded_.load(); }
   std::uint64_t dropped() const { return queue_.dropped(); }
+  // Messages no file could hold (MessageRecorder::skipped), and the new files opened for a
+  // change of an image stream's geometry (MessageRecorder::notes).
+  std::uint64_t skipped() const { return skipped_.load(); }
+  std::vector<std::string> notes() const;
 
  private:
   void Run();
@@ -36,6 +41,9 @@ class RecordingThread {
   MessageQueue queue_{4096};
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> recorded_{0};
+  std::atomic<std::uint64_t> skipped_{0};
+  mutable std::mutex notesMutex_;
+  std::vector<std::string> notes_;  // a copy of the recorder's, for other threads
   std::thread thread_;
 };
 

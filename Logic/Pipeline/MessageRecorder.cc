@@ -44,8 +44,9 @@ MessageRecorder::~MessageRecorder() {
   }
 }
 
-std::string MessageRecorder::ImagePath(const std::string& deviceName) const {
-  return Stem(path_) + "_" + FieldName(deviceName, "") + ".igs.mha";
+std::string MessageRecorder::ImagePath(const std::string& deviceName, int part) const {
+  const std::string suffix = part > 1 ? "_" + std::to_string(part) : "";
+  return Stem(path_) + "_" + FieldName(deviceName, "") + suffix + ".igs.mha";
 }
 
 SequenceFrame& MessageRecorder::FrameAt(double timestamp_s) {
@@ -98,15 +99,13 @@ void MessageRecorder::RecordImage(const ImageMessage& image) {
   geometry.height = static_cast<std::size_t>(image.height);
   geometry.components = static_cast<std::size_t>(ComponentCount(image.format));
   geometry.spacing = image.spacing_mm;
-  auto& appender = images_[image.deviceName];
-  if (!appender) {
-    appender = std::make_unique<SequenceAppender>(ImagePath(image.deviceName), geometry,
-                                                  std::vector<SequenceField>{}, options_);
-    geometries_[image.deviceName] = geometry;
-  }
-  if (geometries_[image.deviceName] != geometry || image.pixels.size() != geometry.FrameBytes()) {
-    ++skipped_;
+  if (!geometry.HasPixels() || image.pixels.size() != geometry.FrameBytes()) {
+    ++skipped_;  // not an image any file could hold
     return;
+  }
+  ImageStream& stream = images_[image.deviceName];
+  if (!stream.file || !SameImageGeometry(stream.geometry, geometry)) {
+    StartImageFile(image.deviceName, geometry, &stream);
   }
   SequenceFrame frame;
   frame.timestamp_s = image.timestamp_s;
@@ -114,23 +113,46 @@ void MessageRecorder::RecordImage(const ImageMessage& image) {
   frame.transforms.push_back(
       {"ImageToReference", image.imageToReference.matrix(), TransformStatus::kOk});
   try {
-    appender->Append(frame, image.pixels.data());
+    stream.file->Append(frame, image.pixels.data());
     ++recorded_;
   } catch (const std::invalid_argument&) {
     ++skipped_;
   }
 }
 
+// The first file of a device, or the next one after a change of geometry: the file before is
+// finished (Close), so that it opens on its own with its frames.
+void MessageRecorder::StartImageFile(const std::string& deviceName, const ImageGeometry& geometry,
+                                     ImageStream* stream) {
+  const std::string path = ImagePath(deviceName, stream->part + 1);
+  if (stream->file) {
+    notes_.push_back(deviceName + ": geometry changed (" +
+                     DescribeGeometryChange(stream->geometry, geometry) + ") after " +
+                     std::to_string(stream->file->frameCount()) + " frames; recording it to " +
+                     path);
+    stream->file->Close();
+    stream->file.reset();  // a file that cannot be created is tried again with the next frame
+  }
+  stream->file =
+      std::make_unique<SequenceAppender>(path, geometry, std::vector<SequenceField>{}, options_);
+  stream->geometry = geometry;
+  ++stream->part;
+}
+
 void MessageRecorder::Flush() {
   AppendPending();
   tracking_.Flush();
-  for (auto& entry : images_) entry.second->Flush();
+  for (auto& entry : images_) {
+    if (entry.second.file) entry.second.file->Flush();
+  }
 }
 
 void MessageRecorder::Close() {
   AppendPending();
   tracking_.Close();
-  for (auto& entry : images_) entry.second->Close();
+  for (auto& entry : images_) {
+    if (entry.second.file) entry.second.file->Close();
+  }
 }
 
 }  // namespace emtrust

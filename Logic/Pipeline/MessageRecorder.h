@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "IGTL/Messages.h"
 #include "IO/Sequence/SequenceAppender.h"
@@ -17,8 +18,11 @@ namespace emtrust {
 //  - TRANSFORM, STRING and STATUS go to `path` (tracker-only): messages with the same
 //    timestamp make one frame, as PLUS records one tracker sample; STRING text is the frame
 //    field `<Device>Text`, STATUS the field `<Device>Status` ("code subcode name: text").
-//  - each IMAGE device goes to `<path without .igs.mha>_<Device>.igs.mha`, one frame per image;
-//    an image whose size or format differs from that device's first one is counted and skipped.
+//  - each IMAGE device goes to `<path without .igs.mha>_<Device>.igs.mha`, one frame per image,
+//    as long as its geometry stays that of the file's first frame (SameImageGeometry: size and
+//    pixel format exactly, spacing within kGeometryTolerance, so a PlusServer's frame-by-frame
+//    float jitter stays in one file). An image whose geometry really changes closes that file
+//    and starts the next one, `..._<Device>_2.igs.mha`, `_3`, …, and says so in notes().
 // A message that cannot be recorded (a non-finite timestamp, ...) is counted, never thrown.
 class MessageRecorder {
  public:
@@ -34,19 +38,33 @@ class MessageRecorder {
 
   std::uint64_t recorded() const { return recorded_; }
   std::uint64_t skipped() const { return skipped_; }
-  std::string ImagePath(const std::string& deviceName) const;
+  // The file of `deviceName`'s images: the first one (part 1), or the one opened at its
+  // (part − 1)th change of geometry.
+  std::string ImagePath(const std::string& deviceName, int part = 1) const;
+  // One line per new file opened for a change of geometry, e.g. "Image_Reference: geometry
+  // changed (spacing 0.08 0.08 1 -> 0.1 0.1 1 mm) after 55 frames; recording it to
+  // rec_Image_Reference_2.igs.mha".
+  const std::vector<std::string>& notes() const { return notes_; }
 
  private:
+  struct ImageStream {
+    std::unique_ptr<SequenceAppender> file;
+    ImageGeometry geometry;
+    int part = 0;
+  };
+
   void AppendPending();
   void RecordImage(const ImageMessage& image);
+  void StartImageFile(const std::string& deviceName, const ImageGeometry& geometry,
+                      ImageStream* stream);
   SequenceFrame& FrameAt(double timestamp_s);
 
   std::string path_;
   SequenceAppenderOptions options_;
   SequenceAppender tracking_;
   std::optional<SequenceFrame> pending_;
-  std::map<std::string, std::unique_ptr<SequenceAppender>> images_;
-  std::map<std::string, ImageGeometry> geometries_;
+  std::map<std::string, ImageStream> images_;
+  std::vector<std::string> notes_;
   std::uint64_t recorded_ = 0;
   std::uint64_t skipped_ = 0;
 };

@@ -49,6 +49,10 @@ class LinkReport {
     Grown(now.downstreamDropped, last_.downstreamDropped,
           "messages dropped for slow downstream clients");
     Grown(now.recordDropped, last_.recordDropped, "messages not recorded (the disk is behind)");
+    Grown(now.recordSkipped, last_.recordSkipped, "messages not recorded (no file can hold them)");
+    for (std::size_t i = last_.recordNotes.size(); i < now.recordNotes.size(); ++i) {
+      std::fprintf(stderr, "emtrust run: %s\n", now.recordNotes[i].c_str());
+    }
     Grown(now.pipelineErrors, last_.pipelineErrors, "messages skipped in processing",
           now.lastPipelineError);
     connected_ = connected;

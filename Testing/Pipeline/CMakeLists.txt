@@ -1,5 +1,6 @@
 emtrust_add_test(emtrust_pipeline_test
   SOURCES
+    MessageRecorderTest.cc
     RecordingDetectorTest.cc
     UltrasoundFramesTest.cc
   DEPENDS emtrust_pipeline emtrust_synthetic_sequence emtrust_synthetic_bscan)

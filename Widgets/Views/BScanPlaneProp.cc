@@ -8,6 +8,7 @@
 
 #include <cstring>
 
+#include "IO/Sequence/ImageGeometry.h"
 #include "Scene/SceneShapes.h"
 #include "Views/ViewConversions.h"
 
@@ -84,8 +85,9 @@ void BScanPlaneProp::Show(const NodeImage& image) {
   if (!image.placed || image.format != PixelFormat::kGray8 || image.width < 1 || image.height < 1) {
     return;
   }
+  // Pixel sizes within the tolerance of one stream's geometry are the same plane.
   if (image.width != width_px_ || image.height != height_px_ ||
-      !image.spacing_mm.isApprox(spacing_mm_, 1e-6)) {
+      !NearlyEqual(image.spacing_mm, spacing_mm_)) {
     Reshape(image.width, image.height, image.spacing_mm);
   }
   CopyPixels(image);

@@ -8,6 +8,7 @@ emtrust_add_library(emtrust_sequence
     AtomicFile.cc
     FrameFields.cc
     HeaderText.cc
+    ImageGeometry.cc
     MetaHeader.cc
     NrrdHeader.cc
     PixelPayload.cc

@@ -6,30 +6,6 @@
 
 namespace emtrust {
 
-std::size_t ElementSize(ElementType type) {
-  switch (type) {
-    case ElementType::kUInt8:
-    case ElementType::kInt8:
-      return 1;
-    case ElementType::kUInt16:
-    case ElementType::kInt16:
-      return 2;
-    case ElementType::kUInt32:
-    case ElementType::kInt32:
-    case ElementType::kFloat32:
-      return 4;
-    case ElementType::kFloat64:
-      return 8;
-  }
-  return 1;
-}
-
-bool operator==(const ImageGeometry& a, const ImageGeometry& b) {
-  return a.width == b.width && a.height == b.height && a.components == b.components &&
-         a.elementType == b.elementType && a.spacing == b.spacing && a.origin == b.origin &&
-         a.direction == b.direction;
-}
-
 const SequenceTransform* FindTransform(const SequenceFrame& frame, std::string_view name) {
   for (const SequenceTransform& transform : frame.transforms) {
     if (transform.name == name) return &transform;

@@ -9,35 +9,9 @@
 #include <vector>
 
 #include "Core/Tracking/TransformStatus.h"
+#include "IO/Sequence/ImageGeometry.h"
 
 namespace emtrust {
-
-// Pixel element types a sequence's frames may hold (MetaIO MET_UCHAR..., NRRD uint8...).
-enum class ElementType { kUInt8, kInt8, kUInt16, kInt16, kUInt32, kInt32, kFloat32, kFloat64 };
-
-std::size_t ElementSize(ElementType type);
-
-// Layout and placement shared by all frames of a recording. A tracker-only recording has
-// width and height 0 (DimSize = 0 0 N) and no pixels.
-struct ImageGeometry {
-  std::size_t width = 0;
-  std::size_t height = 0;
-  std::size_t components = 1;  // 1 grey, 3 RGB
-  ElementType elementType = ElementType::kUInt8;
-  // Point of pixel (i, j) of frame k: origin + direction * spacing.asDiagonal() * (i, j, k).
-  // MetaIO: ElementSpacing, Offset, TransformMatrix (its numbers 3c..3c+2 are column c here,
-  // the direction of axis c); NRRD: space directions and space origin.
-  Eigen::Vector3d spacing = Eigen::Vector3d::Ones();
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();
-
-  bool HasPixels() const { return width > 0 && height > 0; }
-  // Bytes of one frame, 0 without pixels. The reader has checked that this does not overflow.
-  std::size_t FrameBytes() const { return width * height * components * ElementSize(elementType); }
-};
-
-bool operator==(const ImageGeometry& a, const ImageGeometry& b);
-inline bool operator!=(const ImageGeometry& a, const ImageGeometry& b) { return !(a == b); }
 
 // One tracked transform of a frame: `Seq_FrameNNNN_<name>Transform` (16 numbers, row-major)
 // and `Seq_FrameNNNN_<name>TransformStatus`.

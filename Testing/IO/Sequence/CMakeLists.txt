@@ -1,6 +1,7 @@
 emtrust_add_test(emtrust_sequence_test
   SOURCES
     CorruptSequenceTest.cc
+    ImageGeometryTest.cc
     PlusDataSequenceTest.cc
     SequenceAppenderTest.cc
     SequenceReaderTest.cc
