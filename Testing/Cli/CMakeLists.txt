@@ -85,3 +85,14 @@ target_compile_definitions(emtrust_report_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
   EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
 add_dependencies(emtrust_report_cli_test emtrust)
+
+# `emtrust run` against upstreams that behave as real PlusServers: `devices` sending PLUS's
+# float-jittered image spacing into `run --record` (also on PLUS's N-wire recording).
+emtrust_add_test(emtrust_upstream_cli_test
+  SOURCES
+    UpstreamCliTest.cc
+    ChildProcess.cc
+  DEPENDS emtrust_igtl emtrust_sequence emtrust_plusconfig)
+target_compile_definitions(emtrust_upstream_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_upstream_cli_test emtrust)

@@ -5,7 +5,11 @@
 #include <igtlImageMessage.h>
 #include <igtlMessageHeader.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <optional>
+#include <set>
 
 #include "Core/Geometry/InputError.h"
 #include "DeviceTestData.h"
@@ -88,16 +92,17 @@ TEST(DevicesReplay, ImageCarriesTheCalibratedPlacementAndPixels) {
   const auto image = std::get<ImageMessage>(plan.Messages(*source.Next(), 0.0).back());
   EXPECT_EQ(image.width, testing::kImageWidth);
   EXPECT_EQ(image.height, testing::kImageHeight);
-  EXPECT_LT((image.spacing_mm - Eigen::Vector3d::Constant(testing::kPixelSize_mm)).norm(), 1e-12);
+  // Single precision, as PlusServer puts the matrix on the wire.
+  EXPECT_LT((image.spacing_mm - Eigen::Vector3d::Constant(testing::kPixelSize_mm)).norm(), 1e-7);
   const Eigen::Matrix4d imageToReference =
       testing::ReferenceToTracker().inverse() * testing::ProbeToTracker() * testing::ImageToProbe();
   // Pixel (i, j) at imageToReference · (i, j, 0): the first pixel's centre and unit axes.
   EXPECT_LT((image.imageToReference.translation() - imageToReference.topRightCorner<3, 1>()).norm(),
-            1e-9);
+            1e-4);
   EXPECT_LT((image.imageToReference.linear() * testing::kPixelSize_mm -
              imageToReference.topLeftCorner<3, 3>())
                 .norm(),
-            1e-9);
+            1e-6);
   EXPECT_EQ(image.pixels,
             std::vector<std::uint8_t>(testing::kImageWidth * testing::kImageHeight, 0));
 }
@@ -225,6 +230,50 @@ TEST(DevicesReplay, PlusNwirePhantomServesWhatPlusServerServes) {
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(spacing[a], 0.08, 1e-6) << a;
   const Eigen::Vector4d centre = imageToReference * Eigen::Vector4d(409.5, 307.5, 0, 1);
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(origin[a], centre(a), 1e-3) << a;
+}
+
+// PlusServer's spacing, frame by frame: the float norms of the float columns of each frame's
+// ImageToReference. It differs between frames in the seventh digit, and every frame is within
+// the tolerance of one stream's geometry of the first.
+TEST(DevicesReplay, PlusNwirePhantomImagesCarryPlusServersFloatSpacingFrameByFrame) {
+  EMTRUST_REQUIRE_PLUS_DATA(configPath, "PlusDeviceSet_Server_Sim_NwirePhantom.xml");
+  const PlusServerConfig config = LoadPlusServerConfig(configPath);
+  const auto recording =
+      std::make_shared<const Sequence>(ReadSequence(config.savedDataSource->sequenceFile));
+  ReplaySource source(recording, false, config.savedDataSource->sequenceFile);
+  const ServePlan plan = ServePlan::FromConfig(config, source, configPath);
+  Eigen::Matrix4d imageToProbe;
+  imageToProbe << 0, 0.08, 0, 11, -0.08, 0, 0, 50, 0, 0, 0.08, 0, 0, 0, 0, 1;
+  std::set<double> spacings;
+  std::optional<Eigen::Vector3d> first;
+  for (std::size_t k = 0; k < recording->frameCount(); ++k) {
+    const std::vector<Message> messages = plan.Messages(*source.Next(), 1.7e9);
+    const auto& image = std::get<ImageMessage>(messages.back());
+    const SequenceFrame& frame = recording->frame(k);
+    const Eigen::Matrix4d imageToReference =
+        FindTransform(frame, "ReferenceToTracker")->matrix.inverse() *
+        FindTransform(frame, "ProbeToTracker")->matrix * imageToProbe;
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3f axis = imageToReference.block<3, 1>(0, c).cast<float>();
+      const float plus = std::sqrt(axis.x() * axis.x() + axis.y() * axis.y() + axis.z() * axis.z());
+      EXPECT_NEAR(image.spacing_mm(c), plus, 1.2e-7 * plus) << "frame " << k << ", axis " << c;
+    }
+    spacings.insert(image.spacing_mm.x());
+    if (!first) first = image.spacing_mm;
+    EXPECT_TRUE(NearlyEqual(*first, image.spacing_mm)) << "frame " << k;
+
+    const DecodeResult decoded = Decode(Encode(image));
+    ASSERT_TRUE(decoded.ok()) << decoded.error().Describe();
+    const auto& received = std::get<ImageMessage>(decoded.message());
+    EXPECT_LT(((received.spacing_mm - image.spacing_mm).array() / image.spacing_mm.array())
+                  .abs()
+                  .maxCoeff(),
+              2.5e-7)
+        << "frame " << k;
+  }
+  std::printf("PLUS N-wire phantom: %zu frames, %zu distinct x spacings from %.9g to %.9g mm\n",
+              recording->frameCount(), spacings.size(), *spacings.begin(), *spacings.rbegin());
+  EXPECT_GT(spacings.size(), 10u) << "PlusServer's spacing jitters from frame to frame";
 }
 
 }  // namespace
