@@ -56,6 +56,7 @@ Calibration ReadSessionCalibration(const PlusConfiguration& configuration,
   calibration.settings.staleLimit_s = options.staleLimit_s;
   calibration.settings.ultrasoundImageName = options.ultrasoundImageName;
   calibration.settings.videoImageName = options.videoImageName;
+  ApplyUpstreamTiming(options.upstreamTiming, &calibration.settings);
   const EMTrustCalibration parts = ReadCalibration(configuration);
   if (calibration.settings.camera && parts.tipAxisBase_mm && parts.tipAxisDirection) {
     calibration.vision = std::make_shared<VisionCorrector>(

@@ -10,6 +10,7 @@
 #include "Core/Tracking/RedundancyCorrection.h"
 #include "IGTL/Messages.h"
 #include "IO/Config/PlusConfiguration.h"
+#include "Pipeline/UpstreamTiming.h"
 
 namespace emtrust {
 
@@ -51,6 +52,10 @@ struct SessionOptions {
   std::string videoImageName = "Video_Video";
   double staleLimit_s = 0.25;
   std::uint64_t maxBodyBytes = 64u << 20;  // larger messages close the connection, either side
+  // Whether the upstream's timestamps still need the calibration's device time offsets
+  // (`emtrust run --upstream-timing`): raw for `emtrust devices` and the simulator, corrected
+  // for a PlusServer whose device set applies them.
+  UpstreamTiming upstreamTiming = UpstreamTiming::kRaw;
 };
 
 enum class LinkState { kIdle, kConnecting, kConnected };
@@ -106,7 +111,8 @@ class OnlineSession {
  public:
   // `calibration`: a PLUS configuration with EMTrust's calibration (X, Y and threshold at least;
   // ImageToTip, the camera and the tip axis for the overlay and the vision-based correction),
-  // and the devices' LocalTimeOffsetSec. `model` may be null (`emtrust run`); it must outlive
+  // and the devices' LocalTimeOffsetSec (added unless SessionOptions::upstreamTiming says the
+  // upstream did). `model` may be null (`emtrust run`); it must outlive
   // the session. Throws InputError naming the configuration's source for what is missing.
   OnlineSession(const PlusConfiguration& calibration, SceneModel* model,
                 SessionOptions options = {});

@@ -14,5 +14,6 @@ emtrust_add_library(emtrust_pipeline
     RecordingDetector.cc
     RecordingSignal.cc
     UltrasoundFrames.cc
+    UpstreamTiming.cc
   DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence emtrust_calibration emtrust_vision
           emtrust_plusconfig emtrust_igtl)

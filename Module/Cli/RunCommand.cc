@@ -1,11 +1,13 @@
 // emtrust run --upstream HOST:PORT --listen PORT --calibration CALIB.xml [--record FILE]
-//             [--address A]: the online bridge (ARCHITECTURE §2, §4), the host session without a
+//             [--address A] [--upstream-timing raw|corrected] [--upstream-config FILE]:
+// the online bridge (ARCHITECTURE §2, §4), the host session without a
 // scene: a receive thread decodes the upstream server's messages, the pipeline's tracking and
 // image threads evaluate them, and its own OpenIGTLink server serves the results.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "Commands.h"
@@ -16,6 +18,7 @@
 #include "IO/Config/CalibrationFile.h"
 #include "IO/Config/PlusConfiguration.h"
 #include "Pipeline/OnlineSettings.h"
+#include "Pipeline/UpstreamTiming.h"
 #include "StopSignal.h"
 
 namespace emtrust::cli {
@@ -31,6 +34,8 @@ struct RunArguments {
   std::string ultrasoundName = OnlineSettings{}.ultrasoundImageName;
   std::string videoName = OnlineSettings{}.videoImageName;
   std::uint64_t maxBodyBytes = 64u << 20;
+  std::string upstreamTiming;  // empty: what --upstream-config says, else raw
+  std::string upstreamConfig;
 };
 
 // Says on standard error what changed upstream and downstream since the last call: connection
@@ -81,6 +86,25 @@ void ReportVisionCorrection(const PlusConfiguration& calibration) {
                parts.camera ? "tip axis" : "camera");
 }
 
+// Who applies the device time offsets, said on standard error with each device's offset.
+UpstreamTiming SettleUpstreamTiming(const RunArguments& arguments,
+                                    const PlusConfiguration& calibration) {
+  std::optional<PlusConfiguration> deviceSet;
+  if (!arguments.upstreamConfig.empty()) {
+    deviceSet = PlusConfiguration::Load(arguments.upstreamConfig);
+  }
+  const TimingDecision decision =
+      DecideUpstreamTiming(calibration, ParseUpstreamTiming(arguments.upstreamTiming),
+                           deviceSet ? &*deviceSet : nullptr);
+  for (const std::string& line : decision.warnings) {
+    std::fprintf(stderr, "emtrust run: %s\n", line.c_str());
+  }
+  for (const std::string& line : decision.offsets) {
+    std::fprintf(stderr, "emtrust run: %s\n", line.c_str());
+  }
+  return decision.timing;
+}
+
 void Run(const RunArguments& arguments) {
   UpstreamSpec upstream;
   upstream.kind = UpstreamSpec::Kind::kIgtl;
@@ -94,6 +118,7 @@ void Run(const RunArguments& arguments) {
   options.videoImageName = arguments.videoName;
   options.maxBodyBytes = arguments.maxBodyBytes;
   const PlusConfiguration calibration = PlusConfiguration::Load(arguments.calibration);
+  options.upstreamTiming = SettleUpstreamTiming(arguments, calibration);
   OnlineSession session(calibration, nullptr, options);
   ReportVisionCorrection(calibration);
   if (!arguments.record.empty()) session.StartRecording(arguments.record);
@@ -153,6 +178,17 @@ void AddRunCommand(CLI::App& app) {
       ->capture_default_str();
   run->add_option("--video-name", arguments->videoName, "Upstream laparoscope IMAGE name")
       ->capture_default_str();
+  run->add_option("--upstream-timing", arguments->upstreamTiming,
+                  "raw: the upstream sends its devices' own time (emtrust devices, a PlusServer "
+                  "without LocalTimeOffsetSec) and the calibration's device time offsets are "
+                  "added here; corrected: the upstream applied its offsets already (a PlusServer "
+                  "whose device set has them) and none are added. Default: what "
+                  "--upstream-config says, else raw")
+      ->check(CLI::IsMember({"raw", "corrected"}));
+  run->add_option("--upstream-config", arguments->upstreamConfig,
+                  "The upstream PlusServer's device-set file: its timestamps are corrected when "
+                  "its devices carry a non-zero LocalTimeOffsetSec")
+      ->check(CLI::ExistingFile);
   run->add_option("--max-body-bytes", arguments->maxBodyBytes,
                   "Largest message body accepted from either side; larger ones close the "
                   "connection")

@@ -46,6 +46,16 @@ std::optional<HostArguments> ParseHostArguments(int argc, char** argv, int* exit
                                           "Seconds after start to take the screenshot and quit")
                                ->check(CLI::PositiveNumber);
   screenshot->needs(quitAfter);
+  std::string timing;
+  app.add_option("--upstream-timing", timing,
+                 "raw: the calibration's device time offsets are added to what arrives (emtrust "
+                 "devices, the simulator); corrected: the upstream PlusServer applied its own. "
+                 "Default: what --upstream-config says, else raw")
+      ->check(CLI::IsMember({"raw", "corrected"}));
+  app.add_option("--upstream-config", arguments.upstreamConfig,
+                 "The upstream PlusServer's device-set file: corrected when its devices carry a "
+                 "non-zero LocalTimeOffsetSec")
+      ->check(CLI::ExistingFile);
   try {
     app.parse(argc, argv);
     if (!upstream.empty()) {
@@ -58,6 +68,7 @@ std::optional<HostArguments> ParseHostArguments(int argc, char** argv, int* exit
     } else if (simulator) {
       arguments.upstream = simulated;
     }
+    arguments.upstreamTiming = ParseUpstreamTiming(timing);
   } catch (const CLI::ParseError& error) {
     *exitCode = app.exit(error);
     return std::nullopt;

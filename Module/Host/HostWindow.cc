@@ -22,6 +22,7 @@
 #include "Host/SimulatorCalibration.h"
 #include "IO/Config/PlusConfiguration.h"
 #include "Pipeline/OnlineSettings.h"
+#include "Pipeline/UpstreamTiming.h"
 #include "Scene/SceneModel.h"
 #include "Views/qSlicerEMTrustSceneView.h"
 #include "Views/qSlicerEMTrustVideoView.h"
@@ -65,6 +66,29 @@ PlusConfiguration StartCalibration(const std::string& path) {
   return emtrust::SimulatorCalibration(emtrust::DefaultSimulatorConfig());
 }
 
+// The session's options: who adds the device time offsets, said on standard error as `emtrust
+// run` says it.
+emtrust::SessionOptions SessionOptionsOf(const emtrust::host::HostArguments& arguments,
+                                         const PlusConfiguration& calibration) {
+  std::optional<PlusConfiguration> deviceSet;
+  if (!arguments.upstreamConfig.empty())
+    deviceSet = PlusConfiguration::Load(arguments.upstreamConfig);
+  // The built-in simulator sends its devices' own time: raw, nothing to warn about.
+  const bool simulator =
+      arguments.upstream && arguments.upstream->kind == emtrust::UpstreamSpec::Kind::kSimulator;
+  const std::optional<emtrust::UpstreamTiming> given =
+      simulator ? emtrust::UpstreamTiming::kRaw : arguments.upstreamTiming;
+  const emtrust::TimingDecision decision =
+      emtrust::DecideUpstreamTiming(calibration, given, deviceSet ? &*deviceSet : nullptr);
+  for (const std::string& line : decision.warnings)
+    std::fprintf(stderr, "EMTrustHost: %s\n", line.c_str());
+  for (const std::string& line : decision.offsets)
+    std::fprintf(stderr, "EMTrustHost: %s\n", line.c_str());
+  emtrust::SessionOptions options;
+  options.upstreamTiming = decision.timing;
+  return options;
+}
+
 QDockWidget* Dock(QMainWindow* window, const QString& title, QWidget* widget,
                   Qt::DockWidgetArea area) {
   auto* dock = new QDockWidget(title, window);
@@ -89,7 +113,8 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
   setWindowTitle("EMTrust");
   setWindowIcon(QIcon(":/Icons/EMTrust.png"));
   const PlusConfiguration calibration = StartCalibration(arguments.calibration);
-  d->session = std::make_unique<OnlineSession>(calibration, &d->model);
+  d->session = std::make_unique<OnlineSession>(calibration, &d->model,
+                                               SessionOptionsOf(arguments, calibration));
   d->camera = emtrust::ReadOnlineSettings(calibration, calibration.sourceName()).camera;
 
   auto* views = new QSplitter(Qt::Horizontal, this);

@@ -196,5 +196,35 @@ TEST_F(UpstreamCli, RunRecordsEveryImageOfPlusNwirePhantomServedAsPlusServerServ
       << recorded.geometry().spacing.transpose();
 }
 
+// Who adds the device time offsets, said in run's start-up lines: the calibration's EM offset is
+// added by default (with a warning that a PlusServer may have applied it already), and not when
+// the upstream's device set says its timestamps are corrected.
+TEST_F(UpstreamCli, RunSaysWhoAppliesEachDeviceOffset) {
+  PlusConfiguration calibration = PlusConfiguration::Load(File("calibration.xml"));
+  calibration.SetDeviceTimeOffset_s("EmTrackerDevice", -0.035);
+  calibration.Save(File("offsets.xml"));
+  std::ofstream(File("upstream.xml"))
+      << R"(<PlusConfiguration version="2.1"><DataCollection>)"
+      << R"(<Device Id="EmTrackerDevice" Type="Ascension3DG" LocalTimeOffsetSec="-0.035"/>)"
+      << R"(</DataCollection></PlusConfiguration>)";
+  // Nothing listens upstream: run keeps reconnecting, its start-up lines are out already.
+  const std::vector<std::string> base = {"run", "--upstream",    "127.0.0.1:9",      "--listen",
+                                         "0",   "--calibration", File("offsets.xml")};
+  {
+    Process run(base, folder_ / "raw.txt");
+    EXPECT_TRUE(WaitForText(run, "EmTrackerDevice offset -0.035 s (applied here)")) << run.Errors();
+    EXPECT_NE(run.Errors().find("--upstream-timing raw|corrected"), std::string::npos)
+        << run.Errors();
+    run.Kill(SIGTERM);
+  }
+  std::vector<std::string> corrected = base;
+  corrected.insert(corrected.end(), {"--upstream-config", File("upstream.xml")});
+  Process run(corrected, folder_ / "corrected.txt");
+  EXPECT_TRUE(WaitForText(run, "EmTrackerDevice offset -0.035 s (applied upstream)"))
+      << run.Errors();
+  EXPECT_EQ(run.Errors().find("warning"), std::string::npos) << run.Errors();
+  run.Kill(SIGTERM);
+}
+
 }  // namespace
 }  // namespace emtrust
