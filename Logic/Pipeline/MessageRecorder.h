@@ -19,8 +19,11 @@ namespace emtrust {
 //    timestamp make one frame, as PLUS records one tracker sample; STRING text is the frame
 //    field `<Device>Text`, STATUS the field `<Device>Status` ("code subcode name: text"),
 //    COMMAND and RTS_COMMAND `<Device>Command` and `<Device>Reply` ("name id: text").
-//  - each IMAGE device goes to `<path without .igs.mha>_<Device>.igs.mha`, one frame per image;
-//    an image whose size or format differs from that device's first one is counted and skipped.
+//  - each IMAGE device goes to `<path without .igs.mha>_<Device>.igs.mha`, one frame per image,
+//    as long as its geometry stays that of the file's first frame (SameImageGeometry: size and
+//    pixel format exactly, spacing within kGeometryTolerance, so a PlusServer's frame-by-frame
+//    float jitter stays in one file). An image whose geometry really changes closes that file
+//    and starts the next one, `..._<Device>_2.igs.mha`, `_3`, …, and says so in notes().
 //  - a header-v2 message's metadata (OpenIGTLink 3) goes into its frame as fields `<Device><Key>`
 //    (non-alphanumerics as '_'), PLUS's naming of per-frame fields; a TRANSFORM's
 //    "TransformStatus" (and "TransformValid") is the transform's status instead, as PLUS records
@@ -42,13 +45,28 @@ class MessageRecorder {
   std::uint64_t recorded() const { return recorded_; }
   std::uint64_t skipped() const { return skipped_; }
   std::uint64_t skippedFields() const { return skippedFields_; }
-  std::string ImagePath(const std::string& deviceName) const;
-  // The files written so far and their frames: the tracking file first, then each image device's.
+  // The file of `deviceName`'s images: the first one (part 1), or the one opened at its
+  // (part − 1)th change of geometry.
+  std::string ImagePath(const std::string& deviceName, int part = 1) const;
+  // One line per new file opened for a change of geometry, e.g. "Image_Reference: geometry
+  // changed (spacing 0.08 0.08 1 -> 0.1 0.1 1 mm) after 55 frames; recording it to
+  // rec_Image_Reference_2.igs.mha".
+  const std::vector<std::string>& notes() const { return notes_; }
+  // The files written so far and their frames: the tracking file first, then the image files
+  // closed at a change of geometry, then each image device's current one.
   std::vector<RecordedFile> Files() const;
 
  private:
+  struct ImageStream {
+    std::unique_ptr<SequenceAppender> file;
+    ImageGeometry geometry;
+    int part = 0;
+  };
+
   void AppendPending();
   void RecordImage(const ImageMessage& image);
+  void StartImageFile(const std::string& deviceName, const ImageGeometry& geometry,
+                      ImageStream* stream);
   SequenceFrame& FrameAt(double timestamp_s);
 
   std::string path_;
@@ -56,8 +74,9 @@ class MessageRecorder {
   SequenceAppender tracking_;
   std::optional<SequenceFrame> pending_;
   std::vector<SequenceField> pendingMetadata_;  // of pending_, left out if they cannot be written
-  std::map<std::string, std::unique_ptr<SequenceAppender>> images_;
-  std::map<std::string, ImageGeometry> geometries_;
+  std::map<std::string, ImageStream> images_;
+  std::vector<RecordedFile> closedImageFiles_;
+  std::vector<std::string> notes_;
   std::uint64_t recorded_ = 0;
   std::uint64_t skipped_ = 0;
   std::uint64_t skippedFields_ = 0;
