@@ -1,6 +1,7 @@
 #include "Host/OnlineSession.h"
 
 #include <atomic>
+#include <deque>
 #include <mutex>
 #include <thread>
 
@@ -8,11 +9,13 @@
 #include "Host/HostClock.h"
 #include "Host/MessageQueue.h"
 #include "Host/RecordingThread.h"
+#include "Host/SessionCommands.h"
 #include "Host/SessionSinks.h"
 #include "Host/SimulatorTruth.h"
 #include "Host/StreamTable.h"
 #include "Host/Upstream.h"
 #include "IGTL/IgtlServer.h"
+#include "IGTL/Remote/CommandService.h"
 #include "IO/Config/CalibrationFile.h"
 #include "Pipeline/IgtlSceneSink.h"
 #include "Pipeline/OnlinePipeline.h"
@@ -97,6 +100,7 @@ class OnlineSession::Impl {
   }
 
   ~Impl() {
+    StopCommands();
     StopThreads();
     upstream_.reset();
     std::atomic_store(&recorder_, std::shared_ptr<RecordingThread>());
@@ -128,6 +132,7 @@ class OnlineSession::Impl {
   }
 
   void Listen(std::uint16_t port, const std::string& address) {
+    StopCommands();
     std::lock_guard<std::mutex> lock(control_);
     StopServer();
     IgtlServerOptions server;
@@ -139,9 +144,13 @@ class OnlineSession::Impl {
     listenAddress_ = address;
     std::atomic_store(&server_, started);
     sinks_.SetDownstream(true);
+    commands_ =
+        std::make_unique<CommandService>(*started, SessionCommands(RecordingControl()),
+                                         [this](const std::string& line) { LogCommand(line); });
   }
 
   void StopListening() {
+    StopCommands();
     std::lock_guard<std::mutex> lock(control_);
     StopServer();
   }
@@ -157,10 +166,14 @@ class OnlineSession::Impl {
     std::atomic_store(&recorder_, recorder);
   }
 
-  void StopRecording() {
-    std::lock_guard<std::mutex> lock(control_);
-    // The last thread to let go of it records what it was handed, then closes its files.
-    std::atomic_store(&recorder_, std::shared_ptr<RecordingThread>());
+  std::vector<RecordedFile> StopRecording() {
+    std::shared_ptr<RecordingThread> recorder;
+    {
+      std::lock_guard<std::mutex> lock(control_);
+      recorder = std::atomic_exchange(&recorder_, std::shared_ptr<RecordingThread>());
+    }
+    // A pipeline thread may still hold it for a moment: what it hands over now is not recorded.
+    return recorder ? recorder->Finish() : std::vector<RecordedFile>{};
   }
 
   void SetCalibration(const PlusConfiguration& configuration) {
@@ -215,6 +228,17 @@ class OnlineSession::Impl {
       status.downstreamClients = served.connectedClients;
       status.downstreamDropped = served.droppedMessages;
     }
+    if (commands_) {
+      const CommandServiceStats commands = commands_->stats();
+      status.commandsAnswered = commands.answered;
+      status.commandsFailed = commands.failed;
+      status.commandsMalformed = commands.malformed;
+    }
+    {
+      std::lock_guard<std::mutex> logLock(commandLogMutex_);
+      status.commandLog.assign(commandLog_.begin(), commandLog_.end());
+      status.commandLines = commandLines_;
+    }
     if (const auto recorder = std::atomic_load(&recorder_)) {
       status.recording = true;
       status.recordPath = recorder->path();
@@ -260,6 +284,33 @@ class OnlineSession::Impl {
     images_.Interrupt();
     tracking_.join();
     imaging_.join();
+  }
+
+  // What the remote control's StartRecording and StopRecording switch (on the service's thread).
+  SessionRecordingControl RecordingControl() {
+    SessionRecordingControl control;
+    control.recording = [this] { return std::atomic_load(&recorder_) != nullptr; };
+    control.start = [this](const std::string& path) { StartRecording(path); };
+    control.stop = [this] { return StopRecording(); };
+    return control;
+  }
+
+  void LogCommand(const std::string& line) {
+    std::lock_guard<std::mutex> lock(commandLogMutex_);
+    commandLog_.push_back(line);
+    if (commandLog_.size() > kCommandLogLines) commandLog_.pop_front();
+    ++commandLines_;
+  }
+
+  // Outside control_: the command under way may be starting or stopping a recording, which takes
+  // it; the service finishes that command before it goes.
+  void StopCommands() {
+    std::unique_ptr<CommandService> commands;
+    {
+      std::lock_guard<std::mutex> lock(control_);
+      commands = std::move(commands_);
+    }
+    commands.reset();
   }
 
   void StopServer() {
@@ -375,6 +426,12 @@ class OnlineSession::Impl {
   std::shared_ptr<IgtlServer> server_;         // atomic_load/store: read by the pipeline
   std::shared_ptr<RecordingThread> recorder_;  // atomic_load/store: read by the pipeline
   std::shared_ptr<const TransformTap> tap_;    // atomic_load/store: read by the tracking thread
+  std::unique_ptr<CommandService> commands_;   // with server_
+
+  static constexpr std::size_t kCommandLogLines = 32;
+  mutable std::mutex commandLogMutex_;
+  std::deque<std::string> commandLog_;
+  std::uint64_t commandLines_ = 0;
 
   StreamTable streams_;
   MessageQueue images_{8};  // at most one per stream (PushReplacing)
@@ -400,7 +457,7 @@ void OnlineSession::Listen(std::uint16_t port, const std::string& address) {
 }
 void OnlineSession::StopListening() { impl_->StopListening(); }
 void OnlineSession::StartRecording(const std::string& path) { impl_->StartRecording(path); }
-void OnlineSession::StopRecording() { impl_->StopRecording(); }
+std::vector<RecordedFile> OnlineSession::StopRecording() { return impl_->StopRecording(); }
 void OnlineSession::SetCalibration(const PlusConfiguration& calibration) {
   impl_->SetCalibration(calibration);
 }

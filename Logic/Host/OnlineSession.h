@@ -10,6 +10,7 @@
 #include "Core/Tracking/RedundancyCorrection.h"
 #include "IGTL/Messages.h"
 #include "IO/Config/PlusConfiguration.h"
+#include "IO/Sequence/SequenceAppender.h"
 #include "Pipeline/UpstreamTiming.h"
 
 namespace emtrust {
@@ -84,6 +85,15 @@ struct SessionStatus {
   std::size_t downstreamClients = 0;
   std::uint64_t downstreamDropped = 0;  // messages dropped for slow downstream clients
 
+  // PLUS remote-control commands the downstream server answered (Host/SessionCommands.h), of
+  // them failed, and those skipped as malformed; the latest log lines, oldest first, and how many
+  // lines there were in all (a host prints those it has not printed yet).
+  std::uint64_t commandsAnswered = 0;
+  std::uint64_t commandsFailed = 0;
+  std::uint64_t commandsMalformed = 0;
+  std::vector<std::string> commandLog;  // at most the last 32
+  std::uint64_t commandLines = 0;
+
   bool recording = false;
   std::string recordPath;
   std::uint64_t recordedMessages = 0;
@@ -126,14 +136,18 @@ class OnlineSession {
   void Disconnect();
 
   // The downstream server, as `emtrust run --listen` serves it. Port 0: any free port (see
-  // status().listenPort). Throws std::runtime_error when the address cannot be bound.
+  // status().listenPort). Throws std::runtime_error when the address cannot be bound. Its
+  // clients may also drive the session as a PlusServer, with PLUS's remote-control commands
+  // (Host/SessionCommands.h: the device and channel ids, StartRecording / StopRecording).
   void Listen(std::uint16_t port, const std::string& address = "127.0.0.1");
   void StopListening();
 
   // Records every received message as `emtrust run --record` does. Throws InputError for a path
   // that is not .igs.mha.
   void StartRecording(const std::string& path);
-  void StopRecording();
+  // Records what was handed over and closes the files: them and their frames, the tracking file
+  // first (none when there was no recording).
+  std::vector<RecordedFile> StopRecording();
 
   // Replaces the calibration (a file loaded while running); the pipeline starts over with it,
   // keeping the upstream link. Throws InputError as the constructor does, keeping the old one.

@@ -7,11 +7,17 @@ namespace emtrust {
 RecordingThread::RecordingThread(const std::string& path)
     : path_(path), recorder_(path), thread_([this] { Run(); }) {}
 
-RecordingThread::~RecordingThread() {
+RecordingThread::~RecordingThread() { Finish(); }
+
+std::vector<RecordedFile> RecordingThread::Finish() {
+  std::lock_guard<std::mutex> lock(finishMutex_);
+  if (files_) return *files_;
   stop_ = true;
   queue_.Interrupt();
   thread_.join();
   recorder_.Close();
+  files_ = recorder_.Files();
+  return *files_;
 }
 
 std::vector<std::string> RecordingThread::notes() const {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,7 +21,11 @@ class RecordingThread {
  public:
   // Throws std::invalid_argument unless `path` ends in .igs.mha or .mha.
   explicit RecordingThread(const std::string& path);
-  ~RecordingThread();  // records what was handed over, then closes the files
+  ~RecordingThread();  // Finish()
+
+  // Records what was handed over, closes the files and returns them with their frames, the
+  // tracking file first; what is handed over afterwards is not recorded. Any thread, once or more.
+  std::vector<RecordedFile> Finish();
 
   // Any thread. Returns false when the queue was full and the oldest message was dropped.
   bool Record(Message message) { return queue_.Push(std::move(message)); }
@@ -44,6 +49,8 @@ class RecordingThread {
   std::atomic<std::uint64_t> skipped_{0};
   mutable std::mutex notesMutex_;
   std::vector<std::string> notes_;  // a copy of the recorder's, for other threads
+  std::mutex finishMutex_;
+  std::optional<std::vector<RecordedFile>> files_;  // once finished
   std::thread thread_;
 };
 

@@ -4,6 +4,7 @@
 // scene: a receive thread decodes the upstream server's messages, the pipeline's tracking and
 // image threads evaluate them, and its own OpenIGTLink server serves the results.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -60,6 +61,13 @@ class LinkReport {
     }
     Grown(now.pipelineErrors, last_.pipelineErrors, "messages skipped in processing",
           now.lastPipelineError);
+    // The remote-control commands answered since: the log keeps the latest lines only.
+    const std::uint64_t unprinted = now.commandLines - last_.commandLines;
+    const std::size_t first =
+        now.commandLog.size() - std::min<std::uint64_t>(unprinted, now.commandLog.size());
+    for (std::size_t i = first; i < now.commandLog.size(); ++i) {
+      std::fprintf(stderr, "emtrust run: remote control: %s\n", now.commandLog[i].c_str());
+    }
     connected_ = connected;
     last_ = now;
   }
@@ -136,8 +144,11 @@ void Run(const RunArguments& arguments) {
   }
   const SessionStatus last = session.status();
   session.Disconnect();
-  session.StopRecording();
   session.StopListening();
+  for (const RecordedFile& file : session.StopRecording()) {
+    std::fprintf(stderr, "emtrust run: recorded %zu frames to %s\n", file.frames,
+                 file.path.c_str());
+  }
   std::fprintf(stderr,
                "emtrust run: stopped after %llu EM samples, %llu messages skipped; %llu "
                "messages recorded\n",

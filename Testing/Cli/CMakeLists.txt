@@ -46,7 +46,7 @@ emtrust_add_test(emtrust_run_cli_test
   SOURCES
     RunCliTest.cc
     ChildProcess.cc
-  DEPENDS emtrust_igtl emtrust_sequence emtrust_report)
+  DEPENDS emtrust_igtl emtrust_sequence emtrust_report emtrust_igtl_wire)
 target_compile_definitions(emtrust_run_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_run_cli_test emtrust)

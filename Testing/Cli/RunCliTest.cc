@@ -25,6 +25,8 @@
 #include "IGTL/IgtlServer.h"
 #include "IO/Sequence/SequenceReader.h"
 #include "Report/TrustStatus.h"
+#include "Support/HandBuiltIgtl.h"
+#include "Support/RawIgtlPeer.h"
 
 namespace emtrust {
 namespace {
@@ -294,6 +296,43 @@ TEST_F(RunCli, BadArgumentsFailWithOneLine) {
     EXPECT_NE(errors.find(mention), std::string::npos) << errors;
     EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
   }
+}
+
+// Slicer's Plus Remote records through run as through a PlusServer: StartRecording and
+// StopRecording as PLUS 2.9 sends them (STRING CMD_<id>), the ACKs, the file, and run's log.
+TEST_F(RunCli, PlusRemoteControlStartsAndStopsARecordingAndRunSaysSo) {
+  auto devices = Devices("0");
+  const std::uint16_t upstreamPort = devices->Port();
+  ASSERT_NE(upstreamPort, 0) << devices->Errors();
+  auto run = Run(upstreamPort);
+  const std::uint16_t port = run->Port();
+  ASSERT_NE(port, 0) << run->Errors();
+  RawIgtlPeer peer = RawIgtlPeer::Connect(port);
+  const auto ack = [&](const std::string& id, const std::string& xml) {
+    EXPECT_TRUE(peer.Send(wire::PlusStringCommand(id, xml)));
+    const std::optional<Bytes> reply =
+        peer.NextMatching([&](const Message& m) { return DeviceName(m) == "ACK_" + id; }, kWait);
+    return reply ? std::get<StringMessage>(Decode(*reply).message()).text : "no reply";
+  };
+  const std::string path = File("remote.igs.mha");
+  const std::string started =
+      ack("1", R"(<Command Name="StartRecording" OutputFilename=")" + path + R"("></Command>)");
+  EXPECT_NE(started.find(R"(Status="SUCCESS")"), std::string::npos) << started;
+  auto client = Connect(port);
+  ASSERT_FALSE(WaitForStatus(*client, kKnown).empty()) << run->Errors();
+  const std::string stopped = ack("2", R"(<Command Name="StopRecording"></Command>)");
+  EXPECT_NE(stopped.find(R"(Status="SUCCESS")"), std::string::npos) << stopped;
+  const Sequence recorded = ReadSequence(path);
+  EXPECT_GT(recorded.frameCount(), 0u);
+  EXPECT_NE(stopped.find(std::to_string(recorded.frameCount()) + " frames to " + path),
+            std::string::npos)
+      << stopped;
+  const std::string unknown = ack("3", R"(<Command Name="StartVolumeReconstruction"/>)");
+  EXPECT_NE(unknown.find(R"(Status="FAIL")"), std::string::npos) << unknown;
+  run->Kill(SIGTERM);
+  const std::string log = run->Errors();
+  EXPECT_NE(log.find("remote control: StartRecording 1 from"), std::string::npos) << log;
+  EXPECT_NE(log.find("remote control: StopRecording 2 from"), std::string::npos) << log;
 }
 
 }  // namespace

@@ -12,3 +12,11 @@ emtrust_add_test(emtrust_host_capture_test
   DEPENDS emtrust_host)
 target_compile_definitions(emtrust_host_capture_test PRIVATE
   EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
+
+# The session's downstream server driven by PLUS's remote-control commands, built by hand.
+emtrust_add_test(emtrust_host_commands_test
+  SOURCES
+    SessionCommandsTest.cc
+  DEPENDS emtrust_host emtrust_sequence emtrust_igtl_wire)
+target_compile_definitions(emtrust_host_commands_test PRIVATE
+  EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
