@@ -56,8 +56,9 @@ add_test(NAME emtrust_sequence_fuzz
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzzer.cmake")
 set_tests_properties(emtrust_sequence_fuzz PROPERTIES TIMEOUT 300 LABELS fuzz)
 
-# The OpenIGTLink message fuzzer (MessageCodec Decode and MessageFramer, and the EMTrustStatus
-# JSON that `emtrust report` reads from STRING messages), the same way: the codec's sources and
+# The OpenIGTLink message fuzzer (MessageCodec Decode and MessageFramer, the EMTrustStatus
+# JSON that `emtrust report` reads from STRING messages, and PLUS's remote-control commands that
+# servers parse from STRING and COMMAND messages), the same way: the codec's sources and
 # the Core files they use, rebuilt with clang and the sanitizers.
 get_target_property(igtlSources emtrust_igtl SOURCES)
 get_target_property(igtlDir emtrust_igtl SOURCE_DIR)
@@ -66,7 +67,8 @@ list(TRANSFORM igtlSources PREPEND "${igtlDir}/")
 set(igtlFuzzSources ${igtlSources} "${PROJECT_SOURCE_DIR}/Logic/Core/Geometry/InputError.cc"
                     "${PROJECT_SOURCE_DIR}/Logic/Core/Geometry/RigidTransform.cc"
                     "${PROJECT_SOURCE_DIR}/Logic/Core/Geometry/TransformName.cc"
-                    "${PROJECT_SOURCE_DIR}/Logic/Report/TrustStatus.cc")
+                    "${PROJECT_SOURCE_DIR}/Logic/Report/TrustStatus.cc"
+                    "${PROJECT_SOURCE_DIR}/Logic/IGTL/Remote/RemoteCommand.cc")
 get_target_property(igtlIncludeDirs emtrust::OpenIGTLink INTERFACE_INCLUDE_DIRECTORIES)
 set(igtlFuzzBinaryDir "${CMAKE_CURRENT_BINARY_DIR}/igtl-clang")
 ExternalProject_Add(emtrust_igtl_fuzzer

@@ -3,7 +3,9 @@
 // (in two chunks, split where the first byte says) and decodes every message; Decode also gets the
 // whole input as one message. Errors are values here, so anything thrown, a crash or a sanitizer
 // report is a bug. What decodes must encode and decode again to the same kind of message. The text
-// of every STRING, and the input itself, go through the EMTrustStatus parser of `emtrust report`. A
+// of every STRING, and the input itself, go through the EMTrustStatus parser of `emtrust report`;
+// every message goes through the remote-control command parser, and a command's reply must
+// encode and decode again. A
 // second framer receives the stream straight into itself in small chunks, most messages into
 // buffers of their own (as IgtlClient does), and must cut and decode exactly what the first one
 // does.
@@ -16,6 +18,7 @@
 #include "Core/Geometry/InputError.h"
 #include "IGTL/MessageCodec.h"
 #include "IGTL/MessageFramer.h"
+#include "IGTL/Remote/RemoteCommand.h"
 #include "Report/TrustStatus.h"
 
 namespace {
@@ -26,8 +29,25 @@ void ParseStatus(std::string_view text) {
   if (!status && error.empty()) __builtin_trap();  // a refusal must say why
 }
 
+// A command parsed as a server parses it: a refusal must say why, and its reply must go out.
+void ParseCommand(const emtrust::Message& message) {
+  const emtrust::CommandParse parse = emtrust::ParseRemoteCommand(message);
+  if (parse.kind == emtrust::CommandParse::Kind::kMalformed && parse.error.empty()) {
+    __builtin_trap();
+  }
+  if (parse.kind != emtrust::CommandParse::Kind::kCommand) return;
+  const emtrust::Message reply = emtrust::ReplyMessage(
+      parse.command, emtrust::CommandReply::Failure("fuzzed: " + parse.command.name), 0.0);
+  try {
+    if (!emtrust::Decode(emtrust::Encode(reply)).ok()) __builtin_trap();
+  } catch (const emtrust::InputError&) {
+    // a name or id the encoder's own checks refuse
+  }
+}
+
 void CheckRoundTrip(const emtrust::Message& message) {
   if (const auto* text = std::get_if<emtrust::StringMessage>(&message)) ParseStatus(text->text);
+  ParseCommand(message);
   emtrust::Bytes again;
   try {
     again = emtrust::Encode(message);

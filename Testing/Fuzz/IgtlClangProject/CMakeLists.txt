@@ -10,6 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)  # the remote-control commands' XML (linked as installed)
 
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all)
 
@@ -20,7 +21,8 @@ target_compile_options(emtrust_igtl_sanitized
   PUBLIC ${sanitizers} -fno-omit-frame-pointer -g -O1
   PRIVATE -fsanitize=fuzzer-no-link -Wall -Wextra)
 target_link_options(emtrust_igtl_sanitized PUBLIC ${sanitizers})
-target_link_libraries(emtrust_igtl_sanitized PUBLIC Eigen3::Eigen ${EMTRUST_IGTL_LIBRARY})
+target_link_libraries(emtrust_igtl_sanitized PUBLIC Eigen3::Eigen tinyxml2::tinyxml2
+                                                    ${EMTRUST_IGTL_LIBRARY})
 
 add_executable(IgtlMessageFuzzer ../IgtlMessageFuzzer.cc)
 target_compile_options(IgtlMessageFuzzer PRIVATE -fsanitize=fuzzer -Wall -Wextra -Wpedantic)
