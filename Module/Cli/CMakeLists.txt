@@ -6,6 +6,7 @@ add_executable(emtrust
   DetectCommand.cc
   DetectionOutput.cc
   DevicesCommand.cc
+  DevicesRemote.cc
   JsonWriter.cc
   Progress.cc
   RecordingInput.cc
@@ -15,11 +16,12 @@ add_executable(emtrust
   StopSignal.cc
   TemporalCommand.cc
   UltrasoundCommand.cc
+  VirtualCapture.cc
   TipAxisCommand.cc
   CameraCommand.cc
   CameraViews.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(emtrust PRIVATE emtrust_host emtrust_devices emtrust_live emtrust_pipeline emtrust_report emtrust_calibration
+target_link_libraries(emtrust PRIVATE emtrust_host emtrust_devices emtrust_remote emtrust_live emtrust_pipeline emtrust_report emtrust_calibration
                                       emtrust_plusconfig emtrust_sequence emtrust_temporal
                                       emtrust_world emtrust_vision emtrust_camera_calibration
                                       emtrust_vision_correction

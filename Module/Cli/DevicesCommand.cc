@@ -1,7 +1,7 @@
 // emtrust devices (--config FILE | --replay FILE | both) [--port N] [--address A] [--repeat]
 //                 [--scenario NAME] [--seed N] [--truth FILE]:
 // a PlusServer-style OpenIGTLink server over a recording or the live simulator
-// (ARCHITECTURE §4-5).
+// (ARCHITECTURE §4-5), answering PLUS's remote control (DevicesRemote).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
@@ -9,9 +9,12 @@
 
 #include "Commands.h"
 #include "Core/Geometry/InputError.h"
+#include "DevicesRemote.h"
+#include "IGTL/Devices/DeviceList.h"
 #include "IGTL/Devices/PlusServerConfig.h"
 #include "IGTL/Devices/ReplaySource.h"
 #include "IGTL/Devices/ServePlan.h"
+#include "IGTL/Devices/ServePlanSlot.h"
 #include "IGTL/Devices/Streamer.h"
 #include "IGTL/IgtlServer.h"
 #include "IO/Sequence/SequenceAppender.h"
@@ -112,14 +115,42 @@ std::unique_ptr<SequenceAppender> TruthRecorder(const DevicesArguments& argument
   return recorder;
 }
 
+// What RequestDeviceIds lists: the device set's devices, with a capture device for the
+// simulator; without a device set, a PlusServer replaying a recording (DefaultDeviceList).
+std::vector<ListedDevice> Devices(const DevicesArguments& arguments,
+                                  const std::optional<PlusServerConfig>& config) {
+  if (!config) return DefaultDeviceList();
+  std::vector<ListedDevice> devices = ReadDeviceList(PlusConfiguration::Load(arguments.config));
+  return ServesSimulator(arguments, config) ? WithCaptureDevice(std::move(devices)) : devices;
+}
+
+// The CoordinateDefinitions as GetTransform and UpdateTransform see them. An update builds the
+// plan anew, so that what is computed through the definition is sent changed from the next
+// sample on; an update that leaves a served transform without a chain is refused.
+std::shared_ptr<TransformRepository> Transforms(const DevicesArguments& arguments,
+                                                const std::optional<PlusServerConfig>& config,
+                                                const DeviceSource& source, ServePlanSlot* plan) {
+  if (!config)
+    return std::make_shared<TransformRepository>(std::vector<CoordinateDefinition>{},
+                                                 source.TransformNames());
+  return std::make_shared<TransformRepository>(
+      config->coordinateDefinitions, source.TransformNames(),
+      [&arguments, served = *config, &source,
+       plan](const std::vector<CoordinateDefinition>& definitions) {
+        PlusServerConfig updated = served;
+        updated.coordinateDefinitions = definitions;
+        plan->Replace(ServePlan::FromConfig(updated, source, arguments.config));
+      });
+}
+
 void Run(const DevicesArguments& arguments) {
   std::optional<PlusServerConfig> config;
   if (!arguments.config.empty()) config = LoadPlusServerConfig(arguments.config);
   std::string sourceName;
   const std::unique_ptr<DeviceSource> source = MakeSource(arguments, config, &sourceName);
-  const ServePlan plan = config ? ServePlan::FromConfig(*config, *source, arguments.config)
-                                : ServePlan::Everything(*source, sourceName);
-  PrintPlan(plan);
+  ServePlanSlot plan(config ? ServePlan::FromConfig(*config, *source, arguments.config)
+                            : ServePlan::Everything(*source, sourceName));
+  PrintPlan(*plan.Current());
 
   IgtlServerOptions options;
   options.address = arguments.address;
@@ -128,11 +159,20 @@ void Run(const DevicesArguments& arguments) {
   // transforms ahead of its frames would be kinder to its clients than the peer it replaces).
   options.smallMessageBytes = 0;
   IgtlServer server(options);
+  DevicesRemote remote(server, Devices(arguments, config),
+                       Transforms(arguments, config, *source, &plan));
   SystemStreamClock clock;
+  // Recordings get what clients get, message for message.
   Streamer streamer(
-      *source, plan, [&server](const Message& message) { server.Broadcast(message); }, clock);
+      *source, plan,
+      [&server, &remote](const Message& message) {
+        server.Broadcast(message);
+        remote.Record(message);
+      },
+      clock);
   // Before listening: a refused --truth must not look like a server that started.
   const std::unique_ptr<SequenceAppender> truth = TruthRecorder(arguments, config, &streamer);
+  remote.StartCapturingOnStart();
   InstallStopHandlers();
   server.Start();
   std::fprintf(stderr, "emtrust devices: listening on %s:%u\n", options.address.c_str(),
@@ -167,7 +207,17 @@ void AddDevicesCommand(CLI::App& app) {
       "video rendered as they are sent. With --replay "
       "alone it serves every transform and image under its own name; with --config, the "
       "device set's PlusOpenIGTLinkServer chooses the names and computes them through its "
-      "CoordinateDefinitions. Stops on Ctrl-C or SIGTERM.");
+      "CoordinateDefinitions. Answers PLUS's remote control (Slicer's Plus Remote, "
+      "PlusServerRemoteControl; STRING CMD_<id> or COMMAND) as PlusServer does: "
+      "RequestChannelIds, RequestDeviceIds [DeviceType], StartRecording / StopRecording of "
+      "each VirtualCapture device (what is sent, to an .igs.mha in the working folder; "
+      "without OutputFilename its BaseFilename with date and time; EnableCapturingOnStart "
+      "honoured), GetTransform / UpdateTransform of the CoordinateDefinitions (in memory; "
+      "what is computed through them changes from the next frame; measured transforms "
+      "refused). Without a device set it lists a SavedDataSource TrackedVideoDevice (channel "
+      "TrackedVideoStream) and a VirtualCapture CaptureDevice (BaseFilename "
+      "Recording.igs.mha); the simulator's device set gets that CaptureDevice when it has no "
+      "VirtualCapture. Stops on Ctrl-C or SIGTERM.");
   devices->add_option("--config", arguments->config,
                       "PLUS device-set file with a PlusOpenIGTLinkServer element");
   devices->add_option("--replay", arguments->replay,

@@ -4,6 +4,7 @@
 emtrust_add_library(emtrust_devices
   SOURCES
     PlusImageMessage.cc
+    DeviceList.cc
     PlusServerConfig.cc
     ReplaySource.cc
     ServePlan.cc

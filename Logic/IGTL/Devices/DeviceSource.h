@@ -52,7 +52,9 @@ class DeviceSource {
  public:
   virtual ~DeviceSource() = default;
   // Names of the transforms the samples may hold, known before the first sample, so that the
-  // server can check at start-up that every requested transform can be computed.
+  // server can check at start-up that every requested transform can be computed. This and
+  // ImageFrames() never change and may be called from any thread, also while Next() runs (the
+  // server builds a new plan when the remote control updates a definition).
   virtual std::vector<std::string> TransformNames() const = 0;
   // Frames of the images the samples may hold ("Image").
   virtual std::vector<std::string> ImageFrames() const = 0;

@@ -4,6 +4,14 @@ namespace emtrust {
 
 Streamer::Streamer(DeviceSource& source, const ServePlan& plan, MessageSink sink,
                    StreamClock& clock)
+    : source_(source),
+      ownPlan_(std::make_unique<ServePlanSlot>(plan)),
+      plan_(*ownPlan_),
+      sink_(std::move(sink)),
+      clock_(clock) {}
+
+Streamer::Streamer(DeviceSource& source, const ServePlanSlot& plan, MessageSink sink,
+                   StreamClock& clock)
     : source_(source), plan_(plan), sink_(std::move(sink)), clock_(clock) {}
 
 StreamStats Streamer::Run(const std::atomic<bool>& stop) {
@@ -22,7 +30,7 @@ StreamStats Streamer::Run(const std::atomic<bool>& stop) {
     }
     const double due_s = start_s + (sample->timestamp_s - firstSample_s);
     if (!clock_.SleepUntil(due_s, stop)) break;
-    for (const Message& message : plan_.Messages(*sample, due_s)) {
+    for (const Message& message : plan_.Current()->Messages(*sample, due_s)) {
       sink_(message);
       ++stats.messages;
     }

@@ -3,9 +3,11 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 
 #include "IGTL/Devices/DeviceSource.h"
 #include "IGTL/Devices/ServePlan.h"
+#include "IGTL/Devices/ServePlanSlot.h"
 #include "IGTL/Devices/StreamClock.h"
 
 namespace emtrust {
@@ -27,6 +29,8 @@ struct StreamStats {
 class Streamer {
  public:
   Streamer(DeviceSource& source, const ServePlan& plan, MessageSink sink, StreamClock& clock);
+  // Serves each sample by the plan in `plan` when the sample is due (see ServePlanSlot).
+  Streamer(DeviceSource& source, const ServePlanSlot& plan, MessageSink sink, StreamClock& clock);
 
   // Streams until the source ends or `stop` is set, on the calling thread.
   StreamStats Run(const std::atomic<bool>& stop);
@@ -35,7 +39,8 @@ class Streamer {
 
  private:
   DeviceSource& source_;
-  const ServePlan& plan_;
+  std::unique_ptr<ServePlanSlot> ownPlan_;  // the fixed plan, when given one
+  const ServePlanSlot& plan_;
   MessageSink sink_;
   StreamClock& clock_;
   SentSampleSink sent_;

@@ -5,6 +5,7 @@ target_link_libraries(emtrust_devices_testdata PUBLIC emtrust_sequence PRIVATE e
 
 emtrust_add_test(emtrust_devices_test
   SOURCES
+    DeviceListTest.cc
     DevicesReplayTest.cc
     PlusServerConfigTest.cc
     TransformResolverTest.cc
