@@ -15,6 +15,7 @@
 #include "DeviceTestData.h"
 #include "IGTL/Devices/ReplaySource.h"
 #include "IGTL/Devices/ServePlan.h"
+#include "IGTL/Devices/ServePlanSlot.h"
 #include "IGTL/Devices/Streamer.h"
 #include "IGTL/MessageCodec.h"
 #include "IO/Sequence/SequenceReader.h"
@@ -172,6 +173,32 @@ TEST(DevicesReplay, StreamerEndsWithTheRecordingWithoutRepeat) {
   EXPECT_EQ(stats.samples, 3u);
   // Four messages a frame, less the out-of-view stylus of frame 1 (SendValidTransformsOnly).
   EXPECT_EQ(messages, 3u * 4u - 1u);
+}
+
+// UpdateTransform's path: a plan put into the slot while streaming serves the next sample on,
+// whole; the sample under way keeps the plan it started with.
+TEST(DevicesReplay, StreamerServesEachSampleByThePlanInTheSlotWhenItIsDue) {
+  ReplaySource source = SmallSource(3, false);
+  PlusServerConfig config = SmallConfig();
+  ServePlanSlot slot(ServePlan::FromConfig(config, source, "set.xml"));
+  config.coordinateDefinitions[0].matrix.topLeftCorner<3, 3>() *= 2.0;  // twice the pixel size
+  const ServePlan doubled = ServePlan::FromConfig(config, source, "set.xml");
+  std::atomic<bool> stop{false};
+  SteppedClock clock(0.0, 100, &stop);
+  std::vector<double> spacings_mm;
+  Streamer streamer(
+      source, slot,
+      [&](const Message& message) {
+        if (const auto* image = std::get_if<ImageMessage>(&message)) {
+          spacings_mm.push_back(image->spacing_mm.x());
+          if (spacings_mm.size() == 1) slot.Replace(doubled);
+        }
+      },
+      clock);
+  EXPECT_TRUE(streamer.Run(stop).sourceEnded);
+  ASSERT_EQ(spacings_mm.size(), 3u);
+  EXPECT_NEAR(spacings_mm[1], 2.0 * spacings_mm[0], 1e-5 * spacings_mm[0]);
+  EXPECT_NEAR(spacings_mm[2], spacings_mm[1], 1e-5 * spacings_mm[1]);
 }
 
 // What PlusServer sends for its own N-wire phantom device set. Derived from PlusLib (see
