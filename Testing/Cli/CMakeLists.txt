@@ -96,3 +96,14 @@ emtrust_add_test(emtrust_upstream_cli_test
 target_compile_definitions(emtrust_upstream_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_upstream_cli_test emtrust)
+
+# `emtrust devices` driven by PLUS's remote control over loopback: device and channel ids,
+# recording to sequence files, GetTransform/UpdateTransform changing what is served.
+emtrust_add_test(emtrust_remote_control_cli_test
+  SOURCES
+    RemoteControlCliTest.cc
+    ChildProcess.cc
+  DEPENDS emtrust_igtl emtrust_igtl_wire emtrust_sequence emtrust_devices_testdata)
+target_compile_definitions(emtrust_remote_control_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_remote_control_cli_test emtrust)
