@@ -16,6 +16,7 @@
 #include "IGTL/Devices/ServePlan.h"
 #include "IGTL/Devices/ServePlanSlot.h"
 #include "IGTL/Devices/Streamer.h"
+#include "IGTL/Devices/TransformResolver.h"
 #include "IGTL/IgtlServer.h"
 #include "IO/Sequence/SequenceAppender.h"
 #include "IO/Sequence/SequenceReader.h"
@@ -126,21 +127,26 @@ std::vector<ListedDevice> Devices(const DevicesArguments& arguments,
 
 // The CoordinateDefinitions as GetTransform and UpdateTransform see them. An update builds the
 // plan anew, so that what is computed through the definition is sent changed from the next
-// sample on; an update that leaves a served transform without a chain is refused.
+// sample on; an update that makes a loop (RequireNoNewLoop) or leaves a served transform
+// without a chain is refused, and the plan stays as it was.
 std::shared_ptr<TransformRepository> Transforms(const DevicesArguments& arguments,
                                                 const std::optional<PlusServerConfig>& config,
                                                 const DeviceSource& source, ServePlanSlot* plan) {
-  if (!config)
-    return std::make_shared<TransformRepository>(std::vector<CoordinateDefinition>{},
-                                                 source.TransformNames());
-  return std::make_shared<TransformRepository>(
-      config->coordinateDefinitions, source.TransformNames(),
-      [&arguments, served = *config, &source,
-       plan](const std::vector<CoordinateDefinition>& definitions) {
-        PlusServerConfig updated = served;
-        updated.coordinateDefinitions = definitions;
-        plan->Replace(ServePlan::FromConfig(updated, source, arguments.config));
-      });
+  std::vector<CoordinateDefinition> definitions;
+  if (config) definitions = config->coordinateDefinitions;
+  const std::vector<std::string> measured = source.TransformNames();
+  // Called under the repository's lock, one update at a time.
+  auto rebuild = [&arguments, config, &source, plan, measured,
+                  current = definitions](const std::vector<CoordinateDefinition>& updated) mutable {
+    RequireNoNewLoop(measured, current, updated);
+    if (config) {
+      PlusServerConfig served = *config;
+      served.coordinateDefinitions = updated;
+      plan->Replace(ServePlan::FromConfig(served, source, arguments.config));
+    }
+    current = updated;
+  };
+  return std::make_shared<TransformRepository>(definitions, measured, std::move(rebuild));
 }
 
 void Run(const DevicesArguments& arguments) {

@@ -231,6 +231,13 @@ TEST_F(RemoteControlCli, GetsAndUpdatesCoordinateDefinitionsAndServesTheUpdate) 
       "TransformValue=\"1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\"/>");
   EXPECT_FALSE(measured.success);
   EXPECT_NE(measured.message.find("measure"), std::string::npos) << measured.text;
+  // ProbeToReference is served, computed through the measured ones: a definition would loop.
+  const StringReply computed = Send(
+      "<Command Name=\"UpdateTransform\" TransformName=\"ProbeToReference\" "
+      "TransformValue=\"1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\"/>");
+  EXPECT_FALSE(computed.success);
+  EXPECT_NE(computed.message.find("already computed as ProbeToReference = "), std::string::npos)
+      << computed.text;
 }
 
 TEST_F(RemoteControlCli, UnknownCommandsAndDevicesFailMalformedOnesAreLoggedAndSkipped) {

@@ -1,6 +1,7 @@
 #include "IGTL/Devices/TransformResolver.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <map>
 #include <queue>
 
@@ -74,6 +75,29 @@ std::string TransformResolver::Available() const {
   }
   return "the source's transforms (" + (measured.empty() ? "none" : measured) +
          ") and CoordinateDefinitions (" + (fixed.empty() ? "none" : fixed) + ")";
+}
+
+void RequireNoNewLoop(const std::vector<std::string>& measured,
+                      const std::vector<CoordinateDefinition>& previous,
+                      const std::vector<CoordinateDefinition>& updated) {
+  const auto joins = [](const CoordinateDefinition& a, const CoordinateDefinition& b) {
+    return (a.from == b.from && a.to == b.to) || (a.from == b.to && a.to == b.from);
+  };
+  const TransformResolver resolver(measured, previous);
+  for (const CoordinateDefinition& d : updated) {
+    const bool known = std::any_of(previous.begin(), previous.end(),
+                                   [&](const CoordinateDefinition& p) { return joins(p, d); });
+    if (known) continue;
+    std::optional<TransformChain> existing;
+    try {
+      existing = resolver.Resolve({d.from, d.to}, "UpdateTransform");
+    } catch (const InputError&) {
+      continue;  // frames not yet joined: the new definition joins them
+    }
+    throw InputError("UpdateTransform", d.from + "To" + d.to,
+                     "a CoordinateDefinition or a transform between frames not yet joined",
+                     "a transform already computed as " + existing->Describe());
+  }
 }
 
 std::optional<ChainValue> Evaluate(const TransformChain& chain, const DeviceSample& sample) {

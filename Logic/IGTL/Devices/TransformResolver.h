@@ -54,6 +54,14 @@ class TransformResolver {
   std::vector<Edge> edges_;
 };
 
+// UpdateTransform's check: a definition between two frames that had none must not join frames
+// that `measured` and `previous` already connect, which would make a loop in the transform graph
+// (PLUS keeps it a tree) and silently replace a computed transform such as ProbeToReference.
+// Throws InputError naming the transform and the chain it already has.
+void RequireNoNewLoop(const std::vector<std::string>& measured,
+                      const std::vector<CoordinateDefinition>& previous,
+                      const std::vector<CoordinateDefinition>& updated);
+
 // The chain's product for one sample; nullopt when a measured hop is absent from it.
 std::optional<ChainValue> Evaluate(const TransformChain& chain, const DeviceSample& sample);
 

@@ -128,5 +128,44 @@ TEST(TransformResolver, NoPathNamesTheTargetAndWhatIsAvailable) {
   }
 }
 
+CoordinateDefinition Definition(const std::string& from, const std::string& to) {
+  CoordinateDefinition d;
+  d.from = from;
+  d.to = to;
+  return d;
+}
+
+std::string LoopError(const std::vector<CoordinateDefinition>& updated) {
+  try {
+    RequireNoNewLoop(kMeasured, Calibrations(), updated);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(TransformResolver, UpdatesMayChangeDefinitionsAndJoinNewFramesButNotMakeLoops) {
+  std::vector<CoordinateDefinition> changed = Calibrations();
+  changed[0].matrix(0, 3) += 1.0;
+  EXPECT_EQ(LoopError(changed), "");
+  // Either direction of an existing definition is that definition.
+  EXPECT_EQ(LoopError({Definition("Probe", "Image")}), "");
+  std::vector<CoordinateDefinition> joined = Calibrations();
+  joined.push_back(Definition("StylusTip", "Stylus"));
+  EXPECT_EQ(LoopError(joined), "");
+
+  std::vector<CoordinateDefinition> computed = Calibrations();
+  computed.push_back(Definition("Probe", "Reference"));
+  EXPECT_EQ(LoopError(computed),
+            "UpdateTransform: ProbeToReference: expected a CoordinateDefinition or a transform "
+            "between frames not yet joined, got a transform already computed as "
+            "ProbeToReference = inverse(ReferenceToTracker) * ProbeToTracker");
+  std::vector<CoordinateDefinition> throughImage = Calibrations();
+  throughImage.push_back(Definition("Image", "Tracker"));
+  EXPECT_NE(LoopError(throughImage).find("ImageToTracker = ProbeToTracker * ImageToProbe"),
+            std::string::npos)
+      << LoopError(throughImage);
+}
+
 }  // namespace
 }  // namespace emtrust
