@@ -105,5 +105,6 @@ emtrust_add_test(emtrust_remote_control_cli_test
     ChildProcess.cc
   DEPENDS emtrust_igtl emtrust_igtl_wire emtrust_sequence emtrust_devices_testdata)
 target_compile_definitions(emtrust_remote_control_cli_test PRIVATE
-  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
+  EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
 add_dependencies(emtrust_remote_control_cli_test emtrust)

@@ -2,6 +2,7 @@
 // PlusServerRemoteControl drive a PlusServer: the real binary on port 0, commands built by hand
 // (header-v1 STRING CMD_<id>, header-v2 COMMAND) sent over loopback, every wait bounded.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -276,6 +277,28 @@ TEST_F(RemoteControlCli, ReplayAloneListsAReplayingPlusServerAndRecords) {
       << stopped.message;
   EXPECT_EQ(std::to_string(ReadSequence(File("r.igs.mha")).frameCount()), match[1].str());
   EXPECT_EQ(std::to_string(ReadSequence(File("r_Image.igs.mha")).frameCount()), match[2].str());
+}
+
+TEST_F(RemoteControlCli, StoppingTheServerFinishesARecordingUnderWay) {
+  WriteSequence(File("small.igs.mha"), testing::SmallRecording(5));
+  ASSERT_TRUE(Serve({"--replay", File("small.igs.mha"), "--repeat"}));
+  ASSERT_TRUE(Send("<Command Name=\"StartRecording\" OutputFilename=\"late.igs.mha\"/>").success);
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(NextImage("Image"));
+  ASSERT_TRUE(process_->Signal(SIGTERM));
+  EXPECT_EQ(process_->Wait(), 0) << Errors();
+  std::smatch match;
+  const std::string errors = Errors();
+  ASSERT_TRUE(std::regex_search(
+      errors, match, std::regex("CaptureDevice recorded ([0-9]+) frames to late_Image.igs.mha")))
+      << errors;
+  EXPECT_EQ(std::to_string(ReadSequence(File("late_Image.igs.mha")).frameCount()), match[1].str());
+  EXPECT_GE(ReadSequence(File("late.igs.mha")).frameCount(), 2u);
+}
+
+TEST_F(RemoteControlCli, SimulatorListsItsDeviceAndACaptureDevice) {
+  ASSERT_TRUE(Serve({"--config", EMTRUST_SIMULATOR_CONFIG}));
+  EXPECT_EQ(Send("<Command Name=\"RequestDeviceIds\"/>").message, "EMTrustSimulator,CaptureDevice");
+  EXPECT_EQ(Send("<Command Name=\"RequestChannelIds\"/>").message, "EMTrustStream");
 }
 
 }  // namespace
