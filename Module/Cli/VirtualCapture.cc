@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
@@ -28,6 +29,9 @@ class VirtualCapture::Recording {
     }
     return recorder_.Files();
   }
+  // Messages lost: dropped while the disk fell behind, or that no file could hold.
+  std::uint64_t dropped() const { return queue_.dropped(); }
+  std::uint64_t skipped() const { return recorder_.skipped(); }
 
  private:
   void Run() {
@@ -90,7 +94,18 @@ std::vector<RecordedFile> VirtualCapture::Stop() {
     std::lock_guard<std::mutex> lock(mutex_);
     finished = std::move(active_);
   }
-  return finished ? finished->Finish() : std::vector<RecordedFile>{};
+  if (!finished) return {};
+  std::vector<RecordedFile> files = finished->Finish();
+  if (finished->dropped() + finished->skipped() > 0) {
+    std::fprintf(stderr,
+                 "emtrust devices: %s: %llu messages not recorded (%llu dropped while the disk "
+                 "fell behind, %llu no sequence file can hold)\n",
+                 deviceId_.c_str(),
+                 static_cast<unsigned long long>(finished->dropped() + finished->skipped()),
+                 static_cast<unsigned long long>(finished->dropped()),
+                 static_cast<unsigned long long>(finished->skipped()));
+  }
+  return files;
 }
 
 CaptureControl VirtualCapture::Control() {

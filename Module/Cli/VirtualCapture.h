@@ -29,6 +29,7 @@ class VirtualCapture {
   // Throws InputError when `path` cannot be recorded to (not .mha, a folder that is not there).
   void Start(const std::string& path);
   // The files written and their frames, the tracking file first; none when not recording.
+  // Messages lost on the way (a full queue, a message no file holds) are counted on stderr.
   std::vector<RecordedFile> Stop();
 
   const std::string& deviceId() const { return deviceId_; }
