@@ -10,12 +10,17 @@
 #include "IGTL/Remote/CaptureCommands.h"
 #include "IO/Sequence/SequenceAppender.h"
 
+namespace emtrust {
+class RecordingThread;
+}
+
 namespace emtrust::cli {
 
 // A VirtualCapture device of `emtrust devices`: while recording, every message the server
 // broadcasts goes to a PLUS sequence file (MessageRecorder: tracking in the file named, each
-// image stream beside it), written on a thread of its own so that the stream is never held up
-// by the disk. StartRecording and StopRecording switch it (Control()).
+// image stream beside it), written on a thread of its own (RecordingThread, as `emtrust run
+// --record`) so that the stream is never held up by the disk. StartRecording and StopRecording
+// switch it (Control()).
 class VirtualCapture {
  public:
   VirtualCapture(std::string deviceId, VirtualCaptureSettings settings);
@@ -38,12 +43,10 @@ class VirtualCapture {
   CaptureControl Control();
 
  private:
-  class Recording;
-
   const std::string deviceId_;
   const VirtualCaptureSettings settings_;
   mutable std::mutex mutex_;
-  std::unique_ptr<Recording> active_;
+  std::unique_ptr<RecordingThread> active_;
 };
 
 }  // namespace emtrust::cli
