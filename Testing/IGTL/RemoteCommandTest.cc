@@ -172,6 +172,9 @@ TEST(CommandDispatcher, NamesAsPlusComparesThemUnknownAndThrowingHandlersFail) {
   const CommandReply thrown = dispatcher.Dispatch(command);
   EXPECT_FALSE(thrown.success);
   EXPECT_NE(thrown.error.find("Attr"), std::string::npos) << thrown.error;
+  // The command's name once, though both the handler's error and the dispatcher name it.
+  EXPECT_EQ(thrown.error.rfind("Throwing: ", 0), 0u) << thrown.error;
+  EXPECT_EQ(thrown.error.find("Throwing: Throwing"), std::string::npos) << thrown.error;
 }
 
 TEST(IdCommands, ChannelsDevicesAndDevicesOfAType) {

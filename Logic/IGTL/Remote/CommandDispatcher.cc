@@ -48,7 +48,10 @@ CommandReply CommandDispatcher::Dispatch(const RemoteCommand& command) const {
   try {
     return entry->handler(command);
   } catch (const std::exception& error) {
-    return CommandReply::Failure(command.name + ": " + error.what());
+    // An InputError names its source, for a handler's own checks the command: said once.
+    const std::string what = error.what();
+    const std::string prefix = command.name + ": ";
+    return CommandReply::Failure(what.rfind(prefix, 0) == 0 ? what : prefix + what);
   }
 }
 
