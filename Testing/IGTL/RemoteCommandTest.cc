@@ -10,6 +10,7 @@
 #include "Core/Geometry/InputError.h"
 #include "Core/Geometry/MatrixText.h"
 #include "IGTL/MessageCodec.h"
+#include "IGTL/Remote/CaptureCommands.h"
 #include "IGTL/Remote/CommandDispatcher.h"
 #include "IGTL/Remote/IdCommands.h"
 #include "IGTL/Remote/RemoteCommand.h"
@@ -282,6 +283,67 @@ TEST(TransformCommands, UpdateReplacesAddsAndRefusesWhatCannotBeServed) {
   }
   EXPECT_FALSE(repository->Get("AToB"));  // refused by `changed`: not kept
   EXPECT_EQ(told.size(), 2u);
+}
+
+// StartRecording and StopRecording's own rules, with a capture whose start and stop only note
+// what they were asked (the recording itself is tested where it runs: SessionCommandsTest,
+// RemoteControlCliTest).
+struct NotedCapture {
+  bool recording = false;
+  std::string path;
+  CaptureControl Control() {
+    CaptureControl control;
+    control.deviceId = "CaptureDevice";
+    control.baseFilename = "Recording.igs.mhd";  // as PLUS's Ultrasonix device set names it
+    control.recording = [this] { return recording; };
+    control.start = [this](const std::string& p) { recording = true, path = p; };
+    control.stop = [this] {
+      recording = false;
+      return std::vector<RecordedFile>{{path, 12}, {"x_Image.igs.mha", 10}};
+    };
+    return control;
+  }
+};
+
+RemoteCommand Command(const std::string& name,
+                      std::vector<std::pair<std::string, std::string>> attributes) {
+  RemoteCommand command;
+  command.name = name;
+  command.attributes = std::move(attributes);
+  return command;
+}
+
+TEST(CaptureCommands, StartStopAndTheirRefusalsAsPlusServerGivesThem) {
+  NotedCapture capture;
+  CommandDispatcher dispatcher;
+  AddCaptureCommands(&dispatcher, {capture.Control()});
+  EXPECT_FALSE(dispatcher.Dispatch(Command("StopRecording", {})).success);
+  EXPECT_FALSE(
+      dispatcher.Dispatch(Command("StartRecording", {{"OutputFilename", "a.nrrd"}})).success);
+  EXPECT_FALSE(
+      dispatcher.Dispatch(Command("StartRecording", {{"CaptureDeviceId", "Other"}})).success);
+  // Without a file name: the base name stamped; PLUS's detached .mhd recorded as .mha.
+  const CommandReply started = dispatcher.Dispatch(Command("StartRecording", {}));
+  ASSERT_TRUE(started.success) << started.error;
+  EXPECT_EQ(capture.path.rfind("Recording_", 0), 0u) << capture.path;
+  EXPECT_EQ(capture.path.substr(capture.path.size() - 8), ".igs.mha") << capture.path;
+  EXPECT_NE(started.message.find("as .mha"), std::string::npos) << started.message;
+  EXPECT_FALSE(dispatcher.Dispatch(Command("StartRecording", {})).success) << "already recording";
+  const CommandReply stopped = dispatcher.Dispatch(Command("StopRecording", {}));
+  ASSERT_TRUE(stopped.success);
+  EXPECT_NE(stopped.message.find("12 frames to " + capture.path + "; 10 frames to x_Image.igs.mha"),
+            std::string::npos)
+      << stopped.message;
+  EXPECT_EQ(*FindMetadata(stopped.parameters, "NumberOfFrames1"), "10");
+}
+
+TEST(CaptureCommands, StampedNamesKeepTheirExtension) {
+  const double when_s = 1700000000.0;
+  const std::string stamped = StampedFilename("Rec.igs.mha", when_s);
+  EXPECT_EQ(stamped.size(), std::string("Rec_YYYYMMDD_HHMMSS.igs.mha").size()) << stamped;
+  EXPECT_EQ(stamped.substr(stamped.size() - 8), ".igs.mha");
+  EXPECT_EQ(StampedFilename("Rec.igs.mhd", when_s).substr(stamped.size() - 8), ".igs.mhd");
+  EXPECT_EQ(StampedFilename("Rec", when_s).rfind("Rec_", 0), 0u);
 }
 
 }  // namespace

@@ -55,15 +55,22 @@ CommandReply Start(const CaptureControl& capture, const RemoteCommand& command) 
     return CommandReply::Failure(prefix + "recording to file is already in progress");
   }
   const std::string* given = command.Attribute("OutputFilename");
-  const std::string path =
+  std::string path =
       given && !given->empty() ? *given : StampedFilename(capture.baseFilename, Now_s());
+  std::string note;
+  if (EndsWith(path, ".mhd")) {
+    // PLUS device sets name detached MetaIO (.mhd + .raw); the same header with the pixels inside
+    // reads in PLUS and Slicer alike.
+    path.replace(path.size() - 4, 4, ".mha");
+    note = " (as .mha, the pixels in the file: detached .mhd/.raw is not written)";
+  }
   if (!EndsWith(path, ".mha")) {
     return CommandReply::Failure(prefix + "OutputFilename '" + path +
                                  "': expected a .igs.mha or .mha file (recorded live as MetaIO; "
                                  "convert to NRRD afterwards)");
   }
   capture.start(path);
-  std::string message = prefix + "recording to " + path;
+  std::string message = prefix + "recording to " + path + note;
   if (IsTrue(command.Attribute("EnableCompression"))) {
     message += " (uncompressed: EnableCompression applies to NRRD recordings only)";
   }
@@ -100,7 +107,8 @@ std::string StampedFilename(const std::string& base, double when_s) {
   localtime_r(&seconds, &local);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "_%Y%m%d_%H%M%S", &local);
-  for (const std::string extension : {".igs.mha", ".igs.nrrd", ".mha", ".nrrd"}) {
+  for (const std::string extension :
+       {".igs.mha", ".igs.mhd", ".igs.nrrd", ".mha", ".mhd", ".nrrd"}) {
     if (EndsWith(base, extension)) {
       return base.substr(0, base.size() - extension.size()) + stamp +
              base.substr(base.size() - extension.size());

@@ -26,7 +26,8 @@ struct CaptureControl {
 // StartRecording (CaptureDeviceId, OutputFilename, EnableCompression) and StopRecording
 // (CaptureDeviceId) as PlusServer answers them (PlusLib's vtkPlusStartStopRecordingCommand; the
 // words are ours): without CaptureDeviceId the first capture device. FAIL for an unknown device, a
-// file that is not .igs.mha or .mha, a start while recording and a stop while not. StopRecording's
+// file that is not .igs.mha or .mha (a .mhd name, as PLUS device sets have, is recorded as .mha),
+// a start while recording and a stop while not. StopRecording's
 // reply says how many frames went to which file; relative file names are the working folder's.
 void AddCaptureCommands(CommandDispatcher* dispatcher, std::vector<CaptureControl> captures);
 
