@@ -1,7 +1,6 @@
 #include "IGTL/Remote/CaptureCommands.h"
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <ctime>
 #include <memory>
@@ -12,18 +11,11 @@ namespace {
 
 bool EndsWith(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() &&
-         std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(), [](char a, char b) {
-           return std::tolower(static_cast<unsigned char>(a)) ==
-                  std::tolower(static_cast<unsigned char>(b));
-         });
+         EqualsIgnoringCase(std::string_view(text).substr(text.size() - suffix.size()), suffix);
 }
 
 bool IsTrue(const std::string* value) {
-  if (!value) return false;
-  std::string lower = *value;
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return lower == "true" || lower == "1";
+  return value && (EqualsIgnoringCase(*value, "true") || *value == "1");
 }
 
 double Now_s() {

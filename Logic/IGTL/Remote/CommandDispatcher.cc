@@ -1,29 +1,20 @@
 #include "IGTL/Remote/CommandDispatcher.h"
 
 #include <algorithm>
-#include <cctype>
 #include <exception>
 
 namespace emtrust {
 
-namespace {
-bool SameName(const std::string& a, const std::string& b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
-         });
-}
-}  // namespace
-
 const CommandDispatcher::Entry* CommandDispatcher::Find(const std::string& name) const {
   const auto it = std::find_if(entries_.begin(), entries_.end(),
-                               [&](const Entry& e) { return SameName(e.name, name); });
+                               [&](const Entry& e) { return EqualsIgnoringCase(e.name, name); });
   return it == entries_.end() ? nullptr : &*it;
 }
 
 void CommandDispatcher::Add(const std::string& name, Handler handler) {
-  const auto existing = std::find_if(entries_.begin(), entries_.end(),
-                                     [&](const Entry& e) { return SameName(e.name, name); });
+  const auto existing = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) {
+    return EqualsIgnoringCase(e.name, name);
+  });
   if (existing != entries_.end()) {
     existing->handler = std::move(handler);
   } else {

@@ -1,19 +1,11 @@
 #include "IGTL/Remote/IdCommands.h"
 
 #include <algorithm>
-#include <cctype>
 #include <memory>
 
 namespace emtrust {
 
 namespace {
-
-bool SameType(const std::string& a, const std::string& b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
-         });
-}
 
 CommandReply IdList(const std::vector<std::string>& ids) {
   std::string joined;
@@ -40,7 +32,8 @@ void AddIdCommands(CommandDispatcher* dispatcher, std::vector<RemoteDevice> devi
     const std::string* type = command.Attribute("DeviceType");
     std::vector<std::string> ids;
     for (const RemoteDevice& device : *shared) {
-      if (!type || type->empty() || SameType(device.type, *type)) ids.push_back(device.id);
+      if (!type || type->empty() || EqualsIgnoringCase(device.type, *type))
+        ids.push_back(device.id);
     }
     return IdList(ids);
   });

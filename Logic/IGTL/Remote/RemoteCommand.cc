@@ -8,19 +8,19 @@
 
 namespace emtrust {
 
-namespace {
-
-bool EqualIgnoringCase(std::string_view a, std::string_view b) {
+bool EqualsIgnoringCase(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
            return std::tolower(static_cast<unsigned char>(x)) ==
                   std::tolower(static_cast<unsigned char>(y));
          });
 }
 
+namespace {
+
 // PLUS splits a command's device name at its first '_': "CMD" before it, the id after.
 bool HasCommandPrefix(const std::string& deviceName) {
   const std::size_t separator = deviceName.find('_');
-  return EqualIgnoringCase(std::string_view(deviceName).substr(0, separator), "CMD");
+  return EqualsIgnoringCase(std::string_view(deviceName).substr(0, separator), "CMD");
 }
 
 bool ParseId(const std::string& digits, std::uint32_t* id) {

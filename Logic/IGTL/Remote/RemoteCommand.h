@@ -31,6 +31,10 @@ struct RemoteCommand {
   const std::string* Attribute(std::string_view key) const;
 };
 
+// Whether two names are one to PLUS, which compares command names, device types and file
+// extensions without regard to case (ASCII).
+bool EqualsIgnoringCase(std::string_view a, std::string_view b);
+
 // What a received message is to the remote control.
 struct CommandParse {
   enum class Kind {

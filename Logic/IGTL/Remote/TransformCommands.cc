@@ -83,12 +83,6 @@ bool IsScaledRotation(const Eigen::Matrix4d& m) {
   return a.determinant() > 0.0;
 }
 
-std::string Lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 const std::string& Required(const RemoteCommand& command, const char* attribute) {
   const std::string* value = command.Attribute(attribute);
   if (!value || value->empty()) {
@@ -138,7 +132,7 @@ CommandReply UpdateTransform(TransformRepository& repository, const RemoteComman
   }
   if (const std::string* date = command.Attribute("TransformDate")) definition.date = *date;
   const std::string* persistent = command.Attribute("TransformPersistent");
-  repository.Update(definition, !persistent || Lower(*persistent) != "false");
+  repository.Update(definition, !persistent || !EqualsIgnoringCase(*persistent, "false"));
   return CommandReply::Success("UpdateTransform (" + name +
                                ") completed successfully (held in memory; the device-set file "
                                "is not rewritten)");
