@@ -6,4 +6,5 @@ emtrust_add_library(emtrust_scene
     SceneNode.cc
     SceneShapes.cc
     SceneStyle.cc
+    SlicerNodes.cc
   DEPENDS emtrust_pipeline)
