@@ -28,6 +28,17 @@ if(EMTRUST_BUILD_TESTING)
   add_subdirectory(Vision)
   add_subdirectory(Cli)
   add_subdirectory(Fuzz)
+  if(EMTRUST_HAVE_MRML)
+    add_subdirectory(MRML)
+  else()
+    # Said where a user looks: one skipped test naming what is missing.
+    add_test(NAME emtrust_mrml_test_skipped
+             COMMAND "${CMAKE_COMMAND}" -E echo
+                     "Logic/MRML tests skipped: no Slicer MRML core. scripts/build.sh builds it from "
+                     "../shared/slicer when that folder is there (its README); or configure with "
+                     "-DSlicerMRMLCore_DIR=FOLDER")
+    set_tests_properties(emtrust_mrml_test_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  endif()
   if(EMTRUST_BUILD_HOST)
     add_subdirectory(Widgets)
     add_subdirectory(Views)

@@ -30,3 +30,17 @@ if(EMTRUST_BUILD_HOST)
     InteractionStyle RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
     GUISupportQt)
 endif()
+
+# Slicer's MRML core (Slicer v5.2.2's Libs/MRML/Core, from ../shared/slicer, built once by its
+# build.sh; scripts/build.sh passes the folder it prints): Logic/MRML and its tests are built with
+# it, and left out, saying so, without it. Slicer itself (Slicer_DIR, a Slicer build tree) is
+# needed only for the loadable module's glue classes (Logic/Slicer, Module/Slicer).
+set(SlicerMRMLCore_DIR "" CACHE PATH "Slicer's MRML core build folder (../shared/slicer/build.sh)")
+set(EMTRUST_HAVE_MRML OFF)
+if(SlicerMRMLCore_DIR)
+  find_package(SlicerMRMLCore CONFIG REQUIRED PATHS "${SlicerMRMLCore_DIR}" NO_DEFAULT_PATH)
+  set(EMTRUST_HAVE_MRML ON)
+else()
+  message(STATUS "Logic/MRML left out: no Slicer MRML core (give -DSlicerMRMLCore_DIR=...; "
+                 "scripts/build.sh does when ../shared/slicer is present)")
+endif()

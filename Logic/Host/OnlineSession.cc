@@ -26,6 +26,7 @@ namespace emtrust {
 
 std::string UpstreamSpec::Describe() const {
   if (kind == Kind::kIgtl) return host + ":" + std::to_string(port);
+  if (kind == Kind::kPushed) return "the host's nodes";
   return "simulator " + scenario + ", seed " + std::to_string(seed);
 }
 
@@ -113,8 +114,13 @@ class OnlineSession::Impl {
     upstream_.reset();
     spec_.reset();
     streams_.Clear();
+    std::atomic_store(&pushed_, std::shared_ptr<MessageQueue>());
     if (spec.kind == UpstreamSpec::Kind::kSimulator) {
       upstream_ = StartSimulator(spec, calibration_.settings.emTimeOffset_s, &truth_);
+    } else if (spec.kind == UpstreamSpec::Kind::kPushed) {
+      auto queue = std::make_shared<MessageQueue>(1024);
+      upstream_ = PushedUpstream(queue);
+      std::atomic_store(&pushed_, queue);
     } else {
       DecodeLimits limits;
       limits.maxBodyBytes = options_.maxBodyBytes;
@@ -124,8 +130,14 @@ class OnlineSession::Impl {
     StartThreads();
   }
 
+  bool PushUpstream(Message message) {
+    const std::shared_ptr<MessageQueue> queue = std::atomic_load(&pushed_);
+    return queue && queue->Push(std::move(message));
+  }
+
   void Disconnect() {
     std::lock_guard<std::mutex> lock(control_);
+    std::atomic_store(&pushed_, std::shared_ptr<MessageQueue>());
     StopThreads();
     upstream_.reset();
     spec_.reset();
@@ -426,6 +438,7 @@ class OnlineSession::Impl {
   std::shared_ptr<IgtlServer> server_;         // atomic_load/store: read by the pipeline
   std::shared_ptr<RecordingThread> recorder_;  // atomic_load/store: read by the pipeline
   std::shared_ptr<const TransformTap> tap_;    // atomic_load/store: read by the tracking thread
+  std::shared_ptr<MessageQueue> pushed_;       // atomic_load/store: kPushed's queue, or null
   std::unique_ptr<CommandService> commands_;   // with server_
 
   static constexpr std::size_t kCommandLogLines = 32;
@@ -452,6 +465,9 @@ OnlineSession::~OnlineSession() = default;
 
 void OnlineSession::Connect(const UpstreamSpec& upstream) { impl_->Connect(upstream); }
 void OnlineSession::Disconnect() { impl_->Disconnect(); }
+bool OnlineSession::PushUpstream(Message message) {
+  return impl_->PushUpstream(std::move(message));
+}
 void OnlineSession::Listen(std::uint16_t port, const std::string& address) {
   impl_->Listen(port, address);
 }

@@ -20,7 +20,9 @@ class HandEyeCapture;
 
 // Where the session's messages come from.
 struct UpstreamSpec {
-  enum class Kind { kIgtl, kSimulator };
+  // kPushed: the host hands the messages over itself (OnlineSession::PushUpstream), e.g. from
+  // the transform and volume nodes that Slicer's OpenIGTLinkIF fills (Logic/MRML).
+  enum class Kind { kIgtl, kSimulator, kPushed };
   Kind kind = Kind::kIgtl;
   // kIgtl: a PlusServer or `emtrust devices`.
   std::string host = "127.0.0.1";
@@ -134,6 +136,9 @@ class OnlineSession {
   // an unknown scenario or an unreadable simulator configuration.
   void Connect(const UpstreamSpec& upstream);
   void Disconnect();
+  // With a kPushed upstream: one message as a device server would have sent it. Returns false
+  // when there is no such upstream, or its queue was full and dropped the oldest. Never waits.
+  bool PushUpstream(Message message);
 
   // The downstream server, as `emtrust run --listen` serves it. Port 0: any free port (see
   // status().listenPort). Throws std::runtime_error when the address cannot be bound. Its

@@ -106,7 +106,29 @@ class SimulatorUpstream : public Upstream {
   std::thread thread_;
 };
 
+class QueueUpstream : public Upstream {
+ public:
+  explicit QueueUpstream(std::shared_ptr<MessageQueue> queue) : queue_(std::move(queue)) {}
+  std::optional<Message> Pop(std::chrono::milliseconds timeout) override {
+    return queue_->Pop(timeout);
+  }
+  UpstreamStats stats() const override {
+    UpstreamStats stats;
+    stats.state = LinkState::kConnected;
+    stats.connections = 1;
+    stats.droppedMessages = queue_->dropped();
+    return stats;
+  }
+
+ private:
+  std::shared_ptr<MessageQueue> queue_;
+};
+
 }  // namespace
+
+std::unique_ptr<Upstream> PushedUpstream(std::shared_ptr<MessageQueue> queue) {
+  return std::make_unique<QueueUpstream>(std::move(queue));
+}
 
 std::unique_ptr<Upstream> ConnectIgtl(const UpstreamSpec& spec, const DecodeLimits& limits) {
   IgtlClientOptions options;

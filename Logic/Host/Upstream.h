@@ -11,6 +11,7 @@
 
 namespace emtrust {
 
+class MessageQueue;
 class TruthBuffer;
 
 struct UpstreamStats {
@@ -40,5 +41,8 @@ std::unique_ptr<Upstream> ConnectIgtl(const UpstreamSpec& spec, const DecodeLimi
 // for an unknown scenario or a configuration that is not a simulator's device set.
 std::unique_ptr<Upstream> StartSimulator(const UpstreamSpec& spec, double emTimeOffset_s,
                                          TruthBuffer* truth);
+
+// Messages the host pushes into `queue` itself (OnlineSession::PushUpstream): always connected.
+std::unique_ptr<Upstream> PushedUpstream(std::shared_ptr<MessageQueue> queue);
 
 }  // namespace emtrust

@@ -35,19 +35,6 @@ bool WaitUntil(SceneModel* model, Predicate done, std::chrono::seconds timeout =
   return false;
 }
 
-// The rig's calibration as a file would hold it.
-PlusConfiguration RigCalibration(const testing::OnlineRig& rig) {
-  EMTrustCalibration calibration;
-  calibration.shaftToShaftBody = rig.settings.distrust.shaftToShaftBody;
-  calibration.emTrackerToEmBody = rig.settings.distrust.emTrackerToEmBody;
-  calibration.distrustThreshold = rig.settings.distrust.threshold;
-  calibration.redundancyMethod = rig.settings.distrust.redundancyMethod;
-  PlusConfiguration configuration =
-      PlusConfiguration::Parse("<PlusConfiguration version=\"2.1\"/>", "rig.xml");
-  WriteCalibration(calibration, &configuration);
-  return configuration;
-}
-
 UpstreamSpec Simulator(const std::string& scenario) {
   UpstreamSpec spec;
   spec.kind = UpstreamSpec::Kind::kSimulator;
@@ -174,7 +161,7 @@ TEST(OnlineSession, ATuningChangesTheStateOfTheNextSamples) {
   rig.emError.translation() = Eigen::Vector3d(3.0, 0.0, 0.0);  // δ = 3 mm
   RigServer upstream(rig);
   SceneModel model;
-  OnlineSession session(RigCalibration(rig), &model);
+  OnlineSession session(testing::RigCalibrationFile(rig), &model);
   session.Connect(upstream.spec());
   const auto state = [&] {
     const auto status = model.Node("EMTrustStatus");
@@ -195,7 +182,7 @@ TEST(OnlineSession, ATuningChangesTheStateOfTheNextSamples) {
 TEST(OnlineSession, ItRecordsWhatArrivesAndKeepsItWhenStopped) {
   testing::OnlineRig rig;
   RigServer upstream(rig);
-  OnlineSession session(RigCalibration(rig), nullptr);
+  OnlineSession session(testing::RigCalibrationFile(rig), nullptr);
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      ("emtrust_session_" + std::to_string(::getpid()) + ".igs.mha");
   session.StartRecording(path.string());
@@ -219,7 +206,7 @@ TEST(OnlineSession, ABadCalibrationIsRefusedAndTheRunningOneKept) {
   rig.emError.translation() = Eigen::Vector3d(3.0, 0.0, 0.0);
   RigServer upstream(rig);
   SceneModel model;
-  OnlineSession session(RigCalibration(rig), &model);
+  OnlineSession session(testing::RigCalibrationFile(rig), &model);
   session.Connect(upstream.spec());
   EXPECT_THROW(
       session.SetCalibration(PlusConfiguration::Parse("<PlusConfiguration/>", "empty.xml")),
@@ -227,7 +214,7 @@ TEST(OnlineSession, ABadCalibrationIsRefusedAndTheRunningOneKept) {
   const std::uint64_t before = session.status().evaluatedSamples;
   EXPECT_TRUE(WaitUntil(&model, [&] { return session.status().evaluatedSamples > before + 50; }));
   // A new calibration with a higher threshold takes over, the link kept.
-  PlusConfiguration higher = RigCalibration(rig);
+  PlusConfiguration higher = testing::RigCalibrationFile(rig);
   higher.SetNumberAttribute("EMTrust", "DistrustThreshold", 10.0);
   session.SetCalibration(higher);
   EXPECT_DOUBLE_EQ(session.tuning().threshold, 10.0);

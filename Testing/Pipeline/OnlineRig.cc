@@ -1,5 +1,6 @@
 #include "Pipeline/OnlineRig.h"
 
+#include "IO/Config/CalibrationFile.h"
 #include "Vision/TelescopeRotation.h"
 
 namespace emtrust::testing {
@@ -108,6 +109,18 @@ void SceneRecord::SetImage(std::string_view name, const SceneImage& image) {
       static_cast<std::size_t>(image.width) * image.height * ComponentCount(image.format);
   kept.pixels.assign(image.pixels, image.pixels + bytes);
   kept.header.pixels = kept.pixels.data();
+}
+
+PlusConfiguration RigCalibrationFile(const OnlineRig& rig) {
+  EMTrustCalibration calibration;
+  calibration.shaftToShaftBody = rig.settings.distrust.shaftToShaftBody;
+  calibration.emTrackerToEmBody = rig.settings.distrust.emTrackerToEmBody;
+  calibration.distrustThreshold = rig.settings.distrust.threshold;
+  calibration.redundancyMethod = rig.settings.distrust.redundancyMethod;
+  PlusConfiguration configuration =
+      PlusConfiguration::Parse("<PlusConfiguration version=\"2.1\"/>", "rig.xml");
+  WriteCalibration(calibration, &configuration);
+  return configuration;
 }
 
 }  // namespace emtrust::testing

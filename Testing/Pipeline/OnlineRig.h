@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "IO/Config/PlusConfiguration.h"
 #include "Pipeline/OnlinePipeline.h"
 #include "Support/SyntheticSetup.h"
 
@@ -38,6 +39,10 @@ struct OnlineRig {
   ImageMessage VideoFrame(double time_s, int width = 720, int height = 576,
                           std::uint8_t gray = 40) const;
 };
+
+// The rig's calibration as a file holds it (X, Y, threshold, redundancy method), for the hosts'
+// sessions.
+PlusConfiguration RigCalibrationFile(const OnlineRig& rig);
 
 // Keeps everything a pipeline publishes: the latest transform, scalar and image per name, and
 // every state in order.

@@ -1,0 +1,172 @@
+#include "MRML/MrmlSceneWriter.h"
+
+#include <vtkImageData.h>
+#include <vtkMRMLLinearTransformNode.h>
+#include <vtkMRMLScalarVolumeNode.h>
+#include <vtkMRMLScene.h>
+#include <vtkMRMLTextNode.h>
+#include <vtkMRMLVectorVolumeNode.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <map>
+
+#include "Scene/SceneModel.h"
+#include "Scene/SlicerNodes.h"
+
+namespace emtrust {
+
+namespace {
+
+vtkNew<vtkMatrix4x4> ToVtk(const Eigen::Matrix4d& matrix) {
+  vtkNew<vtkMatrix4x4> vtk;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) vtk->SetElement(r, c, matrix(r, c));
+  }
+  return vtk;
+}
+
+vtkSmartPointer<vtkMRMLNode> NewNode(SlicerNodeClass type) {
+  switch (type) {
+    case SlicerNodeClass::kLinearTransform:
+      return vtkSmartPointer<vtkMRMLLinearTransformNode>::New();
+    case SlicerNodeClass::kScalarVolume:
+      return vtkSmartPointer<vtkMRMLScalarVolumeNode>::New();
+    case SlicerNodeClass::kVectorVolume:
+      return vtkSmartPointer<vtkMRMLVectorVolumeNode>::New();
+    case SlicerNodeClass::kText:
+      return vtkSmartPointer<vtkMRMLTextNode>::New();
+    case SlicerNodeClass::kNone:
+      break;
+  }
+  return nullptr;
+}
+
+const std::string kOriginAttribute = std::string(kSlicerAttributePrefix) + "Origin";
+
+}  // namespace
+
+class MrmlSceneWriter::Impl {
+ public:
+  Impl(SceneModel* model, vtkMRMLScene* scene) : model_(model), scene_(scene) {
+    observer_ = model_->Observe("", [this](const SceneNode& node) { Write(node); });
+    for (const std::string& name : model_->NodeNames()) {
+      if (const std::optional<SceneNode> node = model_->Node(name)) Write(*node);
+    }
+  }
+  ~Impl() { model_->Unobserve(observer_); }
+
+  vtkMRMLNode* NodeFor(const std::string& name) const {
+    const auto found = nodes_.find(name);
+    return found == nodes_.end() ? nullptr : found->second.node.GetPointer();
+  }
+  std::size_t created() const { return nodes_.size(); }
+
+ private:
+  struct Written {
+    vtkSmartPointer<vtkMRMLNode> node;
+    std::shared_ptr<const NodeImage> pixels;  // held while the volume's array points into it
+    bool foreign = false;  // another's node of that name (OpenIGTLinkIF's): only a parent
+  };
+
+  void Write(const SceneNode& node) {
+    const SlicerNodePlan plan = PlanSlicerNode(*model_, node);
+    if (plan.type == SlicerNodeClass::kNone) return;
+    Written& written = FindOrCreate(plan.name, plan.type);
+    if (written.foreign) return;
+    vtkMRMLNode* mrml = written.node;
+    const int wasModifying = mrml->StartModify();
+    for (const auto& [key, value] : plan.attributes) mrml->SetAttribute(key.c_str(), value.c_str());
+    SetParent(plan, mrml);
+    if (auto* transform = vtkMRMLLinearTransformNode::SafeDownCast(mrml)) {
+      transform->SetMatrixTransformToParent(ToVtk(plan.toParent));
+    } else if (auto* text = vtkMRMLTextNode::SafeDownCast(mrml)) {
+      text->SetText(plan.text);
+    } else if (auto* volume = vtkMRMLScalarVolumeNode::SafeDownCast(mrml)) {
+      if (node.image) WriteVolume(plan, node.image, volume, &written);
+    }
+    mrml->EndModify(wasModifying);
+  }
+
+  // The parent's node is made as a transform node when its value has not come yet.
+  void SetParent(const SlicerNodePlan& plan, vtkMRMLNode* mrml) {
+    auto* transformable = vtkMRMLTransformableNode::SafeDownCast(mrml);
+    if (!transformable) return;
+    const char* parentId = nullptr;
+    if (!plan.parentTransform.empty()) {
+      parentId =
+          FindOrCreate(plan.parentTransform, SlicerNodeClass::kLinearTransform).node->GetID();
+    }
+    const char* current = transformable->GetTransformNodeID();
+    const bool same =
+        (!parentId && !current) || (parentId && current && std::string(parentId) == current);
+    if (!same) transformable->SetAndObserveTransformNodeID(parentId);
+  }
+
+  // Points the volume's voxels at the frame's pixels (no copy); the geometry from the plan.
+  void WriteVolume(const SlicerNodePlan& plan, const std::shared_ptr<const NodeImage>& image,
+                   vtkMRMLScalarVolumeNode* volume, Written* written) {
+    vtkImageData* data = volume->GetImageData();
+    int dims[3] = {0, 0, 0};
+    if (data) data->GetDimensions(dims);
+    if (!data || dims[0] != image->width || dims[1] != image->height ||
+        data->GetNumberOfScalarComponents() != plan.components) {
+      vtkNew<vtkImageData> fresh;
+      fresh->SetDimensions(image->width, image->height, 1);
+      vtkNew<vtkUnsignedCharArray> voxels;
+      voxels->SetNumberOfComponents(plan.components);
+      fresh->GetPointData()->SetScalars(voxels);
+      volume->SetAndObserveImageData(fresh);
+      data = fresh;
+    }
+    auto* voxels = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetScalars());
+    const vtkIdType values = vtkIdType(image->width) * image->height * plan.components;
+    // save = 1: the array never frees the model's buffer, which `written->pixels` holds.
+    voxels->SetArray(const_cast<unsigned char*>(image->pixels.data()), values, 1);
+    voxels->SetNumberOfComponents(plan.components);
+    voxels->SetNumberOfTuples(vtkIdType(image->width) * image->height);
+    written->pixels = image;
+    voxels->Modified();
+    data->Modified();
+    volume->SetIJKToRASMatrix(ToVtk(plan.ijkToParent));
+  }
+
+  // A node of that name and class already in the scene is ours when it carries our attributes
+  // (a scene saved and loaded again), else another's: the input's, which OpenIGTLinkIF fills
+  // and the writer must never write back into.
+  Written& FindOrCreate(const std::string& name, SlicerNodeClass type) {
+    auto found = nodes_.find(name);
+    if (found != nodes_.end()) return found->second;
+    vtkMRMLNode* existing = scene_->GetFirstNode(name.c_str(), ToString(type));
+    if (existing) {
+      const bool ours = existing->GetAttribute(kOriginAttribute.c_str()) != nullptr;
+      return nodes_.emplace(name, Written{existing, nullptr, !ours}).first->second;
+    }
+    vtkSmartPointer<vtkMRMLNode> node = NewNode(type);
+    node->SetName(name.c_str());
+    scene_->AddNode(node);
+    if (auto* displayable = vtkMRMLDisplayableNode::SafeDownCast(node)) {
+      displayable->CreateDefaultDisplayNodes();
+    }
+    return nodes_.emplace(name, Written{node, nullptr, false}).first->second;
+  }
+
+  SceneModel* model_;
+  vtkMRMLScene* scene_;
+  int observer_ = 0;
+  std::map<std::string, Written> nodes_;
+};
+
+MrmlSceneWriter::MrmlSceneWriter(SceneModel* model, vtkMRMLScene* scene)
+    : impl_(std::make_unique<Impl>(model, scene)) {}
+MrmlSceneWriter::~MrmlSceneWriter() = default;
+
+vtkMRMLNode* MrmlSceneWriter::NodeFor(const std::string& name) const {
+  return impl_->NodeFor(name);
+}
+std::size_t MrmlSceneWriter::nodesCreated() const { return impl_->created(); }
+
+}  // namespace emtrust
