@@ -20,6 +20,7 @@
 #include "Host/OnlineSession.h"
 #include "MRML/MrmlNodeInput.h"
 #include "MRML/MrmlSceneWriter.h"
+#include "OpenIgtLinkIfNodes.h"
 #include "Pipeline/OnlineRig.h"
 #include "Scene/SceneModel.h"
 
@@ -29,58 +30,6 @@ namespace {
 using testing::OnlineRig;
 using testing::SceneRecord;
 constexpr double kSample_s = 0.004;
-
-vtkNew<vtkMatrix4x4> ToVtk(const Eigen::Matrix4d& matrix) {
-  vtkNew<vtkMatrix4x4> vtk;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) vtk->SetElement(r, c, matrix(r, c));
-  }
-  return vtk;
-}
-
-// What OpenIGTLinkIF does with a message: the node of the device's name, made at its first
-// message, then only modified — a transform's matrix, a volume's voxels and IJK to RAS.
-class OpenIgtLinkIf {
- public:
-  explicit OpenIgtLinkIf(vtkMRMLScene* scene) : scene_(scene) {}
-  void Receive(const Message& message) {
-    if (const auto* transform = std::get_if<TransformMessage>(&message)) {
-      auto* node = Node<vtkMRMLLinearTransformNode>(transform->deviceName);
-      node->SetMatrixTransformToParent(ToVtk(transform->transform.matrix()));
-    } else if (const auto* image = std::get_if<ImageMessage>(&message)) {
-      Receive(*image);
-    }
-  }
-
- private:
-  void Receive(const ImageMessage& image) {
-    auto* node = Node<vtkMRMLScalarVolumeNode>(image.deviceName);
-    const int components = ComponentCount(image.format);
-    vtkNew<vtkImageData> data;
-    data->SetDimensions(image.width, image.height, 1);
-    data->AllocateScalars(VTK_UNSIGNED_CHAR, components);
-    std::memcpy(data->GetScalarPointer(), image.pixels.data(), image.pixels.size());
-    Eigen::Matrix4d ijkToRas = image.imageToReference.matrix();
-    for (int axis = 0; axis < 3; ++axis) ijkToRas.col(axis) *= image.spacing_mm[axis];
-    const int wasModifying = node->StartModify();
-    node->SetIJKToRASMatrix(ToVtk(ijkToRas));
-    node->SetAndObserveImageData(data);
-    node->EndModify(wasModifying);
-  }
-
-  template <class NodeClass>
-  NodeClass* Node(const std::string& name) {
-    if (auto* found = NodeClass::SafeDownCast(scene_->GetFirstNodeByName(name.c_str()))) {
-      return found;
-    }
-    vtkNew<NodeClass> created;
-    created->SetName(name.c_str());
-    scene_->AddNode(created);
-    return created;
-  }
-
-  vtkMRMLScene* scene_;
-};
 
 MrmlNodeInput::Names RigNames() {
   return {{"ShaftBodyToTracker", "EmBodyToTracker", "LapBodyToTracker", "ShaftToEmTracker",
@@ -112,7 +61,7 @@ TEST(MrmlNodeInput, TransformNodesMadeAsOpenIgtLinkIfMakesThemGiveTheDirectDistr
 
   OnlineRig viaNodes;
   vtkNew<vtkMRMLScene> scene;
-  OpenIgtLinkIf igtlif(scene);
+  testing::OpenIgtLinkIfNodes igtlif(scene);
   OnlinePipeline* target = nullptr;
   double now_s = 0.0;
   MrmlNodeInput input(
@@ -133,7 +82,7 @@ TEST(MrmlNodeInput, TransformNodesMadeAsOpenIgtLinkIfMakesThemGiveTheDirectDistr
 TEST(MrmlNodeInput, VolumeNodesGiveTheImageTheyCameAs) {
   OnlineRig rig;
   vtkNew<vtkMRMLScene> scene;
-  OpenIgtLinkIf igtlif(scene);
+  testing::OpenIgtLinkIfNodes igtlif(scene);
   std::vector<ImageMessage> received;
   MrmlNodeInput input(
       scene, RigNames(), [&](Message m) { received.push_back(std::get<ImageMessage>(m)); },
@@ -163,7 +112,7 @@ TEST(MrmlNodeInput, VolumeNodesGiveTheImageTheyCameAs) {
 
 TEST(MrmlNodeInput, ANonRigidMatrixIsSkippedNamingTheNode) {
   vtkNew<vtkMRMLScene> scene;
-  OpenIgtLinkIf igtlif(scene);
+  testing::OpenIgtLinkIfNodes igtlif(scene);
   std::uint64_t sunk = 0;
   MrmlNodeInput input(
       scene, RigNames(), [&](Message) { ++sunk; }, [] { return 0.0; });
@@ -174,7 +123,7 @@ TEST(MrmlNodeInput, ANonRigidMatrixIsSkippedNamingTheNode) {
       vtkMRMLLinearTransformNode::SafeDownCast(scene->GetFirstNodeByName("ShaftToEmTracker"));
   Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
   matrix(0, 1) = 0.5;
-  node->SetMatrixTransformToParent(ToVtk(matrix));
+  node->SetMatrixTransformToParent(testing::ToVtk(matrix));
   EXPECT_EQ(sunk, 1u);
   EXPECT_EQ(input.skipped(), 1u);
   EXPECT_NE(input.lastError().find("ShaftToEmTracker"), std::string::npos) << input.lastError();
@@ -190,7 +139,7 @@ TEST(MrmlNodeInput, ANonRigidMatrixIsSkippedNamingTheNode) {
 TEST(MrmlNodeInput, ASessionRunsOnTheNodesAndWritesItsResultsIntoTheSameScene) {
   OnlineRig rig;
   vtkNew<vtkMRMLScene> scene;
-  OpenIgtLinkIf igtlif(scene);
+  testing::OpenIgtLinkIfNodes igtlif(scene);
   SceneModel model;
   PlusConfiguration calibration = testing::RigCalibrationFile(rig);
   OnlineSession session(calibration, &model);
