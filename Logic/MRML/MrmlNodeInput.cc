@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <map>
+#include <set>
 
 #include "Core/Geometry/RigidTransform.h"
 
@@ -85,9 +87,20 @@ class MrmlNodeInput::Impl {
     watched_.erase(found);
   }
 
+  // The stamp of a modification: its burst's first time (see MrmlNodeInput).
+  double Stamp(vtkMRMLNode* node) {
+    const double now_s = clock_();
+    if (now_s - burstStart_s_ > kBurst_s || burstNodes_.count(node) > 0) {
+      burstStart_s_ = now_s;
+      burstNodes_.clear();
+    }
+    burstNodes_.insert(node);
+    return burstStart_s_;
+  }
+
   void Forward(vtkMRMLNode* node) {
     if (!node) return;
-    const double now_s = clock_();
+    const double now_s = Stamp(node);
     if (auto* transform = vtkMRMLLinearTransformNode::SafeDownCast(node)) {
       ForwardTransform(transform, now_s);
     } else if (auto* volume = vtkMRMLScalarVolumeNode::SafeDownCast(node)) {
@@ -158,6 +171,8 @@ class MrmlNodeInput::Impl {
   const Clock clock_;
   vtkNew<vtkCallbackCommand> callback_;
   std::map<vtkSmartPointer<vtkMRMLNode>, unsigned long> watched_;
+  double burstStart_s_ = -std::numeric_limits<double>::infinity();
+  std::set<vtkMRMLNode*> burstNodes_;
 };
 
 MrmlNodeInput::MrmlNodeInput(vtkMRMLScene* scene, Names names, Sink sink, Clock clock)

@@ -17,14 +17,17 @@ namespace emtrust {
 // devices (`ShaftBodyToTracker`, `EmBodyToTracker`, `ShaftToEmTracker`, `Image_Image`, ...), made
 // by OpenIGTLinkIF at a stream's first message and then only modified. Every modification of a
 // named node becomes the message OpenIGTLinkIF received — a TRANSFORM of its matrix to its
-// parent, an IMAGE of its voxels and IJK-to-RAS geometry — stamped by `clock` (OpenIGTLinkIF
-// keeps no message time on its nodes) and handed to `sink` (OnlineSession::PushUpstream). Nodes
-// added later are found as the scene adds them. On the thread that owns the MRML scene; the
-// sink must not block.
+// parent, an IMAGE of its voxels and IJK-to-RAS geometry — and is handed to `sink`
+// (OnlineSession::PushUpstream). OpenIGTLinkIF keeps no message time on its nodes, so messages
+// are stamped by `clock` as they come, per burst: what OpenIGTLinkIF applies in one pass of its
+// timer (each node at most once, within kBurst_s) shares one stamp, so that the two EM sensors
+// of one tracker sample stay one sample, as the pipeline pairs them. Nodes added later are found
+// as the scene adds them. On the thread that owns the MRML scene; the sink must not block.
 class MrmlNodeInput {
  public:
   using Sink = std::function<void(Message message)>;
   using Clock = std::function<double()>;  // seconds on the pipeline's time base
+  static constexpr double kBurst_s = 0.002;
 
   struct Names {
     std::vector<std::string> transforms;  // e.g. ShaftBodyToTracker, EmBodyToTracker, …

@@ -106,32 +106,33 @@ class MrmlSceneWriter::Impl {
     if (!same) transformable->SetAndObserveTransformNodeID(parentId);
   }
 
-  // Points the volume's voxels at the frame's pixels (no copy); the geometry from the plan.
+  // Points the volume's voxels at the frame's pixels (no copy); the geometry from the plan. The
+  // voxels are in place before the volume sees new image data: its display node reads them.
   void WriteVolume(const SlicerNodePlan& plan, const std::shared_ptr<const NodeImage>& image,
                    vtkMRMLScalarVolumeNode* volume, Written* written) {
     vtkImageData* data = volume->GetImageData();
     int dims[3] = {0, 0, 0};
     if (data) data->GetDimensions(dims);
-    if (!data || dims[0] != image->width || dims[1] != image->height ||
-        data->GetNumberOfScalarComponents() != plan.components) {
-      vtkNew<vtkImageData> fresh;
-      fresh->SetDimensions(image->width, image->height, 1);
-      vtkNew<vtkUnsignedCharArray> voxels;
-      voxels->SetNumberOfComponents(plan.components);
-      fresh->GetPointData()->SetScalars(voxels);
-      volume->SetAndObserveImageData(fresh);
-      data = fresh;
+    const bool sameShape = data && dims[0] == image->width && dims[1] == image->height &&
+                           data->GetNumberOfScalarComponents() == plan.components;
+    vtkSmartPointer<vtkImageData> target = data;
+    if (!sameShape) {
+      target = vtkSmartPointer<vtkImageData>::New();
+      target->SetDimensions(image->width, image->height, 1);
     }
-    auto* voxels = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetScalars());
-    const vtkIdType values = vtkIdType(image->width) * image->height * plan.components;
-    // save = 1: the array never frees the model's buffer, which `written->pixels` holds.
-    voxels->SetArray(const_cast<unsigned char*>(image->pixels.data()), values, 1);
+    vtkNew<vtkUnsignedCharArray> voxels;
     voxels->SetNumberOfComponents(plan.components);
-    voxels->SetNumberOfTuples(vtkIdType(image->width) * image->height);
+    // save = 1: the array never frees the model's buffer, which `written->pixels` holds.
+    voxels->SetArray(const_cast<unsigned char*>(image->pixels.data()),
+                     vtkIdType(image->width) * image->height * plan.components, 1);
+    target->GetPointData()->SetScalars(voxels);
     written->pixels = image;
-    voxels->Modified();
-    data->Modified();
     volume->SetIJKToRASMatrix(ToVtk(plan.ijkToParent));
+    if (sameShape) {
+      target->Modified();
+    } else {
+      volume->SetAndObserveImageData(target);
+    }
   }
 
   // A node of that name and class already in the scene is ours when it carries our attributes

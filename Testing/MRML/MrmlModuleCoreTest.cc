@@ -4,12 +4,14 @@
 // state's colour; refusals that name the parameter.
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <vtkCollection.h>
 #include <vtkMRMLLinearTransformNode.h>
 #include <vtkMRMLModelDisplayNode.h>
 #include <vtkMRMLModelNode.h>
 #include <vtkMRMLScene.h>
 #include <vtkMRMLScriptedModuleNode.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 
 #include <atomic>
 #include <chrono>
@@ -119,8 +121,9 @@ TEST_F(ModuleCore, OnItsOwnClientToADeviceServer) {
     const HostClock clock;
     const double start_s = clock.Now();
     while (!stop) {
-      for (Message& m : rig_.TrackingSample(clock.Now() - start_s)) {
-        std::get<TransformMessage>(m).timestamp_s = clock.Now();
+      const double now_s = clock.Now();  // one tracker sample: one time for all its poses
+      for (Message& m : rig_.TrackingSample(now_s - start_s)) {
+        std::get<TransformMessage>(m).timestamp_s = now_s;
         server.Broadcast(m);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(4));

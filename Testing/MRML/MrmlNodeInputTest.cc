@@ -3,6 +3,7 @@
 // MrmlNodeInput; the pipeline fed so gives what it gives fed directly, and a whole session runs on
 // them with its results written back into the same scene.
 #include <gtest/gtest.h>
+#include <vtkCollection.h>
 #include <vtkImageData.h>
 #include <vtkMRMLLinearTransformNode.h>
 #include <vtkMRMLScalarVolumeNode.h>
@@ -10,6 +11,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <chrono>

@@ -5,6 +5,7 @@
 #include <itkFactoryRegistration.h>
 #include <unistd.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCollection.h>
 #include <vtkImageData.h>
 #include <vtkMRMLLinearTransformNode.h>
 #include <vtkMRMLScalarVolumeNode.h>
@@ -14,6 +15,7 @@
 #include <vtkMRMLVectorVolumeNode.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 
 #include <cstring>
 #include <filesystem>
@@ -180,7 +182,7 @@ TEST_F(MrmlScene, TheStateIsATextNodeAndAttributesOfTheOutputs) {
   const SceneNode status = *session.model.Node("EMTrustStatus");
   auto* text = vtkMRMLTextNode::SafeDownCast(writer.NodeFor("EMTrustStatus"));
   ASSERT_TRUE(text);
-  EXPECT_EQ(std::string(text->GetText()), status.text);
+  EXPECT_EQ(text->GetText(), status.text);
   vtkMRMLNode* tip = writer.NodeFor("TipToTracker");
   EXPECT_STREQ(tip->GetAttribute("EMTrust.State"), ToString(status.state));
   EXPECT_NEAR(std::stod(tip->GetAttribute("EMTrust.Distrust")),
@@ -196,14 +198,16 @@ TEST_F(MrmlScene, ASavedSceneReadsBackWithAllOfIt) {
   MrmlSceneWriter writer(&session.model, scene);
   session.Run(100);
   const std::string url = (folder_ / "EMTrust.mrml").string();
-  for (const char* name : {"Ultrasound", "Overlay", "EMTrustStatus"}) {
+  // As Slicer's Save dialog does: every storable node by its default storage node (transforms
+  // as ITK transform files, volumes as NRRD), the rest in the .mrml.
+  for (const std::string& name : session.model.NodeNames()) {
     auto* storable = vtkMRMLStorableNode::SafeDownCast(writer.NodeFor(name));
+    if (!storable) continue;
     ASSERT_TRUE(storable->AddDefaultStorageNode()) << name;
     vtkMRMLStorageNode* storage = storable->GetStorageNode();
+    if (!storage) continue;  // a short text is kept in the .mrml itself
     storage->SetFileName(
-        (folder_ / (std::string(name) + "." + storage->GetDefaultWriteFileExtension()))
-            .string()
-            .c_str());
+        (folder_ / (name + "." + storage->GetDefaultWriteFileExtension())).string().c_str());
     ASSERT_TRUE(storage->WriteData(storable)) << name;
   }
   scene->SetURL(url.c_str());
@@ -240,8 +244,8 @@ TEST_F(MrmlScene, ASavedSceneReadsBackWithAllOfIt) {
   ASSERT_TRUE(overlay && overlay->GetImageData());
   EXPECT_EQ(overlay->GetImageData()->GetNumberOfScalarComponents(), 3);
   auto* text = vtkMRMLTextNode::SafeDownCast(Named("EMTrustStatus"));
-  ASSERT_TRUE(text && text->GetText());
-  EXPECT_EQ(std::string(text->GetText()), session.model.Node("EMTrustStatus")->text);
+  ASSERT_TRUE(text);
+  EXPECT_EQ(text->GetText(), session.model.Node("EMTrustStatus")->text);
   EXPECT_STREQ(Named("TipToTracker")->GetAttribute("EMTrust.State"),
                writer.NodeFor("TipToTracker")->GetAttribute("EMTrust.State"));
 }

@@ -21,9 +21,9 @@ class OpenIgtLinkIfNodes {
  public:
   explicit OpenIgtLinkIfNodes(vtkMRMLScene* scene) : scene_(scene) {}
   void Receive(const Message& message);
+  void Receive(const ImageMessage& image);
 
  private:
-  void Receive(const ImageMessage& image);
   vtkMRMLScene* scene_;
 };
 
