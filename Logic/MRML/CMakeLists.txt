@@ -1,6 +1,10 @@
-#Logic / MRML : the scene model on Slicer's MRML (the scene writer, the input that observes the
-#nodes OpenIGTLinkIF makes, the parameter node); needs only Slicer's MRML core.
-emtrust_add_library(emtrust_mrml SOURCES MrmlNodeInput.cc MrmlParameters.cc MrmlSceneWriter
-                        .cc DEPENDS emtrust_scene emtrust_host MRMLCore)
-#MRML's headers are not ours to keep warning-free.
-    target_include_directories(emtrust_mrml SYSTEM PUBLIC ${SlicerMRMLCore_INCLUDE_DIRS})
+# Logic/MRML: the scene model on Slicer's MRML (the scene writer, the input that observes the
+# nodes OpenIGTLinkIF makes, the parameter node); needs only Slicer's MRML core.
+emtrust_add_library(emtrust_mrml
+  SOURCES
+    MrmlNodeInput.cc
+    MrmlParameters.cc
+    MrmlSceneWriter.cc
+  DEPENDS emtrust_scene emtrust_host MRMLCore)
+# MRML's headers are not ours to keep warning-free.
+target_include_directories(emtrust_mrml SYSTEM PUBLIC ${SlicerMRMLCore_INCLUDE_DIRS})
