@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -137,9 +138,11 @@ void ExpectSameSequences(const SlicerLoadedSequences& a, const SlicerLoadedSeque
 class SlicerSequenceReader : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    folder_ = fs::temp_directory_path() /
-              ("emtrust_slicer_seq_" + std::to_string(getpid()) + "_" + test->name());
+    // A parameterised test's name has a '/': one folder level, removed whole.
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    folder_ =
+        fs::temp_directory_path() / ("emtrust_slicer_seq_" + std::to_string(getpid()) + "_" + name);
     fs::create_directories(folder_);
   }
   void TearDown() override { fs::remove_all(folder_); }
@@ -241,6 +244,26 @@ TEST_F(SlicerSequenceReader, MessageRecordersFileWhileRecordingAndAfterClose) {
   ExpectSlicerHolds(recorded, ReadWithSlicer(path, false));
   const Sequence ours = ExpectSlicerLoadsAsWeRead(path);
   EXPECT_EQ(ours.frameCount(), static_cast<std::size_t>(kFrames));
+}
+
+// Where Slicer's sequences stop following the file: it indexes items by the timestamp printed
+// with 3 decimals, so samples of one transform less than a millisecond apart (a tracker above
+// 1 kHz) share one item, the later pose replacing the earlier. EMTrust keeps all of them.
+TEST_F(SlicerSequenceReader, SamplesLessThanAMillisecondApartShareOneSlicerItem) {
+  const std::string path = Path("fast.igs.mha");
+  MessageRecorder recorder(path);
+  for (const auto& [t, step] : {std::pair{10.0001, 0}, {10.0004, 1}, {10.0101, 2}}) {
+    recorder.Record(Pose("ProbeToTracker", t, step));
+  }
+  recorder.Close();
+  EXPECT_EQ(ReadSequence(path).frameCount(), 3u);
+  const auto probe = ReadWithSlicer(path, false).bySource.at("ProbeToTracker");
+  EXPECT_EQ(probe.indexValues, (std::vector<std::string>{"10.000", "10.010"}));
+  ASSERT_EQ(probe.matrices.size(), 2u);
+  EXPECT_LE((probe.matrices[0] - Pose("ProbeToTracker", 10.0004, 1).transform.matrix())
+                .cwiseAbs()
+                .maxCoeff(),
+            kMatrixTolerance);
 }
 
 // PLUS's own recordings are the baseline; EMTrust's re-write of each, as .igs.mha and as
