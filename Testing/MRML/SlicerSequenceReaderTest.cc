@@ -46,7 +46,6 @@ using PoseTracks = std::map<std::string, PoseTrack>;
 
 PoseTracks TracksOf(const Sequence& sequence) {
   PoseTracks tracks;
-  for (const std::string& name : sequence.TransformNames()) tracks[name];
   for (const SequenceFrame& frame : sequence.frames()) {
     for (const SequenceTransform& transform : frame.transforms) {
       tracks[transform.name].timestamps_s.push_back(frame.timestamp_s);
