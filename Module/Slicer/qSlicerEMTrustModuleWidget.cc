@@ -8,6 +8,7 @@
 #include "MRML/MrmlModuleCore.h"
 #include "MRML/MrmlParameters.h"
 #include "qSlicerEMTrustCalibrationWidget.h"
+#include "qSlicerEMTrustConnectionWidget.h"
 #include "qSlicerEMTrustDistrustPlotWidget.h"
 #include "qSlicerEMTrustSettingsWidget.h"
 #include "qSlicerEMTrustStateWidget.h"
@@ -20,6 +21,7 @@ class qSlicerEMTrustModuleWidgetPrivate : public Ui_qSlicerEMTrustModuleWidget {
     auto* logic = vtkSlicerEMTrustLogic::SafeDownCast(q->logic());
     return logic ? logic->GetCore() : nullptr;
   }
+  qSlicerEMTrustConnectionWidget* connection = nullptr;
   qSlicerEMTrustStateWidget* state = nullptr;
   qSlicerEMTrustDistrustPlotWidget* plot = nullptr;
   qSlicerEMTrustSettingsWidget* settings = nullptr;
@@ -36,6 +38,8 @@ void qSlicerEMTrustModuleWidget::setup() {
   Q_D(qSlicerEMTrustModuleWidget);
   d->setupUi(this);
   this->Superclass::setup();
+  d->connection = new qSlicerEMTrustConnectionWidget(d->StreamsGroup);
+  d->StreamsGroup->layout()->addWidget(d->connection);
   d->state = new qSlicerEMTrustStateWidget(d->StateGroup);
   d->StateGroup->layout()->addWidget(d->state);
   d->plot = new qSlicerEMTrustDistrustPlotWidget(d->PlotGroup);
@@ -83,6 +87,7 @@ void qSlicerEMTrustModuleWidget::startOrStop() {
   if (core->running()) {
     d->state->setSceneModel(nullptr);
     d->plot->setSceneModel(nullptr);
+    d->connection->setSession(nullptr);
     d->settings->setSession(nullptr);
     d->calibration->setSession(nullptr);
     core->Stop();
@@ -102,6 +107,7 @@ void qSlicerEMTrustModuleWidget::startOrStop() {
   }
   d->state->setSceneModel(core->model());
   d->plot->setSceneModel(core->model());
+  d->connection->setSession(core->session());
   d->settings->setSession(core->session());
   d->calibration->setSession(core->session());
   const double threshold = core->session()->tuning().threshold;
