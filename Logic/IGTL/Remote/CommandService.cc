@@ -7,6 +7,7 @@
 #include <map>
 
 #include "Core/Geometry/InputError.h"
+#include "IGTL/MessageCodec.h"
 
 namespace emtrust {
 
@@ -116,23 +117,27 @@ void CommandService::Answer(IgtlClientId client, const Message& message) {
     return;
   }
   CommandReply reply = dispatcher_.Dispatch(command);
-  Message answer = ReplyMessage(command, reply, Now_s());
-  bool sent = false;
+  std::shared_ptr<const Bytes> answer;
   try {
-    sent = server_.SendTo(client, answer);
+    answer = std::make_shared<const Bytes>(Encode(ReplyMessage(command, reply, Now_s())));
   } catch (const InputError& error) {
     // A result that does not fit on the wire (a huge list, a name with control characters).
     reply = CommandReply::Failure(std::string("the reply could not be sent: ") + error.what());
-    sent = server_.SendTo(client, ReplyMessage(command, reply, Now_s()));
+    answer = std::make_shared<const Bytes>(Encode(ReplyMessage(command, reply, Now_s())));
   }
+  // Counted and said before the answer leaves: a client that has its answer finds it in the
+  // stats and the log.
   {
     std::lock_guard<std::mutex> lock(statsMutex_);
     ++stats_.answered;
     if (!reply.success) ++stats_.failed;
   }
   Note(command.name + " " + std::to_string(command.id) + " from " + from + ": " +
-       (reply.success ? "SUCCESS " + reply.message : "FAIL " + reply.error) +
-       (sent ? "" : " (the client has left)"));
+       (reply.success ? "SUCCESS " + reply.message : "FAIL " + reply.error));
+  if (!server_.SendTo(client, std::move(answer))) {
+    Note(command.name + " " + std::to_string(command.id) + " from " + from +
+         ": not answered, the client has left");
+  }
 }
 
 void CommandService::Note(const std::string& line) {
