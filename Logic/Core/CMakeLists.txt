@@ -14,6 +14,7 @@ emtrust_add_library(emtrust_tracking
     Tracking/DistrustMonitor.cc
     Tracking/PoseTrack.cc
     Tracking/RedundancyCorrection.cc
+    Tracking/Roc.cc
     Tracking/TransformStatus.cc
   DEPENDS emtrust_geometry)
 add_subdirectory(Calibration)

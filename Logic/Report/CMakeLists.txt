@@ -5,8 +5,10 @@ find_package(nlohmann_json 3 REQUIRED)
 emtrust_add_library(emtrust_report
   SOURCES
     DistrustPlot.cc
+    RecordingEvaluation.cc
     ReportFolder.cc
     ResultLog.cc
+    RocPlot.cc
     RunEvaluation.cc
     TrustStatus.cc
     TruthTrack.cc

@@ -1,4 +1,5 @@
 # The `emtrust` command-line tool.
+find_package(nlohmann_json 3 REQUIRED)  # `evaluate`'s summary
 add_executable(emtrust
   main.cc
   CalibrateCommand.cc
@@ -7,6 +8,7 @@ add_executable(emtrust
   DetectionOutput.cc
   DevicesCommand.cc
   DevicesRemote.cc
+  EvaluateCommand.cc
   JsonWriter.cc
   Progress.cc
   RecordingInput.cc
@@ -25,7 +27,7 @@ target_link_libraries(emtrust PRIVATE emtrust_host emtrust_devices emtrust_remot
                                       emtrust_plusconfig emtrust_sequence emtrust_temporal
                                       emtrust_world emtrust_vision emtrust_camera_calibration
                                       emtrust_vision_correction
-                                      opencv_imgcodecs CLI11::CLI11
+                                      opencv_imgcodecs CLI11::CLI11 nlohmann_json::nlohmann_json
                                       emtrust_warnings)
 # The simulator's device-set file in the source tree, the default of `emtrust simulate --config`.
 target_compile_definitions(emtrust PRIVATE

@@ -10,6 +10,7 @@ namespace emtrust::cli {
 void AddCalibrateCommand(CLI::App& app);
 void AddDetectCommand(CLI::App& app);
 void AddDevicesCommand(CLI::App& app);
+void AddEvaluateCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   emtrust::cli::AddCalibrateCommand(app);
   emtrust::cli::AddDetectCommand(app);
   emtrust::cli::AddDevicesCommand(app);
+  emtrust::cli::AddEvaluateCommand(app);
   emtrust::cli::AddReportCommand(app);
   emtrust::cli::AddRunCommand(app);
   emtrust::cli::AddSimulateCommand(app);

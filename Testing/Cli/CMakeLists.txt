@@ -108,3 +108,14 @@ target_compile_definitions(emtrust_remote_control_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
   EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
 add_dependencies(emtrust_remote_control_cli_test emtrust)
+
+# `emtrust evaluate` on a simulated recording with its truth, against `detect`; its refusals.
+emtrust_add_test(emtrust_evaluate_cli_test
+  SOURCES
+    EvaluateCliTest.cc
+    CommandRun.cc
+  DEPENDS emtrust_sequence nlohmann_json::nlohmann_json opencv_imgcodecs)
+target_include_directories(emtrust_evaluate_cli_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(emtrust_evaluate_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_evaluate_cli_test emtrust)

@@ -11,6 +11,7 @@ emtrust_add_test(emtrust_tracking_test
     DistrustTest.cc
     PoseTrackTest.cc
     RedundancyCorrectionTest.cc
+    RocTest.cc
   DEPENDS emtrust_tracking emtrust_synthetic)
 
 add_subdirectory(Calibration)

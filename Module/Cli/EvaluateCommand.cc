@@ -1,0 +1,213 @@
+// emtrust evaluate RECORDING... --calibration CALIB.xml --output DIR [--error-limit MM]
+//                  [--criteria 2.5,5,7.5,10] [--threshold X] [--json]
+// The paper's detection table (Table 1) and receiver operating characteristics (Table 2,
+// Figure 6) for recordings with ground truth, each evaluated as `emtrust detect` does and all
+// pooled.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "Commands.h"
+#include "Core/Geometry/InputError.h"
+#include "CsvWriter.h"
+#include "IO/Config/CalibrationFile.h"
+#include "Progress.h"
+#include "RecordingInput.h"
+#include "Report/RecordingEvaluation.h"
+#include "Report/RocPlot.h"
+
+namespace emtrust::cli {
+namespace {
+
+struct EvaluateArguments {
+  std::vector<std::string> recordings;
+  std::string calibration;
+  std::string output;
+  double errorLimit_mm = 2.0;
+  std::vector<double> criteria_mm{2.5, 5.0, 7.5, 10.0};
+  std::optional<double> threshold;
+  bool json = false;
+};
+
+// Every recording through the detector, into one pool.
+EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettings& settings) {
+  EvaluationPool pool;
+  for (const std::string& path : arguments.recordings) {
+    const Sequence recording = ReadRecording(path, "evaluate");
+    RequireTransforms(recording, path, {names::kShaftToEmTracker, names::kTipToEmTracker});
+    // The ground truth: the simulator's true tip (an optical tip body is not read yet).
+    RequireTransforms(recording, path, {names::kTipTrueToTracker});
+    Progress progress("emtrust evaluate", recording.frameCount());
+    int warnings = 0;
+    RecordingDetector detector(settings, path);
+    detector.Run(
+        recording, [&](const FrameDetection& detection) { pool.Add(detection); },
+        [&](const std::string& message) {
+          if (++warnings <= 5) Warn("evaluate", message);
+        },
+        [&](std::size_t done) { progress.Update(done); });
+  }
+  return pool;
+}
+
+void AddDetectionRows(CsvWriter& csv, const char* at, double threshold, const DetectionTable& table,
+                      nlohmann::json* json) {
+  std::vector<DetectionRow> rows = table.rows();
+  rows.push_back(table.Overall());
+  for (const DetectionRow& row : rows) {
+    const DetectionCounts& c = row.counts;
+    csv.Text(at).Number(threshold).Text(row.distortion).Number(double(c.total()));
+    for (const long n : {c.truePositive, c.falsePositive, c.trueNegative, c.falseNegative}) {
+      csv.Number(c.Share(n));
+    }
+    csv.Number(c.Share(c.truePositive + c.trueNegative))
+        .Number(row.error.rms())
+        .Number(row.correctedError.rms());
+    csv.EndRow();
+    (*json)[row.distortion] = {{"Samples", c.total()},
+                               {"TruePositive", c.Share(c.truePositive)},
+                               {"FalsePositive", c.Share(c.falsePositive)},
+                               {"TrueNegative", c.Share(c.trueNegative)},
+                               {"FalseNegative", c.Share(c.falseNegative)},
+                               {"Correct", c.Share(c.truePositive + c.trueNegative)},
+                               {"TipErrorRms_mm", row.error.rms()},
+                               {"TipRedundErrorRms_mm", row.correctedError.rms()}};
+  }
+}
+
+nlohmann::json WriteDetection(const EvaluateArguments& arguments, const EvaluationPool& pool,
+                              double calibrated, const std::filesystem::path& folder) {
+  CsvWriter csv(
+      (folder / "detection.csv").string(),
+      {"At", "Threshold", "Distortion", "Samples", "TruePositive", "FalsePositive", "TrueNegative",
+       "FalseNegative", "Correct", "TipErrorRms_mm", "TipRedundErrorRms_mm"});
+  nlohmann::json json;
+  json["ErrorLimit_mm"] = arguments.errorLimit_mm;
+  json["Unknown"] = pool.unknown();
+  AddDetectionRows(csv, "calibrated", calibrated,
+                   DetectionAt(pool.samples(), calibrated, arguments.errorLimit_mm),
+                   &json["Calibrated"]);
+  if (arguments.threshold) {
+    AddDetectionRows(csv, "given", *arguments.threshold,
+                     DetectionAt(pool.samples(), *arguments.threshold, arguments.errorLimit_mm),
+                     &json["Given"]);
+  }
+  csv.Close();
+  return json;
+}
+
+nlohmann::json WriteRoc(const std::vector<RocSummary>& rocs, const std::filesystem::path& folder) {
+  CsvWriter table((folder / "roc.csv").string(),
+                  {"Criterion_mm", "Positives", "Negatives", "AUC", "Jmax", "Threshold", "TPR",
+                   "SPC", "FPmin_mm", "FNmax_mm"});
+  CsvWriter curves((folder / "roc-curves.csv").string(),
+                   {"Criterion_mm", "Threshold", "TPR", "FPR"});
+  nlohmann::json json = nlohmann::json::object();
+  for (const RocSummary& r : rocs) {
+    table.Number(r.criterion_mm).Number(double(r.positives)).Number(double(r.negatives));
+    table.Number(r.auc).Number(r.jMax).Number(r.threshold).Number(r.truePositiveRate);
+    table.Number(r.specificity).Number(r.falsePositiveMin_mm).Number(r.falseNegativeMax_mm);
+    table.EndRow();
+    for (const RocPoint& p : r.curve) {
+      curves.Number(r.criterion_mm).Number(p.threshold).Number(p.truePositiveRate);
+      curves.Number(p.falsePositiveRate).EndRow();
+    }
+    char key[32];
+    std::snprintf(key, sizeof key, "%g", r.criterion_mm);
+    json[key] = {{"Positives", r.positives},
+                 {"Negatives", r.negatives},
+                 {"AUC", r.auc},
+                 {"Jmax", r.jMax},
+                 {"Threshold", r.threshold},
+                 {"TPR", r.truePositiveRate},
+                 {"SPC", r.specificity},
+                 {"FPmin", r.falsePositiveMin_mm},
+                 {"FNmax", r.falseNegativeMax_mm}};
+  }
+  table.Close();
+  curves.Close();
+  WriteRocPlot(rocs, "ROC of the distrust for tip errors of at least each criterion",
+               (folder / "roc.png").string());
+  return json;
+}
+
+// Table 2 on standard error, in the paper's layout.
+void PrintRoc(const std::vector<RocSummary>& rocs) {
+  std::fprintf(stderr,
+               "emtrust evaluate: ROC key figures (layout of Feuerstein 2008, Table 2)\n"
+               "  %-9s %5s %5s %9s %5s %5s %7s %7s %6s %6s\n",
+               "criterion", "AUC", "Jmax", "threshold", "TPR", "SPC", "FPmin", "FNmax", "pos",
+               "neg");
+  for (const RocSummary& r : rocs) {
+    std::fprintf(stderr, "  %6.1f mm %5.2f %5.2f %9.2f %5.2f %5.2f %7.2f %7.2f %6zu %6zu\n",
+                 r.criterion_mm, r.auc, r.jMax, r.threshold, r.truePositiveRate, r.specificity,
+                 r.falsePositiveMin_mm, r.falseNegativeMax_mm, r.positives, r.negatives);
+  }
+}
+
+void RunEvaluate(const EvaluateArguments& arguments) {
+  const DistrustSettings settings = MakeDistrustSettings(
+      ReadCalibration(PlusConfiguration::Load(arguments.calibration)), arguments.calibration);
+  const EvaluationPool pool = Evaluate(arguments, settings);
+  if (pool.samples().empty()) {
+    throw InputError(arguments.recordings.front(), "", "EM samples with a tip and ground truth",
+                     "none (" + std::to_string(pool.unknown()) + " UNKNOWN)");
+  }
+  const std::filesystem::path folder(arguments.output);
+  std::filesystem::create_directories(folder);
+  const std::vector<RocSummary> rocs = RocOf(pool.samples(), arguments.criteria_mm);
+  nlohmann::json summary;
+  summary["Samples"] = pool.samples().size();
+  summary["DistrustThreshold"] = settings.threshold;
+  summary["Detection"] = WriteDetection(arguments, pool, settings.threshold, folder);
+  summary["ROC"] = WriteRoc(rocs, folder);
+  std::FILE* file = std::fopen((folder / "summary.json").string().c_str(), "w");
+  if (!file || std::fputs((summary.dump(2) + "\n").c_str(), file) < 0 || std::fclose(file) != 0) {
+    throw InputError((folder / "summary.json").string(), "", "a file that can be written", "");
+  }
+  PrintRoc(rocs);
+  Warn("evaluate", std::to_string(pool.samples().size()) + " samples of " +
+                       std::to_string(arguments.recordings.size()) + " recording(s), " +
+                       std::to_string(pool.unknown()) + " UNKNOWN left out; wrote " +
+                       arguments.output);
+  if (arguments.json) std::printf("%s\n", summary.dump().c_str());
+}
+
+}  // namespace
+
+void AddEvaluateCommand(CLI::App& app) {
+  auto arguments = std::make_shared<EvaluateArguments>();
+  CLI::App* evaluate = app.add_subcommand(
+      "evaluate",
+      "The paper's detection table (Table 1) and ROC key figures and curves (Table 2, "
+      "Figure 6) for recordings with ground truth (the simulator's TipTrueToTracker), each "
+      "evaluated as `emtrust detect` does, all pooled. Writes DIR/detection.csv, roc.csv, "
+      "roc-curves.csv, roc.png and summary.json.");
+  evaluate->add_option("RECORDING", arguments->recordings, "PLUS sequence files")
+      ->required()
+      ->check(CLI::ExistingFile);
+  evaluate->add_option("--calibration", arguments->calibration, "Calibration file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  evaluate->add_option("--output", arguments->output, "Folder for the tables and plots")
+      ->required();
+  evaluate
+      ->add_option("--error-limit", arguments->errorLimit_mm,
+                   "Tip error in mm above which a sample is erroneous in the detection table")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  evaluate
+      ->add_option("--criteria", arguments->criteria_mm,
+                   "Tip errors in mm to compute an ROC for, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  evaluate->add_option("--threshold", arguments->threshold,
+                       "A distrust threshold to tabulate besides the calibrated one");
+  evaluate->add_flag("--json", arguments->json, "Print the summary as JSON on standard output");
+  evaluate->callback([arguments] { RunEvaluate(*arguments); });
+}
+
+}  // namespace emtrust::cli
