@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "Report/RocPlot.h"
+
 namespace emtrust {
 namespace {
 
@@ -41,10 +43,10 @@ void WriteSnapshots(const std::filesystem::path& folder, const ResultLog& log) {
   }
 }
 
-std::string Cell(double value) {
+std::string Cell(double value, const char* format = "%.4f") {
   if (!std::isfinite(value)) return "";
   char text[32];
-  std::snprintf(text, sizeof text, "%.4f", value);
+  std::snprintf(text, sizeof text, format, value);
   return text;
 }
 
@@ -87,6 +89,56 @@ std::string TableRow(const DetectionRow& row) {
          Millimetres(row.error) + " | " + Millimetres(row.correctedError) + " |\n";
 }
 
+// The paper's criteria for Table 2 (tip errors of at least 2.5, 5, 7.5 and 10 mm).
+const std::vector<double> kRocCriteria_mm{2.5, 5.0, 7.5, 10.0};
+
+// Table 2 in the paper's layout, with a sentence a user can choose a threshold from.
+std::vector<RocSummary> RocsOf(const RunEvaluation& evaluation) {
+  std::vector<RocSummary> rocs;
+  for (const double criterion : kRocCriteria_mm)
+    rocs.push_back(ComputeRoc(evaluation.scored, criterion));
+  return rocs;
+}
+
+std::string RocTable(const std::vector<RocSummary>& rocs) {
+  std::ostringstream md;
+  md << "\nReceiver operating characteristics of the distrust for tip errors of at least each "
+        "criterion (Feuerstein et al. 2008, Table 2; `roc.png`):\n\n"
+     << "| criterion (mm) | samples above | AUC | J max | threshold | TPR | SPC | FP min (mm) | "
+        "FN max (mm) |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const RocSummary& r : rocs) {
+    md << "| " << Cell(r.criterion_mm, "%g") << " | " << r.positives << " of "
+       << r.positives + r.negatives << " | " << Cell(r.auc, "%.2f") << " | " << Cell(r.jMax, "%.2f")
+       << " | " << Cell(r.threshold, "%.2f") << " | " << Cell(r.truePositiveRate, "%.2f") << " | "
+       << Cell(r.specificity, "%.2f") << " | " << Cell(r.falsePositiveMin_mm, "%.2f") << " | "
+       << Cell(r.falseNegativeMax_mm, "%.2f") << " |\n";
+  }
+  for (const RocSummary& r : rocs) {
+    if (r.criterion_mm != 5.0 || r.curve.empty()) continue;
+    md << "\nAt a threshold of " << Cell(r.threshold, "%.2f") << " the distrust catches "
+       << Cell(100 * r.truePositiveRate, "%.0f")
+       << " % of the tip errors of 5 mm or more and raises "
+       << Cell(100 * (1 - r.specificity), "%.0f") << " % false alarms among the rest.\n";
+  }
+  return md.str();
+}
+
+nlohmann::json RocJson(const std::vector<RocSummary>& rocs) {
+  nlohmann::json json = nlohmann::json::object();
+  for (const RocSummary& r : rocs) {
+    json[Cell(r.criterion_mm, "%g")] = {{"Positives", r.positives},
+                                        {"Negatives", r.negatives},
+                                        {"AUC", r.auc},
+                                        {"Jmax", r.jMax},
+                                        {"Threshold", r.threshold},
+                                        {"TPR", r.truePositiveRate},
+                                        {"SPC", r.specificity},
+                                        {"FPmin", r.falsePositiveMin_mm},
+                                        {"FNmax", r.falseNegativeMax_mm}};
+  }
+  return json;
+}
+
 std::string Summary(const RunEvaluation& evaluation, const DistrustPlotLimits& limits) {
   std::ostringstream md;
   md << "# EMTrust run report\n\nStatus messages by state:";
@@ -111,6 +163,7 @@ std::string Summary(const RunEvaluation& evaluation, const DistrustPlotLimits& l
   if (evaluation.samplesWithoutTruth > 0) {
     md << "\n" << evaluation.samplesWithoutTruth << " samples had no truth (left out).\n";
   }
+  md << RocTable(RocsOf(evaluation));
   return md.str();
 }
 
@@ -133,6 +186,7 @@ nlohmann::json Json(const RunEvaluation& evaluation, const DistrustPlotLimits& l
                              {"TipRmsRaw_mm", row.error.rms()},
                              {"TipRmsShown_mm", row.correctedError.rms()}});
   }
+  if (!rows.empty()) json["ROC"] = RocJson(RocsOf(evaluation));
   json["VisionCorrectedFrames"] = evaluation.visionAfter.count;
   if (evaluation.visionAfter.count > 0) {
     json["VisionTipRmsBefore_mm"] = evaluation.visionBefore.rms();
@@ -149,6 +203,11 @@ std::string WriteReportFolder(const std::string& folder, const ResultLog& log,
   std::filesystem::create_directories(dir);
   WriteSnapshots(dir, log);
   WriteDistrustPlot(evaluation, limits, (dir / "distrust.png").string());
+  if (!evaluation.table.rows().empty()) {
+    WriteRocPlot(RocsOf(evaluation),
+                 "ROC of the distrust for tip errors of at least each criterion",
+                 (dir / "roc.png").string());
+  }
   WriteText(dir / "results.csv", Csv(evaluation, log));
   const std::string summary = Summary(evaluation, limits);
   WriteText(dir / "summary.md", summary);

@@ -17,7 +17,7 @@ double ErrorOf(const std::optional<Eigen::Vector3d>& tip_mm,
 
 RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* truth,
                           double errorLimit_mm) {
-  RunEvaluation evaluation{DetectionTable(errorLimit_mm), {}, 0, {}, {}, {}};
+  RunEvaluation evaluation{DetectionTable(errorLimit_mm), {}, 0, {}, {}, {}, {}};
   double lastSampleError_mm = kNaN;
   for (const ResultRow& row : rows) {
     const TrustStatus& status = row.status;
@@ -47,6 +47,8 @@ RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* 
     }
     evaluation.table.Add(sample->distortion, status.state == TrustState::kDistorted,
                          point.tipError_mm, point.shownError_mm);
+    if (std::isfinite(status.distrust))
+      evaluation.scored.push_back({status.distrust, point.tipError_mm});
   }
   return evaluation;
 }

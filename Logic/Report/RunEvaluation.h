@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "Core/Tracking/DetectionStatistics.h"
+#include "Core/Tracking/Roc.h"
 #include "Report/ResultLog.h"
 #include "Report/TruthTrack.h"
 
@@ -30,6 +31,8 @@ struct RunEvaluation {
   ErrorStatistics visionBefore;
   ErrorStatistics visionAfter;
   std::vector<StatusPoint> points;
+  // The samples of the table with their distrust, for the ROC (Table 2).
+  std::vector<ScoredError> scored;
 };
 
 // `truth` may be nullptr (a real setup): then only the counts and the distrust are known.

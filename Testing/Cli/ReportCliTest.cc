@@ -67,6 +67,14 @@ TEST_F(ReportCli, TheChainOnTheSimulatorGivesAReportFolderJudgedAgainstTheTruth)
   EXPECT_EQ(ok.cols, 720) << "an OK overlay snapshot, 720x576 as the simulator's laparoscope";
   EXPECT_TRUE(fs::exists(folder_ / "report" / "results.csv"));
   EXPECT_TRUE(fs::exists(folder_ / "report" / "summary.md"));
+  // Table 2 for the run: each criterion's samples add up to the table's, and roc.png is drawn.
+  const long samples = summary["Table"].back()["Samples"].get<long>();
+  for (const char* criterion : {"2.5", "5", "7.5", "10"}) {
+    const nlohmann::json& roc = summary["ROC"][criterion];
+    ASSERT_TRUE(roc.is_object()) << criterion;
+    EXPECT_EQ(roc["Positives"].get<long>() + roc["Negatives"].get<long>(), samples) << criterion;
+  }
+  EXPECT_EQ(cv::imread(File("report/roc.png")).cols, 1120);
 
   devices.Kill(SIGTERM);
   const Sequence truth = ReadSequence(File("truth.igs.mha"));
