@@ -234,8 +234,7 @@ void IgtlServer::Receive(Client& client) {
   }
   if (n < 0) return;
   client.framer.Append(buffer, static_cast<std::size_t>(n));
-  const auto handler = std::atomic_load(&handler_);
-  std::uint64_t received = 0;
+  std::vector<Message> received;  // clients send rarely (commands): no pool needed
   std::uint64_t rejected = 0;
   std::string lastRejection;
   while (auto result = client.framer.Next()) {
@@ -244,14 +243,17 @@ void IgtlServer::Receive(Client& client) {
       lastRejection = result->error().Describe();
       continue;
     }
-    ++received;
-    if (handler) (*handler)(client.id, std::move(result->message()));
+    received.push_back(std::move(result->message()));
   }
-  if (received + rejected > 0) {
+  // Counted before the handler sees them: whoever the handler tells finds them in the stats.
+  if (!received.empty() || rejected > 0) {
     std::lock_guard<std::mutex> lock(mutex_);
-    stats_.receivedMessages += received;
+    stats_.receivedMessages += received.size();
     stats_.rejectedInputs += rejected;
     if (rejected > 0) stats_.lastRejectedInput = std::move(lastRejection);
+  }
+  if (const auto handler = std::atomic_load(&handler_)) {
+    for (Message& message : received) (*handler)(client.id, std::move(message));
   }
   if (client.framer.Broken()) client.closed = true;  // garbage: framing is lost for good
 }

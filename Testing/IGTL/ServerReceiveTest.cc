@@ -76,9 +76,7 @@ TEST(IgtlServerReceive, HeaderV1AndV2MessagesReachTheHandlerWithTheirMetadata) {
   const auto& pose = std::get<TransformMessage>(received[1].second);
   EXPECT_NEAR(pose.transform.translation().x(), 7.0, 1e-6);
   EXPECT_EQ(pose.metadata, (Metadata{{"TransformStatus", "OK"}, {"MRMLNodeName", "Stylus"}}));
-  // Counted once the handler is through with them: waited for, not raced.
-  EXPECT_TRUE(
-      server.WaitFor([](const IgtlServerStats& s) { return s.receivedMessages == 2; }, kWait));
+  EXPECT_EQ(server.stats().receivedMessages, 2u) << "counted before the handler sees them";
 }
 
 TEST(IgtlServerReceive, AnAnswerGoesToTheAskingClientOnlyAndBroadcastsToAll) {
