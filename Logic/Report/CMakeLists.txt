@@ -8,10 +8,12 @@ emtrust_add_library(emtrust_report
     RecordingEvaluation.cc
     ReportFolder.cc
     ResultLog.cc
+    RocJson.cc
     RocPlot.cc
     RunEvaluation.cc
     TrustStatus.cc
     TruthTrack.cc
   DEPENDS emtrust_pipeline emtrust_tracking emtrust_sequence emtrust_igtl
-  PRIVATE_DEPENDS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+          nlohmann_json::nlohmann_json
+  PRIVATE_DEPENDS ${OpenCV_LIBS})
 target_include_directories(emtrust_report SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

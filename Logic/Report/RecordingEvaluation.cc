@@ -33,9 +33,7 @@ std::vector<RocSummary> RocOf(const std::vector<EvaluatedSample>& samples,
   std::vector<ScoredError> scored;
   scored.reserve(samples.size());
   for (const EvaluatedSample& s : samples) scored.push_back({s.distrust, s.tipError_mm});
-  std::vector<RocSummary> rocs;
-  for (const double criterion : criteria_mm) rocs.push_back(ComputeRoc(scored, criterion));
-  return rocs;
+  return ComputeRocs(scored, criteria_mm);
 }
 
 }  // namespace emtrust

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "Report/RocJson.h"
 #include "Report/RocPlot.h"
 
 namespace emtrust {
@@ -89,17 +90,7 @@ std::string TableRow(const DetectionRow& row) {
          Millimetres(row.error) + " | " + Millimetres(row.correctedError) + " |\n";
 }
 
-// The paper's criteria for Table 2 (tip errors of at least 2.5, 5, 7.5 and 10 mm).
-const std::vector<double> kRocCriteria_mm{2.5, 5.0, 7.5, 10.0};
-
 // Table 2 in the paper's layout, with a sentence a user can choose a threshold from.
-std::vector<RocSummary> RocsOf(const RunEvaluation& evaluation) {
-  std::vector<RocSummary> rocs;
-  for (const double criterion : kRocCriteria_mm)
-    rocs.push_back(ComputeRoc(evaluation.scored, criterion));
-  return rocs;
-}
-
 std::string RocTable(const std::vector<RocSummary>& rocs) {
   std::ostringstream md;
   md << "\nReceiver operating characteristics of the distrust for tip errors of at least each "
@@ -123,23 +114,8 @@ std::string RocTable(const std::vector<RocSummary>& rocs) {
   return md.str();
 }
 
-nlohmann::json RocJson(const std::vector<RocSummary>& rocs) {
-  nlohmann::json json = nlohmann::json::object();
-  for (const RocSummary& r : rocs) {
-    json[Cell(r.criterion_mm, "%g")] = {{"Positives", r.positives},
-                                        {"Negatives", r.negatives},
-                                        {"AUC", r.auc},
-                                        {"Jmax", r.jMax},
-                                        {"Threshold", r.threshold},
-                                        {"TPR", r.truePositiveRate},
-                                        {"SPC", r.specificity},
-                                        {"FPmin", r.falsePositiveMin_mm},
-                                        {"FNmax", r.falseNegativeMax_mm}};
-  }
-  return json;
-}
-
-std::string Summary(const RunEvaluation& evaluation, const DistrustPlotLimits& limits) {
+std::string Summary(const RunEvaluation& evaluation, const DistrustPlotLimits& limits,
+                    const std::vector<RocSummary>& rocs) {
   std::ostringstream md;
   md << "# EMTrust run report\n\nStatus messages by state:";
   for (const TrustState state : kStates) {
@@ -163,11 +139,12 @@ std::string Summary(const RunEvaluation& evaluation, const DistrustPlotLimits& l
   if (evaluation.samplesWithoutTruth > 0) {
     md << "\n" << evaluation.samplesWithoutTruth << " samples had no truth (left out).\n";
   }
-  md << RocTable(RocsOf(evaluation));
+  md << RocTable(rocs);
   return md.str();
 }
 
-nlohmann::json Json(const RunEvaluation& evaluation, const DistrustPlotLimits& limits) {
+nlohmann::json Json(const RunEvaluation& evaluation, const DistrustPlotLimits& limits,
+                    const std::vector<RocSummary>& rocs) {
   nlohmann::json json;
   json["Threshold"] = limits.threshold;
   json["ErrorLimit_mm"] = limits.errorLimit_mm;
@@ -186,7 +163,7 @@ nlohmann::json Json(const RunEvaluation& evaluation, const DistrustPlotLimits& l
                              {"TipRmsRaw_mm", row.error.rms()},
                              {"TipRmsShown_mm", row.correctedError.rms()}});
   }
-  if (!rows.empty()) json["ROC"] = RocJson(RocsOf(evaluation));
+  if (!rows.empty()) json["ROC"] = RocJson(rocs);
   json["VisionCorrectedFrames"] = evaluation.visionAfter.count;
   if (evaluation.visionAfter.count > 0) {
     json["VisionTipRmsBefore_mm"] = evaluation.visionBefore.rms();
@@ -202,16 +179,16 @@ std::string WriteReportFolder(const std::string& folder, const ResultLog& log,
   const std::filesystem::path dir(folder);
   std::filesystem::create_directories(dir);
   WriteSnapshots(dir, log);
+  const std::vector<RocSummary> rocs =
+      ComputeRocs(evaluation.scored, {kPaperRocCriteria_mm.begin(), kPaperRocCriteria_mm.end()});
   WriteDistrustPlot(evaluation, limits, (dir / "distrust.png").string());
   if (!evaluation.table.rows().empty()) {
-    WriteRocPlot(RocsOf(evaluation),
-                 "ROC of the distrust for tip errors of at least each criterion",
-                 (dir / "roc.png").string());
+    WriteRocPlot(rocs, (dir / "roc.png").string());
   }
   WriteText(dir / "results.csv", Csv(evaluation, log));
-  const std::string summary = Summary(evaluation, limits);
+  const std::string summary = Summary(evaluation, limits, rocs);
   WriteText(dir / "summary.md", summary);
-  WriteText(dir / "summary.json", Json(evaluation, limits).dump(2) + "\n");
+  WriteText(dir / "summary.json", Json(evaluation, limits, rocs).dump(2) + "\n");
   return summary;
 }
 

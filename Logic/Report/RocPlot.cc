@@ -62,11 +62,11 @@ void DrawCurve(cv::Mat& canvas, const RocSummary& roc, const cv::Scalar& colour)
 
 }  // namespace
 
-void WriteRocPlot(const std::vector<RocSummary>& rocs, const std::string& title,
-                  const std::string& path) {
+void WriteRocPlot(const std::vector<RocSummary>& rocs, const std::string& path) {
   cv::Mat canvas(780, 1120, CV_8UC3, cv::Scalar(255, 255, 255));
   DrawAxes(canvas);
-  Label(canvas, title, {kArea.x, 32}, kInk, 0.6);
+  Label(canvas, "ROC of the distrust for tip errors of at least each criterion", {kArea.x, 32},
+        kInk, 0.6);
   int legendY = kArea.y + 20;
   for (std::size_t k = 0; k < rocs.size(); ++k) {
     const RocSummary& roc = rocs[k];

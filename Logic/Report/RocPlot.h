@@ -11,7 +11,6 @@ namespace emtrust {
 // over false positive rate, the chance diagonal, each curve's J_max marked with its threshold,
 // a legend with the criterion and AUC. A criterion with one class only is listed as such.
 // Throws std::runtime_error naming `path` when it cannot be written.
-void WriteRocPlot(const std::vector<RocSummary>& rocs, const std::string& title,
-                  const std::string& path);
+void WriteRocPlot(const std::vector<RocSummary>& rocs, const std::string& path);
 
 }  // namespace emtrust

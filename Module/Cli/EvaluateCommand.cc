@@ -16,6 +16,7 @@
 #include "Progress.h"
 #include "RecordingInput.h"
 #include "Report/RecordingEvaluation.h"
+#include "Report/RocJson.h"
 #include "Report/RocPlot.h"
 
 namespace emtrust::cli {
@@ -26,7 +27,7 @@ struct EvaluateArguments {
   std::string calibration;
   std::string output;
   double errorLimit_mm = 2.0;
-  std::vector<double> criteria_mm{2.5, 5.0, 7.5, 10.0};
+  std::vector<double> criteria_mm{kPaperRocCriteria_mm.begin(), kPaperRocCriteria_mm.end()};
   std::optional<double> threshold;
   bool json = false;
 };
@@ -104,7 +105,6 @@ nlohmann::json WriteRoc(const std::vector<RocSummary>& rocs, const std::filesyst
                    "SPC", "FPmin_mm", "FNmax_mm"});
   CsvWriter curves((folder / "roc-curves.csv").string(),
                    {"Criterion_mm", "Threshold", "TPR", "FPR"});
-  nlohmann::json json = nlohmann::json::object();
   for (const RocSummary& r : rocs) {
     table.Number(r.criterion_mm).Number(double(r.positives)).Number(double(r.negatives));
     table.Number(r.auc).Number(r.jMax).Number(r.threshold).Number(r.truePositiveRate);
@@ -114,23 +114,11 @@ nlohmann::json WriteRoc(const std::vector<RocSummary>& rocs, const std::filesyst
       curves.Number(r.criterion_mm).Number(p.threshold).Number(p.truePositiveRate);
       curves.Number(p.falsePositiveRate).EndRow();
     }
-    char key[32];
-    std::snprintf(key, sizeof key, "%g", r.criterion_mm);
-    json[key] = {{"Positives", r.positives},
-                 {"Negatives", r.negatives},
-                 {"AUC", r.auc},
-                 {"Jmax", r.jMax},
-                 {"Threshold", r.threshold},
-                 {"TPR", r.truePositiveRate},
-                 {"SPC", r.specificity},
-                 {"FPmin", r.falsePositiveMin_mm},
-                 {"FNmax", r.falseNegativeMax_mm}};
   }
   table.Close();
   curves.Close();
-  WriteRocPlot(rocs, "ROC of the distrust for tip errors of at least each criterion",
-               (folder / "roc.png").string());
-  return json;
+  WriteRocPlot(rocs, (folder / "roc.png").string());
+  return RocJson(rocs);
 }
 
 // Table 2 on standard error, in the paper's layout.

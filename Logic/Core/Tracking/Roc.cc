@@ -78,4 +78,11 @@ RocSummary ComputeRoc(std::vector<ScoredError> samples, double criterion_mm) {
   return summary;
 }
 
+std::vector<RocSummary> ComputeRocs(const std::vector<ScoredError>& samples,
+                                    const std::vector<double>& criteria_mm) {
+  std::vector<RocSummary> rocs;
+  for (const double criterion : criteria_mm) rocs.push_back(ComputeRoc(samples, criterion));
+  return rocs;
+}
+
 }  // namespace emtrust

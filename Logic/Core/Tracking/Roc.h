@@ -1,10 +1,14 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <vector>
 
 namespace emtrust {
+
+// The paper's criteria of Table 2: tip errors of at least 2.5, 5, 7.5 and 10 mm.
+inline constexpr std::array<double, 4> kPaperRocCriteria_mm{2.5, 5.0, 7.5, 10.0};
 
 // One EM sample as the receiver operating characteristic sees it: the detector's score (a
 // distrust value) and the true error it should predict (the tip's, mm).
@@ -51,5 +55,8 @@ struct RocSummary {
 // The ROC of `samples` for `criterion_mm`. Scores and errors must be finite (a sample without a
 // distrust, an UNKNOWN one, is left out by the caller). O(n log n).
 RocSummary ComputeRoc(std::vector<ScoredError> samples, double criterion_mm);
+// One ROC per criterion, in order.
+std::vector<RocSummary> ComputeRocs(const std::vector<ScoredError>& samples,
+                                    const std::vector<double>& criteria_mm);
 
 }  // namespace emtrust
