@@ -237,9 +237,10 @@ void AddDevicesCommand(CLI::App& app) {
       ->capture_default_str();
   devices->add_flag("--repeat", arguments->repeat, "Start the recording over at its end");
   devices
-      ->add_option("--scenario", arguments->scenario,
-                   "Simulator: the scenario to run, over and over (freehand, paper-protocol, "
-                   "handeye-calibration, tipaxis-calibration, ultrasound-calibration)")
+      ->add_option(
+          "--scenario", arguments->scenario,
+          "Simulator: the scenario to run, over and over (freehand, paper-protocol, mild-protocol, "
+          "handeye-calibration, tipaxis-calibration, ultrasound-calibration)")
       ->capture_default_str();
   devices->add_option("--seed", arguments->seed, "Simulator: seed of the noise and the motion")
       ->capture_default_str();

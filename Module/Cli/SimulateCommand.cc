@@ -100,9 +100,11 @@ void AddSimulateCommand(CLI::App& app) {
       "B-scans (REC_Ultrasound.igs.mha) and the laparoscope video (REC_Laparoscope.igs.mha) "
       "as tracked image recordings with ground truth.");
   simulate
-      ->add_option("--scenario", arguments->scenario,
-                   "handeye-calibration, tipaxis-calibration, ultrasound-calibration, "
-                   "paper-protocol or freehand")
+      ->add_option(
+          "--scenario", arguments->scenario,
+          "handeye-calibration, tipaxis-calibration, ultrasound-calibration, "
+          "paper-protocol (the paper's error population), mild-protocol (the same with the "
+          "metal farther away) or freehand")
       ->required();
   simulate->add_option("--seed", arguments->seed, "Seed of the noise and the motion")
       ->capture_default_str();

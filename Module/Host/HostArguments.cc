@@ -25,9 +25,10 @@ std::optional<HostArguments> ParseHostArguments(int argc, char** argv, int* exit
   CLI::Option* simulatorOption =
       app.add_flag("--simulator", simulator, "Run the built-in simulator in this process");
   upstreamOption->excludes(simulatorOption);
-  app.add_option("--scenario", simulated.scenario,
-                 "Simulator scenario (freehand, paper-protocol, handeye-calibration, "
-                 "tipaxis-calibration, ultrasound-calibration)")
+  app.add_option(
+         "--scenario", simulated.scenario,
+         "Simulator scenario (freehand, paper-protocol, mild-protocol, handeye-calibration, "
+         "tipaxis-calibration, ultrasound-calibration)")
       ->capture_default_str()
       ->needs(simulatorOption);
   app.add_option("--seed", simulated.seed, "Simulator seed")

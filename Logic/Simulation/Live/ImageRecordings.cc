@@ -86,7 +86,8 @@ void Report(const RecordingProgress& progress, std::size_t done, std::size_t tot
 }  // namespace
 
 ScenarioImages ImagesOf(const std::string& scenario) {
-  const bool watched = scenario == "paper-protocol" || scenario == "freehand";
+  const bool watched =
+      scenario == "paper-protocol" || scenario == "mild-protocol" || scenario == "freehand";
   return ScenarioImages{watched || scenario == "ultrasound-calibration", watched};
 }
 

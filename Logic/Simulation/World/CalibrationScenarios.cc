@@ -60,7 +60,26 @@ class TipAxisScenario : public Scenario {
   SceneState still_;
 };
 
+// A rod's offset along the shaft's axis. A fixed offset draws nothing, so that the mild
+// protocol's motion and metal are those it always had for a given seed.
+double RodOffsetAlongAxis(Random& random, const ProtocolMetal& metal) {
+  if (metal.rodAlongMax_mm <= metal.rodAlongMin_mm) return metal.rodAlongMin_mm;
+  return Uniform(random, metal.rodAlongMin_mm, metal.rodAlongMax_mm);
+}
+
 }  // namespace
+
+ProtocolMetal PaperScaleMetal() {
+  ProtocolMetal metal;
+  metal.plateRaise_mm = 80.0;
+  metal.rodMin_mm = 12.0;
+  metal.rodMax_mm = 30.0;
+  metal.rodAlongMin_mm = -25.0;
+  metal.rodAlongMax_mm = 25.0;
+  return metal;
+}
+
+ProtocolMetal MildMetal() { return ProtocolMetal{}; }
 
 std::unique_ptr<Scenario> MakeHandEyeScenario(const WorldConfig& config, Random& random,
                                               std::optional<double> duration_s) {
@@ -81,7 +100,8 @@ std::unique_ptr<Scenario> MakeTipAxisScenario(const WorldConfig& config, Random&
 }
 
 std::unique_ptr<Scenario> MakePaperProtocolScenario(const WorldConfig& config, Random& random,
-                                                    std::optional<double> duration_s) {
+                                                    std::optional<double> duration_s,
+                                                    const ProtocolMetal& metal) {
   std::vector<Station> stations;
   for (int pose = 0; pose < 6; ++pose) {
     SceneState transducer;
@@ -99,11 +119,15 @@ std::unique_ptr<Scenario> MakePaperProtocolScenario(const WorldConfig& config, R
       Station station{scene, 0.5};
       stations.push_back(station);
       station.scene.plate = true;
+      station.scene.plateRaise_mm = metal.plateRaise_mm;
       stations.push_back(station);
       station.scene.plate = false;
+      station.scene.plateRaise_mm = 0.0;
       for (int placement = 0; placement < 5; ++placement) {
-        station.scene.rods = {RodNear(config, midpoint, axis, RandomDirection(random),
-                                      Uniform(random, 25.0, 70.0), Uniform(random, 0.3, 1.4))};
+        const Eigen::Vector3d along = RodOffsetAlongAxis(random, metal) * axis;
+        station.scene.rods = {RodNear(config, midpoint + along, axis, RandomDirection(random),
+                                      Uniform(random, metal.rodMin_mm, metal.rodMax_mm),
+                                      Uniform(random, 0.3, 1.4))};
         stations.push_back(station);
       }
     }

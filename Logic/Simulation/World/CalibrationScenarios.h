@@ -20,10 +20,32 @@ std::unique_ptr<Scenario> MakeHandEyeScenario(const WorldConfig& config, Random&
 std::unique_ptr<Scenario> MakeTipAxisScenario(const WorldConfig& config, Random& random,
                                               std::optional<double> duration_s);
 
+// Where the paper's evaluation puts the metal. The plate lies under the working volume where the
+// configuration has it, raised towards it by `plateRaise_mm` (the paper's plate lay on the table
+// under the transducer); each rod passes `rodMin_mm`–`rodMax_mm` from a point of the shaft's axis
+// `rodAlongMin_mm`–`rodAlongMax_mm` beyond the sensors' midpoint (negative: towards the shaft
+// sensor), so that it comes near the tip, the shaft sensor or both.
+struct ProtocolMetal {
+  double plateRaise_mm = 0.0;
+  double rodMin_mm = 25.0;
+  double rodMax_mm = 70.0;
+  double rodAlongMin_mm = 0.0;
+  double rodAlongMax_mm = 0.0;
+};
+
+// The paper's population of errors (Feuerstein 2008, Table 3: distorted overlay errors of
+// 10.03 mm mean, 39.84 mm maximum): over seeds 1–5 the distorted samples' raw tip error has a
+// mean of 8.7–11.0 mm, 28–40 % of them above 10 mm and a maximum of 46–101 mm (README.md).
+ProtocolMetal PaperScaleMetal();
+// Rods 25–70 mm from the sensors' midpoint, the plate where configured: raw tip errors of
+// 2.4–3.1 mm mean on the distorted samples (the scenario paper-protocol was before).
+ProtocolMetal MildMetal();
+
 // The paper's evaluation: the transducer fixed in 6 poses, the laparoscope looking at the tip
 // from 5 poses (50–100 mm) for each, and at each of these undistorted, with the plate, and with
-// the rod in 5 placements (25–70 mm from the sensors, at varied angles): 210 stations of 0.5 s.
+// the rod in 5 placements at varied angles (`metal`): 210 stations of 0.5 s.
 std::unique_ptr<Scenario> MakePaperProtocolScenario(const WorldConfig& config, Random& random,
-                                                    std::optional<double> duration_s);
+                                                    std::optional<double> duration_s,
+                                                    const ProtocolMetal& metal);
 
 }  // namespace emtrust::world

@@ -9,9 +9,9 @@
 namespace emtrust::world {
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names{"handeye-calibration", "tipaxis-calibration",
-                                              "paper-protocol", "freehand",
-                                              "ultrasound-calibration"};
+  static const std::vector<std::string> names{
+      "handeye-calibration",   "tipaxis-calibration", "paper-protocol", "mild-protocol", "freehand",
+      "ultrasound-calibration"};
   return names;
 }
 
@@ -24,7 +24,12 @@ std::unique_ptr<Scenario> MakeScenario(const std::string& name, const WorldConfi
   Random motion = MakeRandom(seed, RandomStream::kMotion);
   if (name == "handeye-calibration") return MakeHandEyeScenario(config, motion, duration_s);
   if (name == "tipaxis-calibration") return MakeTipAxisScenario(config, motion, duration_s);
-  if (name == "paper-protocol") return MakePaperProtocolScenario(config, motion, duration_s);
+  if (name == "paper-protocol") {
+    return MakePaperProtocolScenario(config, motion, duration_s, PaperScaleMetal());
+  }
+  if (name == "mild-protocol") {
+    return MakePaperProtocolScenario(config, motion, duration_s, MildMetal());
+  }
   if (name == "freehand") return MakeFreehandScenario(config, motion, duration_s);
   if (name == "ultrasound-calibration") {
     return MakeUltrasoundCalibrationScenario(config, motion, duration_s);

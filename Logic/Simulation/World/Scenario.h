@@ -24,7 +24,7 @@ class Scenario {
   virtual UltrasoundPhantom PhantomInEmTracker() const { return {}; }
 };
 
-// "handeye-calibration", "tipaxis-calibration", "paper-protocol", "freehand",
+// "handeye-calibration", "tipaxis-calibration", "paper-protocol", "mild-protocol", "freehand",
 // "ultrasound-calibration".
 const std::vector<std::string>& ScenarioNames();
 

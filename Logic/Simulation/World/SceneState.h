@@ -22,8 +22,9 @@ struct SceneState {
   Steering steering;
   Rigid3 lapBodyToTracker = Rigid3::Identity();
   double telescope_rad = 0.0;
-  bool plate = false;     // the configured plate lies under the working volume
-  std::vector<Rod> rods;  // EmTracker coordinates
+  bool plate = false;          // the configured plate lies under the working volume
+  double plateRaise_mm = 0.0;  // the plate moved this much along its normal, into the volume
+  std::vector<Rod> rods;       // EmTracker coordinates
   // The tip-axis calibration cylinder's extra EM sensor, when the cylinder is on the tip.
   std::optional<Rigid3> cylinderToTip;
   std::array<bool, kOpticalBodyCount> visible{true, true, true, true, true};

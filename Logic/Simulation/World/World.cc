@@ -44,7 +44,10 @@ WorldTruth World::TruthOf(const SceneState& scene, double time_s) const {
 
 EmFieldScene World::FieldOf(const SceneState& scene) const {
   EmFieldScene field;
-  if (scene.plate) field.plate = config_.plate;
+  if (scene.plate) {
+    field.plate = config_.plate;
+    field.plate->point_mm += scene.plateRaise_mm * config_.plate.normal;
+  }
   field.rods = scene.rods;
   return field;
 }

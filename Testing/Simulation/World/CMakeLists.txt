@@ -1,6 +1,7 @@
 emtrust_add_test(emtrust_world_test
   SOURCES
     BendingTipTest.cc
+    PaperProtocolTest.cc
     RecordingTest.cc
     WorldPhysicsTest.cc
   DEPENDS emtrust_world)
