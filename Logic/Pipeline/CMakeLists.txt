@@ -13,6 +13,7 @@ emtrust_add_library(emtrust_pipeline
     RecordedPose.cc
     RecordingDetector.cc
     RecordingSignal.cc
+    TipBodySolve.cc
     UltrasoundFrames.cc
     UpstreamTiming.cc
   DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence emtrust_calibration emtrust_vision

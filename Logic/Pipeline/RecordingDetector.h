@@ -16,6 +16,7 @@ inline constexpr const char* kEmBodyToTracker = "EmBodyToTracker";
 inline constexpr const char* kShaftToEmTracker = "ShaftToEmTracker";
 inline constexpr const char* kTipToEmTracker = "TipToEmTracker";
 inline constexpr const char* kTipTrueToTracker = "TipTrueToTracker";  // simulator ground truth
+inline constexpr const char* kTipBodyToTracker = "TipBodyToTracker";  // the evaluation's tip body
 }  // namespace names
 
 // The distrust result for one recorded frame with a shaft-sensor sample.

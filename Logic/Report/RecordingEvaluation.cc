@@ -2,37 +2,109 @@
 
 namespace emtrust {
 
+bool ParseGroundTruth(const std::string& text, GroundTruth* truth) {
+  if (text == "auto")
+    *truth = GroundTruth::kAuto;
+  else if (text == "tipbody")
+    *truth = GroundTruth::kTipBody;
+  else if (text == "simulator")
+    *truth = GroundTruth::kSimulator;
+  else
+    return false;
+  return true;
+}
+
+const char* KeyOf(DistrustScore score) {
+  switch (score) {
+    case DistrustScore::kDistrust:
+      return "Distrust";
+    case DistrustScore::kTranslation:
+      return "DistrustTranslation_mm";
+    case DistrustScore::kRotation:
+      return "DistrustRotation_deg";
+  }
+  return "";
+}
+
+const char* TitleOf(DistrustScore score) {
+  switch (score) {
+    case DistrustScore::kDistrust:
+      return "delta = |t| + w * angle (eq. 2)";
+    case DistrustScore::kTranslation:
+      return "translation |t| of the loop (mm)";
+    case DistrustScore::kRotation:
+      return "rotation angle of the loop (deg)";
+  }
+  return "";
+}
+
+double ScoreOf(const Distrust& distrust, DistrustScore score) {
+  switch (score) {
+    case DistrustScore::kDistrust:
+      return distrust.value;
+    case DistrustScore::kTranslation:
+      return distrust.translation_mm;
+    case DistrustScore::kRotation:
+      return distrust.rotation_deg;
+  }
+  return distrust.value;
+}
+
+EvaluationPool::EvaluationPool(GroundTruth truth, std::optional<Rigid3> tipToTipBody)
+    : truth_(truth), tipToTipBody_(std::move(tipToTipBody)) {}
+
+bool EvaluationPool::TruthOf(const FrameDetection& detection, Eigen::Vector3d* tip_mm) {
+  if (truth_ != GroundTruth::kSimulator && tipToTipBody_) {
+    const SequenceTransform* body = FindTransform(*detection.frame, names::kTipBodyToTracker);
+    Rigid3 tipBodyToTracker;
+    if (body != nullptr && IsValid(body->status) &&
+        TryMakeRigid(body->matrix, RigidTolerance(), &tipBodyToTracker, nullptr)) {
+      *tip_mm = (tipBodyToTracker * *tipToTipBody_).translation();
+      ++fromTipBody_;
+      return true;
+    }
+  }
+  if (truth_ != GroundTruth::kTipBody && detection.tipTrueToTracker != nullptr) {
+    *tip_mm = detection.tipTrueToTracker->translation();
+    ++fromSimulator_;
+    return true;
+  }
+  return false;
+}
+
 void EvaluationPool::Add(const FrameDetection& detection) {
   const SampleResult& sample = detection.sample;
   if (sample.state == TrustState::kUnknown) {
     ++unknown_;
     return;
   }
-  if (!sample.hasTip || detection.tipTrueToTracker == nullptr) {
+  Eigen::Vector3d truth_mm;
+  if (!sample.hasTip || !TruthOf(detection, &truth_mm)) {
     ++withoutTruth_;
     return;
   }
-  const Eigen::Vector3d truth = detection.tipTrueToTracker->translation();
   const std::string* distortion = FindField(detection.frame->fields, "Distortion");
   samples_.push_back({distortion ? *distortion : "all", sample.state == TrustState::kDistorted,
-                      sample.distrust.value, (sample.tipToTracker.translation() - truth).norm(),
-                      (sample.tipRedundToTracker.translation() - truth).norm()});
+                      sample.distrust, (sample.tipToTracker.translation() - truth_mm).norm(),
+                      (sample.tipRedundToTracker.translation() - truth_mm).norm()});
 }
 
 DetectionTable DetectionAt(const std::vector<EvaluatedSample>& samples, double threshold,
                            double errorLimit_mm) {
   DetectionTable table(errorLimit_mm);
   for (const EvaluatedSample& s : samples) {
-    table.Add(s.distortion, s.distrust > threshold, s.tipError_mm, s.tipRedundError_mm);
+    table.Add(s.distortion, s.distrust.value > threshold, s.tipError_mm, s.tipRedundError_mm);
   }
   return table;
 }
 
 std::vector<RocSummary> RocOf(const std::vector<EvaluatedSample>& samples,
-                              const std::vector<double>& criteria_mm) {
+                              const std::vector<double>& criteria_mm, DistrustScore score) {
   std::vector<ScoredError> scored;
   scored.reserve(samples.size());
-  for (const EvaluatedSample& s : samples) scored.push_back({s.distrust, s.tipError_mm});
+  for (const EvaluatedSample& s : samples) {
+    scored.push_back({ScoreOf(s.distrust, score), s.tipError_mm});
+  }
   return ComputeRocs(scored, criteria_mm);
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,28 +14,60 @@ namespace emtrust {
 
 // One evaluated EM sample of a recording, judged against its ground truth.
 struct EvaluatedSample {
-  std::string distortion;  // the frame's `Distortion` field, "all" without one
-  bool distorted = false;  // the state at the calibrated threshold was DISTORTED
-  double distrust = 0.0;
+  std::string distortion;          // the frame's `Distortion` field, "all" without one
+  bool distorted = false;          // the state at the calibrated threshold was DISTORTED
+  Distrust distrust;               // δ and its two parts
   double tipError_mm = 0.0;        // raw TipToTracker against the truth
   double tipRedundError_mm = 0.0;  // redundancy-corrected
 };
 
+// Where a sample's true tip comes from.
+enum class GroundTruth {
+  kAuto,       // the tip body where the frame has it and the calibration knows TipToTipBody,
+               // else the simulator's TipTrueToTracker
+  kTipBody,    // TipBodyToTracker · TipToTipBody only (the paper's)
+  kSimulator,  // TipTrueToTracker only
+};
+// "auto", "tipbody", "simulator"; false for anything else.
+bool ParseGroundTruth(const std::string& text, GroundTruth* truth);
+
+// The distrusts the project computes, each scored on its own: δ (eq. 2) and its translational
+// and rotational parts, so that a better distrust shows as a higher ROC curve.
+enum class DistrustScore { kDistrust, kTranslation, kRotation };
+inline constexpr std::array<DistrustScore, 3> kDistrustScores{
+    DistrustScore::kDistrust, DistrustScore::kTranslation, DistrustScore::kRotation};
+// "Distrust", "DistrustTranslation_mm", "DistrustRotation_deg" (summary.json's keys).
+const char* KeyOf(DistrustScore score);
+// "δ = ‖t‖ + w·angle", "‖t_δ‖ (mm)", "angle(R_δ) (deg)" (the plots' titles).
+const char* TitleOf(DistrustScore score);
+double ScoreOf(const Distrust& distrust, DistrustScore score);
+
 // The samples of every recording given, pooled (`emtrust evaluate`): each frame that
 // RecordingDetector evaluates — the code `emtrust detect` runs — with a tip and ground truth
-// (the simulator's TipTrueToTracker) goes in; UNKNOWN samples are counted apart, as are
-// samples without a tip or without truth.
+// goes in; UNKNOWN samples are counted apart, as are samples without a tip or without truth.
 class EvaluationPool {
  public:
+  explicit EvaluationPool(GroundTruth truth = GroundTruth::kAuto,
+                          std::optional<Rigid3> tipToTipBody = std::nullopt);
+
   void Add(const FrameDetection& detection);
   const std::vector<EvaluatedSample>& samples() const { return samples_; }
   std::size_t unknown() const { return unknown_; }
   std::size_t withoutTruth() const { return withoutTruth_; }
+  std::size_t fromTipBody() const { return fromTipBody_; }
+  std::size_t fromSimulator() const { return fromSimulator_; }
 
  private:
+  // The true tip of the frame, or false when it has none that `truth_` allows.
+  bool TruthOf(const FrameDetection& detection, Eigen::Vector3d* tip_mm);
+
+  GroundTruth truth_;
+  std::optional<Rigid3> tipToTipBody_;
   std::vector<EvaluatedSample> samples_;
   std::size_t unknown_ = 0;
   std::size_t withoutTruth_ = 0;
+  std::size_t fromTipBody_ = 0;
+  std::size_t fromSimulator_ = 0;
 };
 
 // Table 1 at `threshold`: a sample is flagged when its distrust exceeds the threshold, as the
@@ -43,8 +77,9 @@ class EvaluationPool {
 DetectionTable DetectionAt(const std::vector<EvaluatedSample>& samples, double threshold,
                            double errorLimit_mm);
 
-// Table 2: the ROC of the distrust for tip errors of at least each criterion.
+// Table 2: the ROC of a distrust (δ unless told) for tip errors of at least each criterion.
 std::vector<RocSummary> RocOf(const std::vector<EvaluatedSample>& samples,
-                              const std::vector<double>& criteria_mm);
+                              const std::vector<double>& criteria_mm,
+                              DistrustScore score = DistrustScore::kDistrust);
 
 }  // namespace emtrust

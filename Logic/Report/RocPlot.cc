@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -60,13 +61,10 @@ void DrawCurve(cv::Mat& canvas, const RocSummary& roc, const cv::Scalar& colour)
         colour, 0.45);
 }
 
-}  // namespace
-
-void WriteRocPlot(const std::vector<RocSummary>& rocs, const std::string& path) {
+cv::Mat RocCanvas(const std::vector<RocSummary>& rocs, const std::string& title) {
   cv::Mat canvas(780, 1120, CV_8UC3, cv::Scalar(255, 255, 255));
   DrawAxes(canvas);
-  Label(canvas, "ROC of the distrust for tip errors of at least each criterion", {kArea.x, 32},
-        kInk, 0.6);
+  Label(canvas, title, {kArea.x, 32}, kInk, 0.6);
   int legendY = kArea.y + 20;
   for (std::size_t k = 0; k < rocs.size(); ++k) {
     const RocSummary& roc = rocs[k];
@@ -83,7 +81,25 @@ void WriteRocPlot(const std::vector<RocSummary>& rocs, const std::string& path) 
     }
     legendY += 28;
   }
+  return canvas;
+}
+
+void Write(const cv::Mat& canvas, const std::string& path) {
   if (!cv::imwrite(path, canvas)) throw std::runtime_error(path + ": cannot write the plot");
+}
+
+}  // namespace
+
+void WriteRocPlot(const std::vector<RocSummary>& rocs, const std::string& path) {
+  Write(RocCanvas(rocs, "ROC of the distrust for tip errors of at least each criterion"), path);
+}
+
+void WriteRocPanels(const std::vector<RocPanel>& panels, const std::string& path) {
+  std::vector<cv::Mat> canvases;
+  for (const RocPanel& panel : panels) canvases.push_back(RocCanvas(panel.rocs, panel.title));
+  cv::Mat row;
+  cv::hconcat(canvases, row);
+  Write(row, path);
 }
 
 }  // namespace emtrust

@@ -13,4 +13,11 @@ namespace emtrust {
 // Throws std::runtime_error naming `path` when it cannot be written.
 void WriteRocPlot(const std::vector<RocSummary>& rocs, const std::string& path);
 
+// One such plot per distrust, side by side, each titled with its distrust.
+struct RocPanel {
+  std::string title;
+  std::vector<RocSummary> rocs;
+};
+void WriteRocPanels(const std::vector<RocPanel>& panels, const std::string& path);
+
 }  // namespace emtrust

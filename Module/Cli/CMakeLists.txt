@@ -20,6 +20,7 @@ add_executable(emtrust
   UltrasoundCommand.cc
   VirtualCapture.cc
   TipAxisCommand.cc
+  TipBodyCommand.cc
   CameraCommand.cc
   CameraViews.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

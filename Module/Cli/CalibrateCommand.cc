@@ -135,6 +135,7 @@ void AddCalibrateCommand(CLI::App& app) {
   AddTemporalCommand(*calibrate);
   AddUltrasoundCommand(*calibrate);
   AddTipAxisCommand(*calibrate);
+  AddTipBodyCommand(*calibrate);
   AddCameraCommand(*calibrate);
 }
 

@@ -20,6 +20,7 @@ void AddTemporalCommand(CLI::App& calibrate);
 void AddUltrasoundCommand(CLI::App& calibrate);
 // `calibrate tipaxis` (TipAxisCommand.cc) and `calibrate camera` (CameraCommand.cc).
 void AddTipAxisCommand(CLI::App& calibrate);
+void AddTipBodyCommand(CLI::App& calibrate);
 void AddCameraCommand(CLI::App& calibrate);
 
 }  // namespace emtrust::cli

@@ -1,9 +1,10 @@
 // emtrust evaluate RECORDING... --calibration CALIB.xml --output DIR [--error-limit MM]
-//                  [--criteria 2.5,5,7.5,10] [--threshold X] [--json]
+//                  [--criteria 2.5,5,7.5,10] [--threshold X] [--ground-truth auto] [--json]
 // The paper's detection table (Table 1) and receiver operating characteristics (Table 2,
 // Figure 6) for recordings with ground truth, each evaluated as `emtrust detect` does and all
 // pooled.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -29,17 +30,47 @@ struct EvaluateArguments {
   double errorLimit_mm = 2.0;
   std::vector<double> criteria_mm{kPaperRocCriteria_mm.begin(), kPaperRocCriteria_mm.end()};
   std::optional<double> threshold;
+  std::string groundTruth = "auto";
   bool json = false;
 };
 
+bool Holds(const Sequence& recording, const char* name) {
+  const std::vector<std::string> names = recording.TransformNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// Refuses a recording with no ground truth `truth` may use, naming what it holds.
+void RequireGroundTruth(const Sequence& recording, const std::string& path, GroundTruth truth,
+                        bool haveTipToTipBody) {
+  const bool tipBody = haveTipToTipBody && Holds(recording, names::kTipBodyToTracker);
+  const bool simulator = Holds(recording, names::kTipTrueToTracker);
+  if ((truth != GroundTruth::kSimulator && tipBody) ||
+      (truth != GroundTruth::kTipBody && simulator)) {
+    return;
+  }
+  std::string wanted = truth == GroundTruth::kSimulator
+                           ? "TipTrueToTracker (a simulated recording)"
+                           : "TipBodyToTracker with TipToTipBody in the calibration (emtrust "
+                             "calibrate tipbody)";
+  if (truth == GroundTruth::kAuto) wanted += ", or TipTrueToTracker (a simulated recording)";
+  std::string held;
+  for (const std::string& name : recording.TransformNames()) {
+    held += (held.empty() ? "" : ", ") + name;
+  }
+  if (!haveTipToTipBody && Holds(recording, names::kTipBodyToTracker)) {
+    held += "; the calibration has no TipToTipBody";
+  }
+  throw InputError(path, "ground truth", wanted, held.empty() ? "no transforms" : "only " + held);
+}
+
 // Every recording through the detector, into one pool.
-EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettings& settings) {
-  EvaluationPool pool;
+EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettings& settings,
+                        GroundTruth truth, const std::optional<Rigid3>& tipToTipBody) {
+  EvaluationPool pool(truth, tipToTipBody);
   for (const std::string& path : arguments.recordings) {
     const Sequence recording = ReadRecording(path, "evaluate");
     RequireTransforms(recording, path, {names::kShaftToEmTracker, names::kTipToEmTracker});
-    // The ground truth: the simulator's true tip (an optical tip body is not read yet).
-    RequireTransforms(recording, path, {names::kTipTrueToTracker});
+    RequireGroundTruth(recording, path, truth, tipToTipBody.has_value());
     Progress progress("emtrust evaluate", recording.frameCount());
     int warnings = 0;
     RecordingDetector detector(settings, path);
@@ -135,10 +166,29 @@ void PrintRoc(const std::vector<RocSummary>& rocs) {
   }
 }
 
+// Table 2 for each distrust, side by side (roc-distrusts.png), δ's own being Table 2 proper.
+nlohmann::json WriteRocByDistrust(const EvaluationPool& pool, const EvaluateArguments& arguments,
+                                  const std::filesystem::path& folder) {
+  nlohmann::json json;
+  std::vector<RocPanel> panels;
+  for (const DistrustScore score : kDistrustScores) {
+    std::vector<RocSummary> rocs = RocOf(pool.samples(), arguments.criteria_mm, score);
+    json[KeyOf(score)] = RocJson(rocs);
+    panels.push_back({std::string("ROC of ") + TitleOf(score), std::move(rocs)});
+  }
+  WriteRocPanels(panels, (folder / "roc-distrusts.png").string());
+  return json;
+}
+
 void RunEvaluate(const EvaluateArguments& arguments) {
-  const DistrustSettings settings = MakeDistrustSettings(
-      ReadCalibration(PlusConfiguration::Load(arguments.calibration)), arguments.calibration);
-  const EvaluationPool pool = Evaluate(arguments, settings);
+  GroundTruth truth = GroundTruth::kAuto;
+  if (!ParseGroundTruth(arguments.groundTruth, &truth)) {
+    throw InputError("--ground-truth", "", "auto, tipbody or simulator", arguments.groundTruth);
+  }
+  const EMTrustCalibration calibration =
+      ReadCalibration(PlusConfiguration::Load(arguments.calibration));
+  const DistrustSettings settings = MakeDistrustSettings(calibration, arguments.calibration);
+  const EvaluationPool pool = Evaluate(arguments, settings, truth, calibration.tipToTipBody);
   if (pool.samples().empty()) {
     throw InputError(arguments.recordings.front(), "", "EM samples with a tip and ground truth",
                      "none (" + std::to_string(pool.unknown()) + " UNKNOWN)");
@@ -151,15 +201,21 @@ void RunEvaluate(const EvaluateArguments& arguments) {
   summary["DistrustThreshold"] = settings.threshold;
   summary["Detection"] = WriteDetection(arguments, pool, settings.threshold, folder);
   summary["ROC"] = WriteRoc(rocs, folder);
+  summary["ROCByDistrust"] = WriteRocByDistrust(pool, arguments, folder);
+  summary["GroundTruth"] = {{"TipBody", pool.fromTipBody()},
+                            {"Simulator", pool.fromSimulator()},
+                            {"WithoutTruth", pool.withoutTruth()}};
   std::FILE* file = std::fopen((folder / "summary.json").string().c_str(), "w");
   if (!file || std::fputs((summary.dump(2) + "\n").c_str(), file) < 0 || std::fclose(file) != 0) {
     throw InputError((folder / "summary.json").string(), "", "a file that can be written", "");
   }
   PrintRoc(rocs);
   Warn("evaluate", std::to_string(pool.samples().size()) + " samples of " +
-                       std::to_string(arguments.recordings.size()) + " recording(s), " +
-                       std::to_string(pool.unknown()) + " UNKNOWN left out; wrote " +
-                       arguments.output);
+                       std::to_string(arguments.recordings.size()) +
+                       " recording(s) (truth: " + std::to_string(pool.fromTipBody()) +
+                       " from the tip body, " + std::to_string(pool.fromSimulator()) +
+                       " from the simulator), " + std::to_string(pool.unknown()) +
+                       " UNKNOWN left out; wrote " + arguments.output);
   if (arguments.json) std::printf("%s\n", summary.dump().c_str());
 }
 
@@ -170,9 +226,10 @@ void AddEvaluateCommand(CLI::App& app) {
   CLI::App* evaluate = app.add_subcommand(
       "evaluate",
       "The paper's detection table (Table 1) and ROC key figures and curves (Table 2, "
-      "Figure 6) for recordings with ground truth (the simulator's TipTrueToTracker), each "
-      "evaluated as `emtrust detect` does, all pooled. Writes DIR/detection.csv, roc.csv, "
-      "roc-curves.csv, roc.png and summary.json.");
+      "Figure 6) for recordings with ground truth (an optical tip body with the calibration's "
+      "TipToTipBody, or the simulator's TipTrueToTracker), each evaluated as `emtrust detect` "
+      "does, all pooled. Writes DIR/detection.csv, roc.csv, roc-curves.csv, roc.png, "
+      "roc-distrusts.png and summary.json.");
   evaluate->add_option("RECORDING", arguments->recordings, "PLUS sequence files")
       ->required()
       ->check(CLI::ExistingFile);
@@ -194,6 +251,11 @@ void AddEvaluateCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   evaluate->add_option("--threshold", arguments->threshold,
                        "A distrust threshold to tabulate besides the calibrated one");
+  evaluate
+      ->add_option("--ground-truth", arguments->groundTruth,
+                   "auto: per frame the tip body (TipBodyToTracker with the calibration's "
+                   "TipToTipBody), else the simulator's TipTrueToTracker; tipbody; simulator")
+      ->capture_default_str();
   evaluate->add_flag("--json", arguments->json, "Print the summary as JSON on standard output");
   evaluate->callback([arguments] { RunEvaluate(*arguments); });
 }

@@ -50,15 +50,15 @@ bool RigidPose(const SequenceFrame& frame, std::size_t index, const char* name,
 }  // namespace
 
 std::vector<HandEyeStation> StationsOf(const Sequence& recording, const std::string& path,
-                                       int* skipped) {
+                                       int* skipped, const char* body, const char* sensor) {
   std::vector<HandEyeStation> stations;
   *skipped = 0;
   for (std::size_t i = 0; i < recording.frameCount(); ++i) {
     const SequenceFrame& frame = recording.frame(i);
     HandEyeStation station;
-    if (RigidPose(frame, i, names::kShaftBodyToTracker, path, &station.shaftBodyToTracker) &&
+    if (RigidPose(frame, i, body, path, &station.shaftBodyToTracker) &&
         RigidPose(frame, i, names::kEmBodyToTracker, path, &station.emBodyToTracker) &&
-        RigidPose(frame, i, names::kShaftToEmTracker, path, &station.shaftToEmTracker)) {
+        RigidPose(frame, i, sensor, path, &station.shaftToEmTracker)) {
       stations.push_back(station);
     } else {
       ++*skipped;

@@ -11,11 +11,13 @@ namespace emtrust::cli {
 // Reads a PLUS sequence file, saying on standard error how much was read.
 Sequence ReadRecording(const std::string& path, const char* verb);
 
-// The hand-eye stations of a recording: every frame whose ShaftBodyToTracker, EmBodyToTracker
-// and ShaftToEmTracker are all present, valid and rigid. Frames that fail are counted in
-// `skipped`, and non-rigid matrices are reported once each on standard error.
+// The hand-eye stations of a recording: every frame whose `body` (ShaftBodyToTracker),
+// EmBodyToTracker and `sensor` (ShaftToEmTracker) are all present, valid and rigid. Frames that
+// fail are counted in `skipped`, and non-rigid matrices are reported once each on standard
+// error.
 std::vector<HandEyeStation> StationsOf(const Sequence& recording, const std::string& path,
-                                       int* skipped);
+                                       int* skipped, const char* body = "ShaftBodyToTracker",
+                                       const char* sensor = "ShaftToEmTracker");
 
 // Throws InputError naming `path` unless some frame holds every transform in `required`; the
 // message lists the transforms the recording does hold (a PLUS recording with other names).

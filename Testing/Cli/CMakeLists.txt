@@ -119,3 +119,14 @@ target_include_directories(emtrust_evaluate_cli_test SYSTEM PRIVATE ${OpenCV_INC
 target_compile_definitions(emtrust_evaluate_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_evaluate_cli_test emtrust)
+
+# `calibrate tipbody` on the simulator's hand-eye session (against its true TipToTipBody) and on
+# recordings it must refuse.
+emtrust_add_test(emtrust_tipbody_cli_test
+  SOURCES
+    TipBodyCliTest.cc
+    CommandRun.cc
+  DEPENDS emtrust_plusconfig emtrust_sequence)
+target_compile_definitions(emtrust_tipbody_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_tipbody_cli_test emtrust)

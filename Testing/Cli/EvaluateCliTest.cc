@@ -45,9 +45,10 @@ nlohmann::json LastJson(const std::string& output) {
 
 TEST_F(EvaluateCli, WritesTheTablesAndPlotsAndAgreesWithDetect) {
   int code = 0;
+  // detect judges against the simulator's truth: so does this evaluation.
   const std::string out =
       RunEmtrust("evaluate " + File("f.igs.mha") + " --calibration " + File("t.xml") +
-                     " --output " + File("eval") + " --threshold 5 --json",
+                     " --output " + File("eval") + " --threshold 5 --ground-truth simulator --json",
                  &code);
   ASSERT_EQ(code, 0) << out;
   for (const char* name :
@@ -90,6 +91,54 @@ TEST_F(EvaluateCli, WritesTheTablesAndPlotsAndAgreesWithDetect) {
     EXPECT_NEAR(all[key].get<double>(), JsonNumber(detectJson, key), 1e-12) << key;
   }
   EXPECT_TRUE(summary["Detection"].contains("Given"));
+  EXPECT_EQ(summary["GroundTruth"]["Simulator"].get<double>(), samples);
+  EXPECT_EQ(summary["GroundTruth"]["TipBody"].get<double>(), 0.0);
+  // Each distrust's ROC, δ's the same as Table 2's.
+  for (const char* key : {"Distrust", "DistrustTranslation_mm", "DistrustRotation_deg"}) {
+    ASSERT_TRUE(summary["ROCByDistrust"].contains(key)) << key;
+  }
+  EXPECT_EQ(summary["ROCByDistrust"]["Distrust"], summary["ROC"]);
+  EXPECT_NE(summary["ROCByDistrust"]["DistrustRotation_deg"], summary["ROC"]);
+  const cv::Mat panels = cv::imread((folder_ / "eval" / "roc-distrusts.png").string());
+  EXPECT_EQ(panels.cols, 3 * plot.cols);
+  EXPECT_EQ(panels.rows, plot.rows);
+}
+
+// The paper's ground truth, the optical tip body, differs from the simulator's exact tip by
+// the tip body's optical noise only (0.4 mm per body, and 0.12° on its ~35 mm lever): each
+// sample's error moves by at most that difference, so the RMS errors differ by at most its RMS.
+TEST_F(EvaluateCli, TheTipBodyIsTheTruthWhereTheCalibrationKnowsIt) {
+  int code = 0;
+  const nlohmann::json body =
+      LastJson(RunEmtrust("evaluate " + File("f.igs.mha") + " --calibration " + File("t.xml") +
+                              " --output " + File("eval_body") + " --json",
+                          &code));
+  ASSERT_EQ(code, 0);
+  const nlohmann::json exact = LastJson(
+      RunEmtrust("evaluate " + File("f.igs.mha") + " --calibration " + File("t.xml") +
+                     " --output " + File("eval_exact") + " --ground-truth simulator --json",
+                 &code));
+  ASSERT_EQ(code, 0);
+  EXPECT_GT(body["GroundTruth"]["TipBody"].get<double>(), 0.95 * body["Samples"].get<double>());
+  const nlohmann::json& a = body["Detection"]["Calibrated"]["overall"];
+  const nlohmann::json& b = exact["Detection"]["Calibrated"]["overall"];
+  EXPECT_NEAR(a["TipErrorRms_mm"].get<double>(), b["TipErrorRms_mm"].get<double>(), 0.6);
+  EXPECT_NEAR(a["TipRedundErrorRms_mm"].get<double>(), b["TipRedundErrorRms_mm"].get<double>(),
+              0.6);
+  // Asked for the tip body without TipToTipBody in the calibration: refused, saying how to get it.
+  std::ifstream in(File("t.xml"));
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t start = xml.find("<Transform From=\"Tip\" To=\"TipBody\"");
+  ASSERT_NE(start, std::string::npos) << xml;
+  xml.erase(start, xml.find("/>", start) + 2 - start);
+  std::ofstream(File("no_body.xml")) << xml;
+  const std::string refused =
+      RunEmtrust("evaluate " + File("f.igs.mha") + " --calibration " + File("no_body.xml") +
+                     " --output " + File("x") + " --ground-truth tipbody",
+                 &code);
+  EXPECT_NE(code, 0);
+  EXPECT_NE(refused.find("emtrust calibrate tipbody"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("the calibration has no TipToTipBody"), std::string::npos) << refused;
 }
 
 TEST_F(EvaluateCli, ARecordingWithoutGroundTruthIsRefusedWithWhatItHolds) {

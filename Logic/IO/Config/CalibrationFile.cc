@@ -59,6 +59,8 @@ EMTrustCalibration ReadCalibration(const PlusConfiguration& configuration) {
       ReadRigid(configuration, "Shaft", "ShaftBody", &calibration.shaftToShaftBodyError_mm);
   calibration.emTrackerToEmBody =
       ReadRigid(configuration, "EmTracker", "EmBody", &calibration.emTrackerToEmBodyError_mm);
+  calibration.tipToTipBody =
+      ReadRigid(configuration, "Tip", "TipBody", &calibration.tipToTipBodyError_mm);
   if (configuration.NumberAttribute(kElement, "DistrustThreshold")) {
     calibration.distrustThreshold =
         PositiveOr(configuration, "DistrustThreshold", 0.0, /*allowZero=*/true);
@@ -82,6 +84,8 @@ void WriteCalibration(const EMTrustCalibration& calibration, PlusConfiguration* 
              calibration.shaftToShaftBodyError_mm, configuration);
   WriteRigid("EmTracker", "EmBody", calibration.emTrackerToEmBody,
              calibration.emTrackerToEmBodyError_mm, configuration);
+  WriteRigid("Tip", "TipBody", calibration.tipToTipBody, calibration.tipToTipBodyError_mm,
+             configuration);
   if (calibration.distrustThreshold) {
     configuration->SetNumberAttribute(kElement, "DistrustThreshold",
                                       *calibration.distrustThreshold);

@@ -20,6 +20,7 @@ namespace emtrust {
 //     <Transform From="Image" To="Tip" Matrix="…"/>     (ultrasound; pixel spacing included)
 //     <Transform From="Camera" To="LapBody" Matrix="…"/>  (telescope at its reference angle)
 //     <Transform From="Telescope" To="LapBody" Matrix="…"/>  (that reference angle)
+//     <Transform From="Tip" To="TipBody" Matrix="…" Error="…"/>  (the evaluation's tip body)
 //   <EMTrust … TipAxisBaseMm="x y z" TipAxisDirection="x y z"/>   (b and d, Tip coordinates)
 //   <EMTrustCamera Width="720" Height="576" FocalLengthPx="fx fy" PrincipalPointPx="cx cy"
 //                  Distortion="k1 k2 p1 p2 k3"/>                   (OpenCV's model)
@@ -47,6 +48,10 @@ struct EMTrustCalibration {
   std::optional<Rigid3> cameraToLapBody;
   std::optional<Rigid3> telescopeToLapBody;  // the telescope's pose at camera calibration
   std::optional<CameraIntrinsics> camera;
+  // The optical tip body's pose on the tip sensor (`emtrust calibrate tipbody`): the ground
+  // truth of an evaluation, TipBodyToTracker · TipToTipBody (Feuerstein 2008, figure 5).
+  std::optional<Rigid3> tipToTipBody;
+  std::optional<double> tipToTipBodyError_mm;
 };
 
 // Reads what is present; throws InputError naming the file, element and attribute for a

@@ -98,6 +98,8 @@ std::vector<CalibrationItem> SummarizeCalibration(const PlusConfiguration& confi
   AddCamera(calibration.camera, &items);
   items.push_back(RigidItem("CameraToLapBody", calibration.cameraToLapBody, std::nullopt));
   items.push_back(RigidItem("TelescopeToLapBody", calibration.telescopeToLapBody, std::nullopt));
+  items.push_back(
+      RigidItem("TipToTipBody", calibration.tipToTipBody, calibration.tipToTipBodyError_mm));
   const std::vector<std::string> devices = configuration.DeviceIds();
   if (devices.empty()) items.push_back(Missing("Time offsets"));
   for (const std::string& device : devices) {

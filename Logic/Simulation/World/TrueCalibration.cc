@@ -45,6 +45,8 @@ EMTrustCalibration TrueCalibration(const WorldConfig& config, double falseAlarmR
   calibration.imageToTip = config.ultrasound.ImageToTip();
   calibration.cameraToLapBody = config.laparoscope.cameraToLapBody;
   calibration.telescopeToLapBody = config.laparoscope.telescopeToLapBody;  // the angle-0 reference
+  calibration.tipToTipBody = config.transducer.tipToTipBody;
+  calibration.tipToTipBodyError_mm = 0.0;
   CameraIntrinsics camera;
   camera.width_px = config.laparoscope.width_px;
   camera.height_px = config.laparoscope.height_px;

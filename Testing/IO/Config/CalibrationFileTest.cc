@@ -20,6 +20,8 @@ TEST(CalibrationFileTest, RoundTripsExactly) {
   calibration.rotationWeight_mmPerDeg = 2.0;
   calibration.redundancyMethod = RedundancyMethod::kRigid;
   calibration.maxPoseGap_s = 0.05;
+  calibration.tipToTipBody = testing::RandomPose(random, 50.0);
+  calibration.tipToTipBodyError_mm = 1.25;
   PlusConfiguration configuration;
   WriteCalibration(calibration, &configuration);
 
@@ -33,6 +35,11 @@ TEST(CalibrationFileTest, RoundTripsExactly) {
   EXPECT_EQ(back.rotationWeight_mmPerDeg, 2.0);
   EXPECT_EQ(back.redundancyMethod, RedundancyMethod::kRigid);
   EXPECT_EQ(back.maxPoseGap_s, 0.05);
+  ASSERT_TRUE(back.tipToTipBody);
+  EXPECT_TRUE(PosesNear(*back.tipToTipBody, *calibration.tipToTipBody, 1e-12, 1e-12));
+  EXPECT_EQ(back.tipToTipBodyError_mm, 1.25);
+  EXPECT_NE(configuration.ToString().find("<Transform From=\"Tip\" To=\"TipBody\" Matrix=\""),
+            std::string::npos);
   EXPECT_NE(configuration.ToString().find("<Transform From=\"Shaft\" To=\"ShaftBody\" Matrix=\""),
             std::string::npos);
 }
