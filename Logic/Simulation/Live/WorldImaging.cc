@@ -74,6 +74,9 @@ LaparoscopeScene WorldImaging::VideoSceneAt(const WorldTruth& truth) const {
   tip.direction = tipToCamera.linear() * tipAxis_.direction;
   tip.length_mm = kRigidTipLength_mm;
   scene.tip = tip;
+  // The tip body's reference marker sits at its origin (the paper's "centered in one of the
+  // markers"); the rest of the body is not drawn.
+  scene.marker = MarkerSphere{trackerToCamera * truth.tipBodyToTracker.translation()};
   if (truth.rodsInTracker.empty()) {
     scene.distractor = Pencil();
     return scene;

@@ -31,9 +31,10 @@ class WorldImaging {
 
   // The laparoscope frame at `truth`, 8-bit RGB.
   LaparoscopeFrameInfo RenderVideo(const WorldTruth& truth, Rgb8Image& out) const;
-  // What it shows, in the Camera frame: the rigid tip as a cylinder, and the rod when the scene
-  // has one, else a pencil coming in from the lower left (an instrument through a second
-  // trocar, kept in view so that every frame has a distractor).
+  // What it shows, in the Camera frame: the rigid tip as a cylinder, the tip body's reference
+  // marker (a passive sphere at TipBody's origin), and the rod when the scene has one, else a
+  // pencil coming in from the lower left (an instrument through a second trocar, kept in view so
+  // that every frame has a distractor).
   LaparoscopeScene VideoSceneAt(const WorldTruth& truth) const;
 
   const UltrasoundPhantom& phantomInEmTracker() const { return ultrasound_.phantom(); }

@@ -2,8 +2,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "Simulation/Render/CapsuleRay.h"
 #include "Simulation/Render/TissueBackground.h"
@@ -19,13 +21,18 @@ struct PixelBox {
   bool empty() const { return u1 < u0 || v1 < v0; }
 };
 
-struct PreparedTool {
+// A tool or the marker, ready for tracing: the marker is a capsule of length zero, a sphere.
+struct PreparedObject {
   Capsule capsule;
-  const ToolMaterial* material = nullptr;
+  const ToolMaterial* material = nullptr;  // nullptr: the retro-reflective marker
   PixelBox box;
   bool cullTiles = true;     // false when the box reaches behind the near plane
   double farthest_mm = 0.0;  // from the camera centre to the capsule's farthest point
 };
+
+// The objects in LaparoscopeFrameInfo's order.
+enum ObjectIndex { kTip, kDistractor, kMarker, kObjectCount };
+using ObjectSet = std::array<const PreparedObject*, kObjectCount>;
 
 PixelBox WholeImage(const RayTable& rays) {
   return PixelBox{0, 0, rays.width_px() - 1, rays.height_px() - 1};
@@ -79,25 +86,36 @@ PixelBox ScreenBounds(const Capsule& c, const RayTable& rays) {
                   std::min(whole.v1, static_cast<int>(std::ceil(v1 + kMargin_px)))};
 }
 
-PreparedTool Prepare(const ToolCylinder& tool, const RayTable& rays) {
-  PreparedTool prepared;
-  prepared.capsule =
-      Capsule{tool.base_mm, tool.direction.normalized(), tool.length_mm, 0.5 * tool.diameter_mm};
-  prepared.material = &tool.material;
-  prepared.box = ScreenBounds(prepared.capsule, rays);
+PreparedObject Prepare(const Capsule& capsule, const ToolMaterial* material, const RayTable& rays) {
+  PreparedObject prepared;
+  prepared.capsule = capsule;
+  prepared.material = material;
+  prepared.box = ScreenBounds(capsule, rays);
   const PixelBox whole = WholeImage(rays);
   prepared.cullTiles = !(prepared.box.u0 == whole.u0 && prepared.box.v0 == whole.v0 &&
                          prepared.box.u1 == whole.u1 && prepared.box.v1 == whole.v1);
-  prepared.farthest_mm =
-      std::max(tool.base_mm.norm(), tool.end_mm().norm()) + prepared.capsule.radius_mm;
+  prepared.farthest_mm = std::max(capsule.start_mm.norm(),
+                                  (capsule.start_mm + capsule.length_mm * capsule.axis).norm()) +
+                         capsule.radius_mm;
   return prepared;
+}
+
+PreparedObject Prepare(const ToolCylinder& tool, const RayTable& rays) {
+  return Prepare(
+      Capsule{tool.base_mm, tool.direction.normalized(), tool.length_mm, 0.5 * tool.diameter_mm},
+      &tool.material, rays);
+}
+
+PreparedObject Prepare(const MarkerSphere& marker, const RayTable& rays) {
+  return Prepare(Capsule{marker.centre_mm, Eigen::Vector3d::UnitZ(), 0.0, 0.5 * marker.diameter_mm},
+                 nullptr, rays);
 }
 
 // Whether any ray of a tile can come within the antialiasing fringe of the capsule. A ray at
 // angle δ from the tile's centre ray passes a point at range ρ at most ρ·δ closer than the
 // centre ray does, so the tile is skipped when the centre ray's line stays farther than the
 // radius plus ρ_max·δ plus two pixels' worth at ρ_max.
-bool TileMayHit(const PreparedTool& tool, const RayTable::Tile& tile, double focal_px) {
+bool TileMayHit(const PreparedObject& tool, const RayTable::Tile& tile, double focal_px) {
   if (!tool.cullTiles) return true;
   const Capsule& c = tool.capsule;
   const Eigen::Vector3d d(tile.centre[0], tile.centre[1], tile.centre[2]);
@@ -127,20 +145,33 @@ Eigen::Vector3d Shade(const ToolMaterial& m, const CapsuleSample& s, double x, d
          Eigen::Vector3d::Constant(m.specular * std::pow(facing, m.shininess));
 }
 
+// The glass beads of a passive marker return the light to the lens at any incidence, so the
+// disc is nearly uniform; it dims a little towards the rim, where the beads are seen obliquely
+// and fewer of them face the lens, which also softens its edge.
+Eigen::Vector3d ShadeRetroReflector(const CapsuleSample& s, double x, double y) {
+  const Eigen::Vector3d kPeak(0.97, 0.97, 0.95);  // near white, saturating the bright centre
+  constexpr double kRimDimming = 0.3;
+  const Eigen::Vector3d toLens = -Eigen::Vector3d(x, y, 1.0).normalized();
+  const double facing = std::max(0.0, s.normal.dot(toLens));
+  return kPeak * (1.0 - kRimDimming * (1.0 - facing) * (1.0 - facing));
+}
+
 struct Layer {
   double coverage = 0.0;
   double depth_mm = 0.0;
   Eigen::Vector3d colour;
+  int object = 0;
 };
 
-bool TraceTool(const PreparedTool* tool, int u, int v, const float* ray, double focal_px,
-               Layer* layer) {
-  if (tool == nullptr || !Inside(tool->box, u, v)) return false;
+bool TraceObject(const PreparedObject* object, int u, int v, const float* ray, double focal_px,
+                 Layer* layer) {
+  if (object == nullptr || !Inside(object->box, u, v)) return false;
   CapsuleSample sample;
-  if (!TraceCapsule(tool->capsule, ray[0], ray[1], focal_px, &sample)) return false;
+  if (!TraceCapsule(object->capsule, ray[0], ray[1], focal_px, &sample)) return false;
   layer->coverage = sample.coverage;
   layer->depth_mm = sample.depth_mm;
-  layer->colour = Shade(*tool->material, sample, ray[0], ray[1]);
+  layer->colour = object->material != nullptr ? Shade(*object->material, sample, ray[0], ray[1])
+                                              : ShadeRetroReflector(sample, ray[0], ray[1]);
   return true;
 }
 
@@ -160,32 +191,35 @@ PixelBox Union(const PixelBox& a, const PixelBox& b) {
                   std::max(a.v1, b.v1)};
 }
 
-// Traces the pixels of `part` against the tools that may cover them and composites the
-// nearer over the farther over the tissue already in `out`.
-void RenderPixels(const PixelBox& part, const PreparedTool* tip, const PreparedTool* distractor,
-                  double focal_px, const RayTable& rays, Rgb8Image& out,
-                  LaparoscopeFrameInfo& info) {
+// Traces the pixels of `part` against the objects that may cover them and composites them
+// farthest first over the tissue already in `out`; an object's pixel counts when its visible
+// share (its coverage less what nearer objects cover) is at least half.
+void RenderPixels(const PixelBox& part, const ObjectSet& objects, double focal_px,
+                  const RayTable& rays, Rgb8Image& out, std::array<int, kObjectCount>& pixels) {
   for (int v = part.v0; v <= part.v1; ++v) {
     for (int u = part.u0; u <= part.u1; ++u) {
       const float* ray = rays.Ray(u, v);
-      Layer tipLayer, distractorLayer;
-      const bool hasTip = TraceTool(tip, u, v, ray, focal_px, &tipLayer);
-      const bool hasDistractor = TraceTool(distractor, u, v, ray, focal_px, &distractorLayer);
-      if (!hasTip && !hasDistractor) continue;
+      std::array<Layer, kObjectCount> layers;
+      int count = 0;
+      for (int k = 0; k < kObjectCount; ++k) {
+        if (TraceObject(objects[k], u, v, ray, focal_px, &layers[count])) {
+          layers[count++].object = k;
+        }
+      }
+      if (count == 0) continue;
+      // At most three layers: an insertion sort, farthest first.
+      for (int i = 1; i < count; ++i) {
+        for (int j = i; j > 0 && layers[j - 1].depth_mm < layers[j].depth_mm; --j) {
+          std::swap(layers[j - 1], layers[j]);
+        }
+      }
       std::uint8_t* pixel = out.Row(v) + 3 * u;
-      const bool tipInFront =
-          hasTip && (!hasDistractor || tipLayer.depth_mm < distractorLayer.depth_mm);
-      const Layer* front = tipInFront ? &tipLayer : &distractorLayer;
-      const Layer* back = tipInFront ? (hasDistractor ? &distractorLayer : nullptr)
-                                     : (hasTip ? &tipLayer : nullptr);
-      if (back != nullptr) Composite(*back, pixel);
-      Composite(*front, pixel);
-      const double frontShare = front->coverage;
-      const double backShare = back != nullptr ? (1.0 - front->coverage) * back->coverage : 0.0;
-      const double tipShare = tipInFront ? frontShare : (hasTip ? backShare : 0.0);
-      const double distractorShare = tipInFront ? backShare : frontShare;
-      info.tipPixels += tipShare >= 0.5;
-      info.distractorPixels += hasDistractor && distractorShare >= 0.5;
+      for (int i = 0; i < count; ++i) Composite(layers[i], pixel);
+      double uncovered = 1.0;
+      for (int i = count - 1; i >= 0; --i) {
+        pixels[layers[i].object] += uncovered * layers[i].coverage >= 0.5;
+        uncovered *= 1.0 - layers[i].coverage;
+      }
     }
   }
 }
@@ -203,34 +237,41 @@ LaparoscopeFrameInfo LaparoscopeRenderer::Render(const LaparoscopeScene& scene,
   for (int v = 0; v < out.height; ++v) {
     std::memcpy(out.Row(v), background_.Row(v), static_cast<std::size_t>(out.width) * 3);
   }
-  PreparedTool tip, distractor;
-  const PreparedTool* tipTool = nullptr;
-  const PreparedTool* distractorTool = nullptr;
-  if (scene.tip) tipTool = &(tip = Prepare(*scene.tip, rays_));
-  if (scene.distractor) distractorTool = &(distractor = Prepare(*scene.distractor, rays_));
-  const PixelBox box =
-      Union(tipTool ? tip.box : PixelBox{}, distractorTool ? distractor.box : PixelBox{});
+  std::array<PreparedObject, kObjectCount> prepared;
+  ObjectSet objects{};
+  if (scene.tip) objects[kTip] = &(prepared[kTip] = Prepare(*scene.tip, rays_));
+  if (scene.distractor) {
+    objects[kDistractor] = &(prepared[kDistractor] = Prepare(*scene.distractor, rays_));
+  }
+  if (scene.marker) objects[kMarker] = &(prepared[kMarker] = Prepare(*scene.marker, rays_));
+  PixelBox box;
+  for (const PreparedObject* object : objects) {
+    if (object != nullptr) box = Union(box, object->box);
+  }
   // The mean focal length sets the antialiasing width only: the 50 % point does not use it.
   const double focal_px = 0.5 * (camera().fx_px() + camera().fy_px());
-  LaparoscopeFrameInfo info;
-  if (box.empty()) return info;
+  std::array<int, kObjectCount> pixels{};
+  if (box.empty()) return LaparoscopeFrameInfo{};
   constexpr int kTile = RayTable::kTile;
   for (int ty = box.v0 / kTile; ty <= box.v1 / kTile; ++ty) {
     for (int tx = box.u0 / kTile; tx <= box.u1 / kTile; ++tx) {
       const RayTable::Tile& tile = rays_.TileAt(tx, ty);
-      const PreparedTool* tipHere =
-          tipTool != nullptr && TileMayHit(tip, tile, focal_px) ? tipTool : nullptr;
-      const PreparedTool* distractorHere =
-          distractorTool != nullptr && TileMayHit(distractor, tile, focal_px) ? distractorTool
-                                                                              : nullptr;
-      if (tipHere == nullptr && distractorHere == nullptr) continue;
+      ObjectSet here{};
+      bool any = false;
+      for (int k = 0; k < kObjectCount; ++k) {
+        if (objects[k] != nullptr && TileMayHit(*objects[k], tile, focal_px)) {
+          here[k] = objects[k];
+          any = true;
+        }
+      }
+      if (!any) continue;
       const PixelBox part{std::max(box.u0, tx * kTile), std::max(box.v0, ty * kTile),
                           std::min(box.u1, tx * kTile + kTile - 1),
                           std::min(box.v1, ty * kTile + kTile - 1)};
-      RenderPixels(part, tipHere, distractorHere, focal_px, rays_, out, info);
+      RenderPixels(part, here, focal_px, rays_, out, pixels);
     }
   }
-  return info;
+  return LaparoscopeFrameInfo{pixels[kTip], pixels[kDistractor], pixels[kMarker]};
 }
 
 }  // namespace emtrust

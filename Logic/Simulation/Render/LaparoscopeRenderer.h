@@ -11,11 +11,13 @@ namespace emtrust {
 
 // Renders laparoscope frames (8-bit RGB, byte order red, green, blue) of the scene seen
 // through a CameraModel, lens distortion included, by inverse mapping: each output pixel's ray
-// (precomputed once in a RayTable) is intersected analytically with the tools, in front of a
-// tissue background painted once per renderer. The light sits at the lens, as a laparoscope's
-// fibre-optic light does: Lambert shading plus a Blinn–Phong highlight that runs as a stripe
-// along a cylinder. Tool edges are antialiased by their exact coverage, so a silhouette's 50 %
-// point is the analytic outline (CylinderOutline.h) to a small fraction of a pixel.
+// (precomputed once in a RayTable) is intersected analytically with the tools and the marker,
+// in front of a tissue background painted once per renderer. The light sits at the lens, as a
+// laparoscope's fibre-optic light does: on the tools Lambert shading plus a Blinn–Phong
+// highlight that runs as a stripe along a cylinder; the retro-reflective marker glows nearly
+// uniformly. Edges are antialiased by their exact coverage, so a silhouette's 50 % point is the
+// analytic outline (CylinderOutline.h; a sphere's is the cone tangent to it) to a small fraction
+// of a pixel.
 //
 //   LaparoscopeRenderer renderer(CameraModel::DefaultLaparoscope(), seed);
 //   Rgb8Image frame;                      // reused: no allocation after the first frame

@@ -33,19 +33,33 @@ struct ToolCylinder {
   Eigen::Vector3d end_mm() const { return base_mm + length_mm * direction; }
 };
 
-// What the laparoscope sees in front of the tissue, all in the Camera frame: the transducer tip
-// and a distractor (another instrument with straight edges, which may occlude the tip). A
-// missing tool is not drawn.
+// A passive retro-reflective marker sphere in the Camera frame (mm): the tip body's reference
+// marker, which the overlay evaluation (paper, "Overlay") segments in the video. Its glass-bead
+// coating sends the light back to where it came from, the lens, so under the laparoscope's
+// light it shows as a bright, nearly uniform disc whatever its orientation.
+struct MarkerSphere {
+  static constexpr double kPassiveSphereDiameter_mm = 11.5;  // NDI's passive spheres
+
+  Eigen::Vector3d centre_mm = Eigen::Vector3d(0.0, 0.0, 80.0);
+  double diameter_mm = kPassiveSphereDiameter_mm;
+};
+
+// What the laparoscope sees in front of the tissue, all in the Camera frame: the transducer tip,
+// a distractor (another instrument with straight edges, which may occlude the tip) and the tip
+// body's reference marker. The nearest occludes the others per pixel; a missing one is not
+// drawn.
 struct LaparoscopeScene {
   std::optional<ToolCylinder> tip;
   std::optional<ToolCylinder> distractor;
+  std::optional<MarkerSphere> marker;
 };
 
-// What a rendered frame holds, for tests and ground truth: pixels where a tool is in front
+// What a rendered frame holds, for tests and ground truth: pixels where an object is in front
 // (the front-most at ≥ 50 % coverage).
 struct LaparoscopeFrameInfo {
   int tipPixels = 0;
   int distractorPixels = 0;
+  int markerPixels = 0;
 };
 
 }  // namespace emtrust

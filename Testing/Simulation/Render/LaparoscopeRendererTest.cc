@@ -175,6 +175,93 @@ TEST(LaparoscopeRenderer, NearerToolOccludesTheOther) {
   EXPECT_LT(inFront.tipPixels, alone.tipPixels - 200);
 }
 
+// The marker's pixels against the analytic cone tangent to the sphere: those whose ray makes an
+// angle under the sphere's angular radius with the ray to its centre.
+struct MarkerDisc {
+  int inside = 0;          // pixels whose centre ray lies inside the cone
+  int minimumInner = 255;  // darkest channel over the inner 80 % of the disc (by angle)
+  int maximumInner = 0;
+};
+
+MarkerDisc AnalyticDisc(const Rgb8Image& frame, const CameraModel& camera,
+                        const MarkerSphere& marker) {
+  const Eigen::Vector3d centre = marker.centre_mm.normalized();
+  const double angularRadius_rad = std::asin(0.5 * marker.diameter_mm / marker.centre_mm.norm());
+  MarkerDisc disc;
+  for (int v = 0; v < camera.height_px(); ++v) {
+    for (int u = 0; u < camera.width_px(); ++u) {
+      const std::optional<NormalisedPoint> ray = camera.Undistort({double(u), double(v)});
+      if (!ray) continue;
+      const double angle_rad =
+          std::acos(std::min(1.0, Eigen::Vector3d(ray->x, ray->y, 1.0).normalized().dot(centre)));
+      if (angle_rad < angularRadius_rad) ++disc.inside;
+      if (angle_rad < 0.8 * angularRadius_rad) {
+        const std::uint8_t* p = frame.Row(v) + 3 * u;
+        const int darkest = std::min({p[0], p[1], p[2]});
+        disc.minimumInner = std::min(disc.minimumInner, darkest);
+        disc.maximumInner = std::max(disc.maximumInner, int(std::max({p[0], p[1], p[2]})));
+      }
+    }
+  }
+  return disc;
+}
+
+// On the axis, near a corner (strong distortion), close and far, in PAL and HD: the marker
+// covers the pixels inside its tangent cone, up to its antialiased rim, and glows bright and
+// nearly uniform.
+TEST(LaparoscopeRenderer, MarkerAppearsWhereItProjects) {
+  const std::vector<Eigen::Vector3d> centres = {
+      {0.0, 0.0, 60.0}, {-45.0, 32.0, 80.0}, {50.0, -30.0, 150.0}, {12.0, 8.0, 200.0}};
+  for (const CameraModel& camera :
+       {CameraModel::DefaultLaparoscope(), CameraModel::DefaultLaparoscope().Scaled(1920, 1080)}) {
+    const LaparoscopeRenderer renderer(camera, 3);
+    for (const Eigen::Vector3d& centre : centres) {
+      LaparoscopeScene scene;
+      scene.marker = MarkerSphere{centre};
+      Rgb8Image frame;
+      const LaparoscopeFrameInfo info = renderer.Render(scene, frame);
+      const MarkerDisc disc = AnalyticDisc(frame, camera, *scene.marker);
+      ASSERT_GT(disc.inside, 100) << centre.transpose();
+      // Counting pixels at ≥ 50 % coverage against centres inside the outline differs only
+      // along the rim, by well under its length in pixels.
+      const double rim_px = 2.0 * std::sqrt(M_PI * disc.inside);
+      EXPECT_LT(std::abs(info.markerPixels - disc.inside), 0.25 * rim_px)
+          << camera.width_px() << " " << centre.transpose() << ": " << info.markerPixels << " vs "
+          << disc.inside;
+      EXPECT_EQ(info.tipPixels + info.distractorPixels, 0);
+      EXPECT_GE(disc.minimumInner, 200) << centre.transpose();
+      EXPECT_LT(disc.maximumInner - disc.minimumInner, 40) << centre.transpose();
+    }
+  }
+}
+
+// The tip passing in front of the marker hides part of it and keeps all of its own pixels; the
+// marker in front of the tip hides part of the tip.
+TEST(LaparoscopeRenderer, MarkerAndTipOccludeEachOther) {
+  const LaparoscopeRenderer renderer(CameraModel::DefaultLaparoscope(), 3);
+  Rgb8Image frame;
+  const LaparoscopeFrameInfo tipAlone = renderer.Render(TipOnly(), frame);
+  const Eigen::Vector3d onAxis =
+      testing::SampleTip().base_mm + 85.0 * testing::SampleTip().direction;
+  const Eigen::Vector3d aside = onAxis + Eigen::Vector3d(0.0, -7.0, 0.0);
+  LaparoscopeScene markerOnly;
+  markerOnly.marker = MarkerSphere{aside + Eigen::Vector3d(0.0, 0.0, 15.0)};
+  const LaparoscopeFrameInfo markerAlone = renderer.Render(markerOnly, frame);
+  LaparoscopeScene behind = TipOnly();
+  behind.marker = markerOnly.marker;
+  const LaparoscopeFrameInfo hidden = renderer.Render(behind, frame);
+  EXPECT_EQ(hidden.tipPixels, tipAlone.tipPixels);
+  EXPECT_LT(hidden.markerPixels, markerAlone.markerPixels - 100);
+  EXPECT_GT(hidden.markerPixels, 100);
+  LaparoscopeScene inFront = TipOnly();
+  inFront.marker = MarkerSphere{aside - Eigen::Vector3d(0.0, 0.0, 15.0)};
+  markerOnly.marker = inFront.marker;
+  const LaparoscopeFrameInfo frontAlone = renderer.Render(markerOnly, frame);
+  const LaparoscopeFrameInfo hiding = renderer.Render(inFront, frame);
+  EXPECT_EQ(hiding.markerPixels, frontAlone.markerPixels);
+  EXPECT_LT(hiding.tipPixels, tipAlone.tipPixels - 100);
+}
+
 TEST(LaparoscopeRenderer, TipOutOfViewLeavesTheTissueAlone) {
   const LaparoscopeRenderer renderer(CameraModel::DefaultLaparoscope(), 3);
   ToolCylinder behind = testing::SampleTip();

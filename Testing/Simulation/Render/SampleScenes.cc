@@ -22,10 +22,13 @@ ToolCylinder SamplePencil() {
   return pencil;
 }
 
+MarkerSphere SampleMarker() { return MarkerSphere{Eigen::Vector3d(20.0, -10.0, 88.0)}; }
+
 LaparoscopeScene SampleLaparoscopeScene() {
   LaparoscopeScene scene;
   scene.tip = SampleTip();
   scene.distractor = SamplePencil();
+  scene.marker = SampleMarker();
   return scene;
 }
 

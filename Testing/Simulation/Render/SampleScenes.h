@@ -13,6 +13,11 @@ ToolCylinder SampleTip();
 // A pencil from the top left, behind the tip where they cross (paper figure 2).
 ToolCylinder SamplePencil();
 
+// The tip body's reference marker 17 mm beside the tip, ~90 mm from the lens, clear of both
+// tools' outlines.
+MarkerSphere SampleMarker();
+
+// The tip, the pencil and the marker.
 LaparoscopeScene SampleLaparoscopeScene();
 
 // A water tank in the Phantom frame, which at the identity pose is the Image frame of a
