@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 emtrust_add_library(emtrust_report
   SOURCES
     DistrustPlot.cc
+    OverlayErrors.cc
     RecordingEvaluation.cc
     ReportFolder.cc
     ResultLog.cc
@@ -13,7 +14,7 @@ emtrust_add_library(emtrust_report
     RunEvaluation.cc
     TrustStatus.cc
     TruthTrack.cc
-  DEPENDS emtrust_pipeline emtrust_tracking emtrust_sequence emtrust_igtl
+  DEPENDS emtrust_pipeline emtrust_tracking emtrust_vision emtrust_sequence emtrust_igtl
           nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS ${OpenCV_LIBS})
 target_include_directories(emtrust_report SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
