@@ -11,9 +11,11 @@ emtrust_add_library(emtrust_vision
 target_compile_options(emtrust_vision PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 
 # The vision-based correction of the tip (paper eq. 5–9): OpenCV's Canny and Hough inside a
-# region of interest around the EM-predicted tip; the edge selection itself is plain Eigen.
+# region of interest around the EM-predicted tip; the edge selection itself is plain Eigen. The
+# marker segmentation of the overlay evaluation (Table 3) shares its OpenCV.
 emtrust_add_library(emtrust_vision_correction
   SOURCES
+    MarkerSegmenter.cc
     TipEdgeSelection.cc
     TipSegmenter.cc
     VisionCorrection.cc

@@ -46,3 +46,12 @@ emtrust_add_test(emtrust_camera_calibration_test
     BoardRenderer.cc
     CameraCalibrationTest.cc
   DEPENDS emtrust_camera_calibration emtrust_world)
+
+# The reference marker's segmentation (Table 3) on the simulator's rendered frames and on
+# synthetic noisy discs; writes the frames it checks when EMTRUST_MARKER_PNG_DIR is set.
+emtrust_add_test(emtrust_marker_segmenter_test
+  SOURCES
+    MarkerSegmenterTest.cc
+    ../Support/AllocationCounter.cc
+  DEPENDS emtrust_vision_correction emtrust_live ${OpenCV_LIBS} opencv_imgcodecs)
+target_include_directories(emtrust_marker_segmenter_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
