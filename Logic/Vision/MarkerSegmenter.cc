@@ -115,6 +115,76 @@ OutlineFit FitCone(const CameraModel& camera, double focal_px,
   return fit;
 }
 
+// Otsu's threshold of the search square, but no lower than the markers' brightness: without a
+// marker, Otsu's would split the tissue. The mask holds the pixels above it.
+double ThresholdSquare(const cv::Mat& grey, cv::Mat& mask, double minimumBrightness) {
+  const double otsu = cv::threshold(grey, mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  if (otsu >= minimumBrightness) return otsu;
+  cv::threshold(grey, mask, minimumBrightness, 255, cv::THRESH_BINARY);
+  return minimumBrightness;
+}
+
+// What one search looks at, for judging its blobs.
+struct Search {
+  const CameraModel& camera;
+  double focal_px;
+  const SearchSquare& square;
+  cv::Size frame;
+  const cv::Mat& grey;    // the square's
+  const cv::Mat& labels;  // the square's
+  double threshold;
+  PixelPoint predicted;
+  double expectedRadius_px;
+  const MarkerSearchOptions& options;
+};
+
+// A blob near the prediction with a marker's area; `round` when its outline is the whole disc.
+struct Blob {
+  bool candidate = false;
+  bool round = false;
+  double distance_px = 0.0;  // of its centroid from the prediction, distorted pixels
+  int area_px = 0;
+  OutlineFit fit;
+};
+
+Blob JudgeBlob(const Search& search, const int* stats, const double* centroid, int label,
+               std::vector<Eigen::Vector3d>* rays) {
+  const cv::Rect box = search.square.box;
+  const cv::Rect component(stats[cv::CC_STAT_LEFT], stats[cv::CC_STAT_TOP],
+                           stats[cv::CC_STAT_WIDTH], stats[cv::CC_STAT_HEIGHT]);
+  Blob blob;
+  blob.area_px = stats[cv::CC_STAT_AREA];
+  const double expectedArea_px = M_PI * std::pow(search.expectedRadius_px * search.square.scale, 2);
+  if (blob.area_px < expectedArea_px / search.options.areaFactor ||
+      blob.area_px > expectedArea_px * search.options.areaFactor) {
+    return blob;
+  }
+  const bool touchesBox = component.x == 0 || component.y == 0 || component.br().x == box.width ||
+                          component.br().y == box.height;
+  const bool touchesFrame = box.x + component.x == 0 || box.y + component.y == 0 ||
+                            box.x + component.br().x == search.frame.width ||
+                            box.y + component.br().y == search.frame.height;
+  if (touchesBox && !touchesFrame) return blob;  // part of something larger than the search
+  blob.distance_px = std::hypot(box.x + centroid[0] - search.square.centre.x_px,
+                                box.y + centroid[1] - search.square.centre.y_px);
+  const double reach_px =
+      (search.options.searchRadius_px + search.expectedRadius_px) * search.square.scale;
+  blob.candidate = blob.distance_px <= reach_px;
+  if (!blob.candidate || touchesFrame) return blob;  // cut by the image border: not round
+  CollectOutline(search.camera, search.grey, search.labels, box, component, label, search.threshold,
+                 rays);
+  blob.fit = FitCone(search.camera, search.focal_px, *rays);
+  const OutlineFit& fit = blob.fit;
+  const double radiusFactor = search.options.radiusFactor;
+  blob.round =
+      fit.ok && fit.residual_px <= search.options.maximumOutlineResidual_px &&
+      fit.radius_px <= search.expectedRadius_px * radiusFactor &&
+      fit.radius_px >= search.expectedRadius_px / radiusFactor &&
+      std::hypot(fit.centre.x_px - search.predicted.x_px,
+                 fit.centre.y_px - search.predicted.y_px) <= search.options.searchRadius_px;
+  return blob;
+}
+
 }  // namespace
 
 double MarkerRadius_px(const CameraModel& camera, const Eigen::Vector3d& centre_mm,
@@ -174,57 +244,36 @@ const MarkerDetection& MarkerSegmenter::Find(const Rgb8Image& frame, const Pixel
     result_.status = MarkerStatus::kOutOfView;
     return result_;
   }
-  const cv::Rect& box = square.box;
-  DarkestChannel(frame, box);
-  const cv::Mat grey = grey_(box);
-  cv::Mat mask = mask_(box);
-  cv::Mat labels = labels_(box);
-  double threshold = cv::threshold(grey, mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  if (threshold < options.minimumBrightness) {
-    threshold = options.minimumBrightness;
-    cv::threshold(grey, mask, threshold, 255, cv::THRESH_BINARY);
-  }
+  DarkestChannel(frame, square.box);
+  const cv::Mat grey = grey_(square.box);
+  cv::Mat mask = mask_(square.box);
+  cv::Mat labels = labels_(square.box);
+  const double threshold = ThresholdSquare(grey, mask, options.minimumBrightness);
   const int count = cv::connectedComponentsWithStats(mask, labels, stats_, centroids_, 8, CV_32S);
-  const double expectedArea_px = M_PI * std::pow(expectedRadius_px * square.scale, 2);
-  const double reach_px = (options.searchRadius_px + expectedRadius_px) * square.scale;
+  const Search search{camera_,
+                      focal_px_,
+                      square,
+                      cv::Size(frame.width, frame.height),
+                      grey,
+                      labels,
+                      threshold,
+                      predicted,
+                      expectedRadius_px,
+                      options};
+  // The nearest round blob is the marker; failing any, the nearest other candidate says why.
   double foundDistance_px = kInfinity, partialDistance_px = kInfinity;
   for (int k = 1; k < count; ++k) {
-    const int* stat = stats_.ptr<int>(k);
-    const cv::Rect component(stat[cv::CC_STAT_LEFT], stat[cv::CC_STAT_TOP], stat[cv::CC_STAT_WIDTH],
-                             stat[cv::CC_STAT_HEIGHT]);
-    const int area_px = stat[cv::CC_STAT_AREA];
-    if (area_px < expectedArea_px / options.areaFactor ||
-        area_px > expectedArea_px * options.areaFactor) {
-      continue;
-    }
-    const bool touchesBox = component.x == 0 || component.y == 0 || component.br().x == box.width ||
-                            component.br().y == box.height;
-    const bool touchesFrame = box.x + component.x == 0 || box.y + component.y == 0 ||
-                              box.x + component.br().x == frame.width ||
-                              box.y + component.br().y == frame.height;
-    if (touchesBox && !touchesFrame) continue;  // part of something larger than the search
-    const double* centroid = centroids_.ptr<double>(k);
-    const double distance_px = std::hypot(box.x + centroid[0] - square.centre.x_px,
-                                          box.y + centroid[1] - square.centre.y_px);
-    if (distance_px > reach_px) continue;
-    OutlineFit fit;
-    if (!touchesFrame) {
-      CollectOutline(camera_, grey, labels, box, component, k, threshold, &rays_);
-      fit = FitCone(camera_, focal_px_, rays_);
-    }
-    const bool round = fit.ok && fit.residual_px <= options.maximumOutlineResidual_px &&
-                       fit.radius_px <= expectedRadius_px * options.radiusFactor &&
-                       fit.radius_px >= expectedRadius_px / options.radiusFactor &&
-                       std::hypot(fit.centre.x_px - predicted.x_px,
-                                  fit.centre.y_px - predicted.y_px) <= options.searchRadius_px;
-    // The nearest round blob is the marker; failing any, the nearest other one says why.
-    if (round ? distance_px >= foundDistance_px
-              : foundDistance_px < kInfinity || distance_px >= partialDistance_px) {
-      continue;
-    }
-    (round ? foundDistance_px : partialDistance_px) = distance_px;
-    result_ = MarkerDetection{round ? MarkerStatus::kFound : MarkerStatus::kPartial, fit.centre,
-                              fit.radius_px, fit.residual_px, area_px, fit.points};
+    const Blob blob = JudgeBlob(search, stats_.ptr<int>(k), centroids_.ptr<double>(k), k, &rays_);
+    if (!blob.candidate) continue;
+    double& nearest_px = blob.round ? foundDistance_px : partialDistance_px;
+    if (blob.distance_px >= nearest_px || (!blob.round && foundDistance_px < kInfinity)) continue;
+    nearest_px = blob.distance_px;
+    result_ = MarkerDetection{blob.round ? MarkerStatus::kFound : MarkerStatus::kPartial,
+                              blob.fit.centre,
+                              blob.fit.radius_px,
+                              blob.fit.residual_px,
+                              blob.area_px,
+                              blob.fit.points};
   }
   return result_;
 }

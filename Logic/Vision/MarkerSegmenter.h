@@ -65,8 +65,8 @@ struct MarkerDetection {
 // (6 px for the 11.5 mm sphere 5 cm away, 30° off the axis), and the lens distorts it further.
 //
 // Buffers have the frame's size and are allocated at construction; a stream of frames allocates
-// nothing of ours once the longest outline has been seen (cv::threshold and cv::
-// connectedComponentsWithStats still allocate inside, a few times a frame).
+// nothing of ours once the longest outline has been seen (cv::connectedComponentsWithStats
+// still allocates inside: 18 times a call with Debian's OpenCV 4.6).
 class MarkerSegmenter {
  public:
   explicit MarkerSegmenter(const CameraModel& camera);

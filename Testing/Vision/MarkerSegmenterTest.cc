@@ -229,6 +229,7 @@ TEST(MarkerSegmenter, FindsNoisySyntheticDiscs) {
        {CameraModel(720, 576, 515.0, 515.0, 362.0, 285.0), CameraModel::DefaultLaparoscope()}) {
     MarkerSegmenter segmenter(camera);
     Rgb8Image frame;
+    double worst_px = 0.0;
     for (const Eigen::Vector3d& centre : centres) {
       SyntheticDisc(camera, centre, 8.0, random, &frame);
       const PixelPoint truth = Projection(camera, centre);
@@ -238,7 +239,9 @@ TEST(MarkerSegmenter, FindsNoisySyntheticDiscs) {
       EXPECT_LE(Distance_px(found.centre, truth), 0.15)
           << centre.transpose() << " distortion " << camera.distortion().k1;
       EXPECT_LE(found.outlineResidual_px, 0.3);
+      worst_px = std::max(worst_px, Distance_px(found.centre, truth));
     }
+    std::cout << "k1 " << camera.distortion().k1 << ": worst " << worst_px << " px\n";
   }
 }
 
