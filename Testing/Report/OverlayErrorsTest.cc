@@ -117,8 +117,8 @@ TEST(OverlayErrors, SegmentedMarkerIsTheReference) {
   EXPECT_NEAR(errors.error_mm[1], 0.0, kExact);
 }
 
-// The paper's window of 5–20 cm (within a micrometre of either end); behind the camera and outside the image
-// (through the lens model) do not count either.
+// The paper's window of 5–20 cm (within a micrometre of either end); behind the camera and outside
+// the image (through the lens model) do not count either.
 TEST(OverlayErrors, FramesOutsideTheWindowAreRejected) {
   const CameraModel camera = CameraModel::DefaultLaparoscope();
   const struct {
