@@ -15,6 +15,8 @@
 #include "IO/Config/CalibrationFile.h"
 #include "Progress.h"
 #include "RecordingInput.h"
+#include "Report/DetectionJson.h"
+#include "Report/HtmlReport.h"
 #include "Report/RecordingEvaluation.h"
 #include "Report/RocJson.h"
 #include "Report/RocPlot.h"
@@ -53,8 +55,8 @@ EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettin
   return pool;
 }
 
-void AddDetectionRows(CsvWriter& csv, const char* at, double threshold, const DetectionTable& table,
-                      nlohmann::json* json) {
+void AddDetectionRows(CsvWriter& csv, const char* at, double threshold,
+                      const DetectionTable& table) {
   std::vector<DetectionRow> rows = table.rows();
   rows.push_back(table.Overall());
   for (const DetectionRow& row : rows) {
@@ -67,14 +69,6 @@ void AddDetectionRows(CsvWriter& csv, const char* at, double threshold, const De
         .Number(row.error.rms())
         .Number(row.correctedError.rms());
     csv.EndRow();
-    (*json)[row.distortion] = {{"Samples", c.total()},
-                               {"TruePositive", c.Share(c.truePositive)},
-                               {"FalsePositive", c.Share(c.falsePositive)},
-                               {"TrueNegative", c.Share(c.trueNegative)},
-                               {"FalseNegative", c.Share(c.falseNegative)},
-                               {"Correct", c.Share(c.truePositive + c.trueNegative)},
-                               {"TipErrorRms_mm", row.error.rms()},
-                               {"TipRedundErrorRms_mm", row.correctedError.rms()}};
   }
 }
 
@@ -87,13 +81,16 @@ nlohmann::json WriteDetection(const EvaluateArguments& arguments, const Evaluati
   nlohmann::json json;
   json["ErrorLimit_mm"] = arguments.errorLimit_mm;
   json["Unknown"] = pool.unknown();
-  AddDetectionRows(csv, "calibrated", calibrated,
-                   DetectionAt(pool.samples(), calibrated, arguments.errorLimit_mm),
-                   &json["Calibrated"]);
+  const DetectionTable atCalibrated =
+      DetectionAt(pool.samples(), calibrated, arguments.errorLimit_mm);
+  AddDetectionRows(csv, "calibrated", calibrated, atCalibrated);
+  json["Calibrated"] = DetectionJson(atCalibrated);
   if (arguments.threshold) {
-    AddDetectionRows(csv, "given", *arguments.threshold,
-                     DetectionAt(pool.samples(), *arguments.threshold, arguments.errorLimit_mm),
-                     &json["Given"]);
+    const DetectionTable atGiven =
+        DetectionAt(pool.samples(), *arguments.threshold, arguments.errorLimit_mm);
+    AddDetectionRows(csv, "given", *arguments.threshold, atGiven);
+    json["GivenThreshold"] = *arguments.threshold;
+    json["Given"] = DetectionJson(atGiven);
   }
   csv.Close();
   return json;
@@ -119,6 +116,22 @@ nlohmann::json WriteRoc(const std::vector<RocSummary>& rocs, const std::filesyst
   curves.Close();
   WriteRocPlot(rocs, (folder / "roc.png").string());
   return RocJson(rocs);
+}
+
+// DIR/report.html: the summary with its plots, in one page. Returns its path.
+std::string WritePage(const nlohmann::json& summary, const std::filesystem::path& folder) {
+  HtmlReportInput page;
+  page.title = "EMTrust evaluation";
+  page.date = CurrentUtcTime();
+  page.summary = summary;
+  page.figures.push_back({"ROC curves of the distrust (the paper's Figure 6)",
+                          (folder / "roc.png").string(),
+                          "True over false positive rate for each criterion; J_max marked with its "
+                          "threshold. A curve higher and further left detects better.",
+                          FigurePlace::kRoc});
+  const std::string path = (folder / "report.html").string();
+  WriteHtmlReport(path, page);
+  return path;
 }
 
 // Table 2 on standard error, in the paper's layout.
@@ -147,6 +160,7 @@ void RunEvaluate(const EvaluateArguments& arguments) {
   std::filesystem::create_directories(folder);
   const std::vector<RocSummary> rocs = RocOf(pool.samples(), arguments.criteria_mm);
   nlohmann::json summary;
+  summary["Recordings"] = arguments.recordings;
   summary["Samples"] = pool.samples().size();
   summary["DistrustThreshold"] = settings.threshold;
   summary["Detection"] = WriteDetection(arguments, pool, settings.threshold, folder);
@@ -155,11 +169,12 @@ void RunEvaluate(const EvaluateArguments& arguments) {
   if (!file || std::fputs((summary.dump(2) + "\n").c_str(), file) < 0 || std::fclose(file) != 0) {
     throw InputError((folder / "summary.json").string(), "", "a file that can be written", "");
   }
+  const std::string page = WritePage(summary, folder);
   PrintRoc(rocs);
   Warn("evaluate", std::to_string(pool.samples().size()) + " samples of " +
                        std::to_string(arguments.recordings.size()) + " recording(s), " +
                        std::to_string(pool.unknown()) + " UNKNOWN left out; wrote " +
-                       arguments.output);
+                       arguments.output + ", its front page " + page);
   if (arguments.json) std::printf("%s\n", summary.dump().c_str());
 }
 
@@ -171,8 +186,9 @@ void AddEvaluateCommand(CLI::App& app) {
       "evaluate",
       "The paper's detection table (Table 1) and ROC key figures and curves (Table 2, "
       "Figure 6) for recordings with ground truth (the simulator's TipTrueToTracker), each "
-      "evaluated as `emtrust detect` does, all pooled. Writes DIR/detection.csv, roc.csv, "
-      "roc-curves.csv, roc.png and summary.json.");
+      "evaluated as `emtrust detect` does, all pooled. Writes DIR/report.html (the front page: "
+      "the tables beside the paper's, the plots, how to choose a threshold), detection.csv, "
+      "roc.csv, roc-curves.csv, roc.png and summary.json.");
   evaluate->add_option("RECORDING", arguments->recordings, "PLUS sequence files")
       ->required()
       ->check(CLI::ExistingFile);
