@@ -58,6 +58,8 @@ table.data tr.group td { text-align: left; font-weight: 600; background: #f5f6f7
 .note { color: #57606a; font-style: italic; }
 figure { margin: 16px 0; }
 figure img { max-width: 100%; width: 800px; border: 1px solid #d0d7de; }
+.gallery { display: flex; flex-wrap: wrap; gap: 0 16px; }
+.gallery figure { width: 560px; }
 figcaption { color: #57606a; font-size: 12.5px; margin-top: 4px; }
 footer { margin-top: 40px; color: #57606a; font-size: 12px; border-top: 1px solid #d0d7de;
          padding-top: 8px; }
@@ -179,7 +181,8 @@ std::string Body(const HtmlReportInput& input, const SummaryView& s) {
   html += Section("Table 3 — Overlay errors", OverlayTables(s), overlayAbsent) +
           Figures(input, FigurePlace::kOverlay);
   const std::string more = Figures(input, FigurePlace::kEnd);
-  return more.empty() ? html : html + "<h2>Figures</h2>\n" + more;
+  return more.empty() ? html
+                      : html + "<h2>Figures</h2>\n<div class=\"gallery\">" + more + "</div>\n";
 }
 
 }  // namespace

@@ -10,8 +10,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "Report/DetectionJson.h"
+#include "Report/HtmlReport.h"
 #include "Report/RocJson.h"
 #include "Report/RocPlot.h"
+#include "Report/ThresholdSentence.h"
 
 namespace emtrust {
 namespace {
@@ -106,10 +109,9 @@ std::string RocTable(const std::vector<RocSummary>& rocs) {
   }
   for (const RocSummary& r : rocs) {
     if (r.criterion_mm != 5.0 || r.curve.empty()) continue;
-    md << "\nAt a threshold of " << Cell(r.threshold, "%.2f") << " the distrust catches "
-       << Cell(100 * r.truePositiveRate, "%.0f")
-       << " % of the tip errors of 5 mm or more and raises "
-       << Cell(100 * (1 - r.specificity), "%.0f") << " % false alarms among the rest.\n";
+    md << "\n"
+       << ThresholdSentence(r.threshold, r.truePositiveRate, 1.0 - r.specificity, r.criterion_mm)
+       << "\n";
   }
   return md.str();
 }
@@ -172,10 +174,69 @@ nlohmann::json Json(const RunEvaluation& evaluation, const DistrustPlotLimits& l
   return json;
 }
 
+// The run's numbers in the layout of `emtrust evaluate`'s summary.json, for the page.
+nlohmann::json PageSummary(const RunEvaluation& evaluation, const DistrustPlotLimits& limits,
+                           const std::vector<RocSummary>& rocs) {
+  nlohmann::json summary;
+  summary["DistrustThreshold"] = limits.threshold;
+  if (evaluation.table.rows().empty()) return summary;
+  summary["Samples"] = evaluation.table.Overall().counts.total();
+  summary["Detection"] = {{"ErrorLimit_mm", limits.errorLimit_mm},
+                          {"Unknown", evaluation.statusCounts[int(TrustState::kUnknown)]},
+                          {"Calibrated", DetectionJson(evaluation.table)}};
+  summary["ROC"] = RocJson(rocs);
+  return summary;
+}
+
+void WritePage(const std::filesystem::path& dir, const ResultLog& log,
+               const RunEvaluation& evaluation, const DistrustPlotLimits& limits,
+               const std::vector<RocSummary>& rocs, const std::string& source) {
+  HtmlReportInput page;
+  page.title = "EMTrust run report";
+  page.date = CurrentUtcTime();
+  page.summary = PageSummary(evaluation, limits, rocs);
+  if (!source.empty()) page.facts.emplace_back("Source", source);
+  std::string states;
+  for (const TrustState state : kStates) {
+    states += (states.empty() ? "" : ", ") + std::string(ToString(state)) + " " +
+              std::to_string(evaluation.statusCounts[int(state)]);
+  }
+  page.facts.emplace_back("Status messages", states);
+  if (evaluation.visionAfter.count > 0) {
+    page.facts.emplace_back("Vision-based correction",
+                            std::to_string(evaluation.visionAfter.count) + " frames; tip RMS " +
+                                Millimetres(evaluation.visionBefore) + " mm before, " +
+                                Millimetres(evaluation.visionAfter) + " mm after");
+  }
+  page.figures.push_back({"Distrust over time", (dir / "distrust.png").string(),
+                          "Distrust with its threshold, the true tip error with the error limit "
+                          "when the truth is known, and the state of each status under the plot.",
+                          FigurePlace::kDetection});
+  if (!evaluation.table.rows().empty()) {
+    page.figures.push_back({"ROC curves of the distrust (the paper's Figure 6)",
+                            (dir / "roc.png").string(),
+                            "True over false positive rate for each criterion; J_max marked "
+                            "with its threshold.",
+                            FigurePlace::kRoc});
+  }
+  for (const TrustState state : kStates) {
+    if (!log.snapshot(state)) continue;
+    const std::string name = "overlay-" + Lower(ToString(state)) + ".png";
+    page.figures.push_back({"Overlay, " + std::string(ToString(state)), (dir / name).string(),
+                            "The last laparoscope overlay `emtrust run` published in this state.",
+                            FigurePlace::kEnd});
+  }
+  page.overlayAbsentReason =
+      "A live run has no optical tip body to measure overlay errors against: `emtrust evaluate` "
+      "gives Table 3 for a recording with video and ground truth.";
+  WriteHtmlReport((dir / "report.html").string(), page);
+}
+
 }  // namespace
 
 std::string WriteReportFolder(const std::string& folder, const ResultLog& log,
-                              const RunEvaluation& evaluation, const DistrustPlotLimits& limits) {
+                              const RunEvaluation& evaluation, const DistrustPlotLimits& limits,
+                              const std::string& source) {
   const std::filesystem::path dir(folder);
   std::filesystem::create_directories(dir);
   WriteSnapshots(dir, log);
@@ -189,6 +250,7 @@ std::string WriteReportFolder(const std::string& folder, const ResultLog& log,
   const std::string summary = Summary(evaluation, limits, rocs);
   WriteText(dir / "summary.md", summary);
   WriteText(dir / "summary.json", Json(evaluation, limits, rocs).dump(2) + "\n");
+  WritePage(dir, log, evaluation, limits, rocs, source);
   return summary;
 }
 

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "Commands.h"
@@ -89,11 +90,15 @@ void Report(const ReportArguments& arguments) {
   }
   const RunEvaluation evaluation =
       EvaluateRun(log.rows(), truth ? &*truth : nullptr, arguments.errorLimit_mm);
-  const std::string summary =
-      WriteReportFolder(arguments.output, log, evaluation,
-                        DistrustPlotLimits{settings.distrust.threshold, arguments.errorLimit_mm});
+  const std::string source = "live run of `emtrust run` at " + arguments.connect +
+                             (truth ? ", judged against " + arguments.truth : ", no ground truth");
+  const std::string summary = WriteReportFolder(
+      arguments.output, log, evaluation,
+      DistrustPlotLimits{settings.distrust.threshold, arguments.errorLimit_mm}, source);
   std::fputs(summary.c_str(), stdout);
-  std::fprintf(stderr, "emtrust report: written to %s\n", arguments.output.c_str());
+  std::fprintf(stderr, "emtrust report: written to %s; its front page: %s\n",
+               arguments.output.c_str(),
+               (std::filesystem::path(arguments.output) / "report.html").string().c_str());
 }
 
 }  // namespace
@@ -104,8 +109,9 @@ void AddReportCommand(CLI::App& app) {
       "report",
       "Connects to `emtrust run` as a downstream OpenIGTLink client, keeps the EMTrustStatus, "
       "tip transforms and Overlay images it publishes, and when the time is up (or on Ctrl-C) "
-      "writes a report folder: an overlay snapshot per state, a plot of distrust over time, "
-      "results.csv and a summary; with the simulator's --truth, the paper's Table 1.");
+      "writes a report folder: report.html (its front page, one self-contained file), an overlay "
+      "snapshot per state, a plot of distrust over time, results.csv and a summary; with the "
+      "simulator's --truth, the paper's Tables 1 and 2 and roc.png.");
   report->add_option("--connect", arguments->connect, "The bridge's server, HOST:PORT")->required();
   report
       ->add_option("--calibration", arguments->calibration,

@@ -1,6 +1,7 @@
-# The report of a bridge run (Logic/Report).
+# The report of a bridge run and the report page (Logic/Report).
 emtrust_add_test(emtrust_report_test
   SOURCES
+    HtmlReportTest.cc
     ReportTest.cc
   DEPENDS emtrust_report ${OpenCV_LIBS})
 target_include_directories(emtrust_report_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

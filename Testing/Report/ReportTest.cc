@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "Core/Geometry/InputError.h"
@@ -239,9 +240,15 @@ TEST(ReportFolder, HoldsTheSnapshotsThePlotTheCsvAndTheSummaries) {
   }
   EXPECT_GT(threshold, 1400);
   EXPECT_GT(distrust, 500) << "a line from t = 1.0 s to 1.5 s, half the plot's 1420 px";
-  for (const char* name : {"results.csv", "summary.md", "summary.json"}) {
+  for (const char* name : {"results.csv", "summary.md", "summary.json", "report.html"}) {
     EXPECT_TRUE(std::filesystem::exists(folder / name)) << name;
   }
+  // The front page: the plot and the snapshot embedded, and why there are no tables.
+  std::ifstream page(folder / "report.html");
+  const std::string html{std::istreambuf_iterator<char>(page), std::istreambuf_iterator<char>()};
+  EXPECT_NE(html.find("no detection table"), std::string::npos);
+  EXPECT_NE(html.find("<h3>Distrust over time</h3>"), std::string::npos);
+  EXPECT_NE(html.find("<h3>Overlay, OK</h3>"), std::string::npos);
   std::filesystem::remove_all(folder);
 }
 
