@@ -17,6 +17,7 @@ packages=(
   qtbase5-dev libvtk9-qt-dev             # Widgets/, EMTrustHost (Qt5 widgets, VTK 9 views)
   xvfb xauth libgl1-mesa-dri             # the host's tests: a virtual display, Mesa's software GL
   libvtk9-dev libteem-dev libarchive-dev # Slicer's MRML core (../shared/slicer) for Logic/MRML
+  chromium                               # renders report.html headless in the evaluate test
 )
 
 missing=()

@@ -109,13 +109,17 @@ target_compile_definitions(emtrust_remote_control_cli_test PRIVATE
   EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
 add_dependencies(emtrust_remote_control_cli_test emtrust)
 
-# `emtrust evaluate` on a simulated recording with its truth, against `detect`; its refusals.
+# `emtrust evaluate` on a simulated recording with its truth, against `detect`; its refusals;
+# its report.html rendered by headless Chromium (skipped without one).
+find_program(EMTRUST_CHROMIUM NAMES chromium chromium-browser)
 emtrust_add_test(emtrust_evaluate_cli_test
   SOURCES
     EvaluateCliTest.cc
+    EvaluatePageCliTest.cc
     CommandRun.cc
   DEPENDS emtrust_sequence nlohmann_json::nlohmann_json opencv_imgcodecs)
 target_include_directories(emtrust_evaluate_cli_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(emtrust_evaluate_cli_test PRIVATE
-  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>"
+  EMTRUST_CHROMIUM="${EMTRUST_CHROMIUM}")
 add_dependencies(emtrust_evaluate_cli_test emtrust)

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <regex>
 
 #include "Core/Geometry/InputError.h"
 #include "Report/Base64.h"
@@ -185,11 +184,11 @@ TEST(HtmlReport, EmbedsItsFiguresAndFetchesNothing) {
   // Self-contained: no script, no stylesheet or link, every source a data: URI.
   EXPECT_FALSE(Has(html, "<script") || Has(html, "<link") || Has(html, "href="));
   EXPECT_FALSE(Has(html, "http://") || Has(html, "https://") || Has(html, "url("));
-  const std::regex source("src=\"([^\"]*)\"");
+  // Every source a data: URI (std::regex would overflow its stack on a long one).
   int sources = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), source);
-       it != std::sregex_iterator(); ++it, ++sources) {
-    EXPECT_EQ((*it)[1].str().rfind("data:image/png;base64,", 0), 0u);
+  for (std::size_t at = html.find("src=\""); at != std::string::npos;
+       at = html.find("src=\"", at + 1), ++sources) {
+    EXPECT_EQ(html.compare(at + 5, 22, "data:image/png;base64,"), 0) << html.substr(at, 80);
   }
   EXPECT_EQ(sources, 2);
   std::filesystem::remove(png);
