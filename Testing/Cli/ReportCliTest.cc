@@ -75,6 +75,15 @@ TEST_F(ReportCli, TheChainOnTheSimulatorGivesAReportFolderJudgedAgainstTheTruth)
     EXPECT_EQ(roc["Positives"].get<long>() + roc["Negatives"].get<long>(), samples) << criterion;
   }
   EXPECT_EQ(cv::imread(File("report/roc.png")).cols, 1120);
+  // The front page: its path said, Tables 1 and 2 beside the paper's, the plots and snapshots in.
+  EXPECT_NE(report.Errors().find(File("report/report.html")), std::string::npos) << report.Errors();
+  std::ifstream in(folder_ / "report" / "report.html");
+  const std::string page{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  for (const char* part : {"Table 1 — Detection", "Table 2 — Receiver operating",
+                           "Feuerstein et al. 2008, Table 2", "<h3>Distrust over time</h3>",
+                           "<h3>ROC curves", "<h3>Overlay, OK</h3>", "Choosing a threshold"}) {
+    EXPECT_NE(page.find(part), std::string::npos) << part;
+  }
 
   devices.Kill(SIGTERM);
   const Sequence truth = ReadSequence(File("truth.igs.mha"));
