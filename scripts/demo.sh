@@ -6,9 +6,9 @@
 #      protocol live (static and dynamic field distortion) and recording its ground truth;
 #   3. `emtrust run`: the bridge — distrust, state and tip correction for every EM sample, the
 #      B-scan overlaid on the laparoscope video — serving the results over OpenIGTLink;
-#   4. `emtrust report`: a downstream client, as Slicer would be, writing the report folder:
-#      overlay snapshots per state, the distrust plot with threshold and true tip error, and the
-#      paper's Table 1;
+#   4. `emtrust report`: a downstream client, as Slicer would be, writing the report folder, its
+#      front page report.html: the paper's Tables 1 and 2 beside the paper's own, the ROC and
+#      distrust plots, overlay snapshots per state, and how to choose a threshold;
 #   5. where a display is available, the standalone application EMTrustHost on the simulator with
 #      that calibration (close its window to end).
 # Files stay in $EMTRUST_DEMO_DIR (default ./demo-output); $EMTRUST_DEMO_SECONDS (default 210,
@@ -68,7 +68,8 @@ echo "== 4. Report client on 127.0.0.1:$run_port for $seconds s"
 
 for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
 wait || true
-echo "== Report in $out/report: overlay-*.png, distrust.png, summary.md, results.csv"
+echo "== Report in $out/report: open report.html (one file, works offline); overlay-*.png,"
+echo "   distrust.png, roc.png, summary.md, summary.json, results.csv"
 
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   echo "== 5. EMTrustHost --simulator --scenario paper-protocol (close the window to end)"
