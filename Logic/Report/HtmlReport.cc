@@ -192,9 +192,11 @@ std::string HtmlReport(const HtmlReportInput& input) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
        << Escape(input.title) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
-       << Body(input, s) << "<footer>Written by EMTrust. Reference figures: " << kPaperReference
-       << ", \"New Approaches to Online Estimation of Electromagnetic Tracking Errors for "
-          "Laparoscopic Ultrasonography\", Computer Aided Surgery, 2008, Tables 1–3.</footer>\n"
+       << Body(input, s)
+       << "<footer>Written by EMTrust. The paper's figures: M. Feuerstein, T. Reichl, J. Vogel, "
+          "J. Traub, N. Navab, \"New Approaches to Online Estimation of Electromagnetic "
+          "Tracking Errors for Laparoscopic Ultrasonography\", Computer Aided Surgery, 2008, "
+          "Tables 1–3.</footer>\n"
        << "</body>\n</html>\n";
   return html.str();
 }
