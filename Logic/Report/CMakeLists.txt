@@ -11,6 +11,7 @@ emtrust_add_library(emtrust_report
     HtmlTables.cc
     HtmlText.cc
     OverlayErrors.cc
+    OverlayEvaluation.cc
     RecordingEvaluation.cc
     ReportFolder.cc
     ResultLog.cc
@@ -21,7 +22,8 @@ emtrust_add_library(emtrust_report
     ThresholdSentence.cc
     TrustStatus.cc
     TruthTrack.cc
-  DEPENDS emtrust_pipeline emtrust_tracking emtrust_vision emtrust_sequence emtrust_igtl
+  DEPENDS emtrust_pipeline emtrust_tracking emtrust_vision emtrust_vision_correction emtrust_sequence
+          emtrust_igtl
           nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS ${OpenCV_LIBS})
 target_include_directories(emtrust_report SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -88,7 +88,7 @@ TEST_F(EvaluatePage, IsSelfContained) {
        at = html.find("src=\"", at + 1), ++sources) {
     EXPECT_EQ(html.compare(at + 5, 22, "data:image/png;base64,"), 0) << html.substr(at, 80);
   }
-  EXPECT_EQ(sources, 1) << "roc.png";
+  EXPECT_EQ(sources, 2) << "roc.png and roc-distrusts.png";
   EXPECT_NE(html.find("Table 1"), std::string::npos);
   EXPECT_NE(html.find("the best trade-off for 5 mm"), std::string::npos);
 }

@@ -10,5 +10,6 @@ target_include_directories(emtrust_report_test SYSTEM PRIVATE ${OpenCV_INCLUDE_D
 emtrust_add_test(emtrust_overlay_errors_test
   SOURCES
     OverlayErrorsTest.cc
+    OverlayEvaluationTest.cc
     ../Support/AllocationCounter.cc
   DEPENDS emtrust_report)

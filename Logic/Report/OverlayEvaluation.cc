@@ -1,0 +1,56 @@
+#include "Report/OverlayEvaluation.h"
+
+#include <cmath>
+#include <limits>
+
+namespace emtrust {
+namespace {
+
+enum Estimator { kOptical, kRawEm, kRedundancy, kVision, kEstimators };
+
+}  // namespace
+
+OverlayEvaluation::OverlayEvaluation(const CameraModel& camera, const Rigid3& tipToTipBody,
+                                     double markerDiameter_mm)
+    : camera_(camera),
+      markerInTip_mm_(tipToTipBody.inverse().translation()),
+      markerDiameter_mm_(markerDiameter_mm),
+      segmenter_(camera),
+      table_({"Undistorted", "Distorted"},
+             {"ProjectedOT", "ProjectedEMT", "RedundancyCorrection", "VisionCorrection"}) {
+  frame_.estimatesInTracker_mm.resize(kEstimators);
+}
+
+void OverlayEvaluation::Add(const OverlayFrameInput& input) {
+  frame_.cameraToTracker = input.cameraToTracker;
+  frame_.markerInTracker_mm = input.tipBodyToTracker.translation();
+  frame_.segmentedMarker.reset();
+  const Eigen::Vector3d markerInCamera_mm =
+      input.cameraToTracker.inverse() * frame_.markerInTracker_mm;
+  if (input.image != nullptr && markerInCamera_mm.z() > 0.0) {
+    const NormalisedPoint ray{markerInCamera_mm.x() / markerInCamera_mm.z(),
+                              markerInCamera_mm.y() / markerInCamera_mm.z()};
+    const MarkerDetection& found =
+        segmenter_.Find(*input.image, camera_.UndistortedPixel(ray),
+                        MarkerRadius_px(camera_, markerInCamera_mm, markerDiameter_mm_));
+    if (found.status == MarkerStatus::kFound) frame_.segmentedMarker = found.centre;
+  }
+  std::vector<Eigen::Vector3d>& estimates = frame_.estimatesInTracker_mm;
+  estimates[kOptical] = frame_.markerInTracker_mm;
+  estimates[kRawEm] = input.tipToTracker * markerInTip_mm_;
+  estimates[kRedundancy] = input.tipRedundToTracker * markerInTip_mm_;
+  estimates[kVision] =
+      input.tipVisionToTracker ? *input.tipVisionToTracker * markerInTip_mm_ : estimates[kRawEm];
+  ComputeOverlayErrors(camera_, frame_, {}, &errors_);
+  if (errors_.status != OverlayFrameStatus::kAccepted) {
+    ++rejected_;
+    return;
+  }
+  ++(frame_.segmentedMarker ? segmented_ : projected_);
+  if (input.tipVisionToTracker == nullptr) {
+    errors_.error_mm[kVision] = std::numeric_limits<double>::quiet_NaN();
+  }
+  table_.Add(input.distorted ? 1 : 0, errors_);
+}
+
+}  // namespace emtrust
