@@ -17,3 +17,10 @@ emtrust_add_library(emtrust_pipeline
     UpstreamTiming.cc
   DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence emtrust_calibration emtrust_vision
           emtrust_plusconfig emtrust_igtl)
+
+# The vision-based correction over a recorded video (detect, the evaluation's overlay table):
+# apart, so that the online logic above stays free of OpenCV.
+emtrust_add_library(emtrust_recording_vision
+  SOURCES
+    RecordingVision.cc
+  DEPENDS emtrust_pipeline emtrust_vision_correction)

@@ -1,8 +1,13 @@
 #include "Pipeline/OnlineSettings.h"
 
-#include "IO/Config/CalibrationFile.h"
-
 namespace emtrust {
+
+CameraModel CameraModelOf(const CameraIntrinsics& c) {
+  const LensDistortion distortion{c.distortion[0], c.distortion[1], c.distortion[2],
+                                  c.distortion[3], c.distortion[4]};
+  return CameraModel(c.width_px, c.height_px, c.focalLength_px.x(), c.focalLength_px.y(),
+                     c.principalPoint_px.x(), c.principalPoint_px.y(), distortion);
+}
 
 OnlineSettings ReadOnlineSettings(const PlusConfiguration& configuration,
                                   const std::string& source) {
@@ -21,13 +26,7 @@ OnlineSettings ReadOnlineSettings(const PlusConfiguration& configuration,
   }
   settings.cameraToLapBody = calibration.cameraToLapBody;
   settings.telescopeToLapBody = calibration.telescopeToLapBody;
-  if (calibration.camera) {
-    const CameraIntrinsics& c = *calibration.camera;
-    const LensDistortion distortion{c.distortion[0], c.distortion[1], c.distortion[2],
-                                    c.distortion[3], c.distortion[4]};
-    settings.camera.emplace(c.width_px, c.height_px, c.focalLength_px.x(), c.focalLength_px.y(),
-                            c.principalPoint_px.x(), c.principalPoint_px.y(), distortion);
-  }
+  if (calibration.camera) settings.camera = CameraModelOf(*calibration.camera);
   return settings;
 }
 

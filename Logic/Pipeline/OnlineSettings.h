@@ -5,6 +5,7 @@
 
 #include "Core/Calibration/SingleWallObservation.h"
 #include "Core/Tracking/DistrustMonitor.h"
+#include "IO/Config/CalibrationFile.h"
 #include "IO/Config/PlusConfiguration.h"
 #include "Vision/BScanOverlay.h"
 #include "Vision/CameraModel.h"
@@ -40,6 +41,9 @@ struct OnlineSettings {
   std::string videoImageName = "Video_Video";
   OverlayOptions overlay;
 };
+
+// The camera model of a calibration's intrinsics (OpenCV's model).
+CameraModel CameraModelOf(const CameraIntrinsics& intrinsics);
 
 // Reads the calibration (X, Y and threshold required; ImageToTip, CameraToLapBody, camera
 // optional) and the devices' LocalTimeOffsetSec from `configuration`. Throws InputError naming

@@ -39,4 +39,27 @@ using Gray8Image = Image8<1>;
 // with cv::COLOR_RGB2BGR before cv::imwrite).
 using Rgb8Image = Image8<3>;
 
+// Read-only pixels held elsewhere, laid out as Image8's: an Image8 (implicitly) or a frame of a
+// recording read in place, without a copy. Valid while the pixels' owner keeps them.
+template <int kChannels>
+struct Image8View {
+  static constexpr int channels = kChannels;
+
+  const std::uint8_t* pixels = nullptr;
+  int width = 0;
+  int height = 0;
+  int stride = 0;
+
+  Image8View() = default;
+  Image8View(const std::uint8_t* data, int viewWidth, int viewHeight)
+      : pixels(data), width(viewWidth), height(viewHeight), stride(viewWidth * kChannels) {}
+  Image8View(const Image8<kChannels>& image)  // NOLINT: an image is its own view
+      : pixels(image.pixels.data()),
+        width(image.width),
+        height(image.height),
+        stride(image.stride) {}
+};
+
+using Rgb8View = Image8View<3>;
+
 }  // namespace emtrust

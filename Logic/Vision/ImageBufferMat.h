@@ -21,4 +21,10 @@ const cv::Mat AsMat(const Image8<kChannels>& image) {
                  static_cast<std::size_t>(image.stride));
 }
 
+template <int kChannels>
+const cv::Mat AsMat(const Image8View<kChannels>& view) {
+  return cv::Mat(view.height, view.width, CV_8UC(kChannels), const_cast<std::uint8_t*>(view.pixels),
+                 static_cast<std::size_t>(view.stride));
+}
+
 }  // namespace emtrust

@@ -113,7 +113,7 @@ cv::Rect TipSegmenter::MapStrip(const PixelStrip& strip) {
   return box & cv::Rect(0, 0, camera_.width_px(), camera_.height_px());
 }
 
-void TipSegmenter::Segment(const Rgb8Image& frame, const PixelStrip& strip,
+void TipSegmenter::Segment(const Rgb8View& frame, const PixelStrip& strip,
                            const SegmentationOptions& options,
                            std::vector<ImageSegment>* segments) {
   segments->clear();

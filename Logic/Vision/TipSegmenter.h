@@ -58,7 +58,7 @@ class TipSegmenter {
 
   // Segments of `strip` in undistorted pixels of the whole image. `frame` has the camera's size,
   // bytes red, green, blue. Strip pixels whose source lies outside the frame repeat its border.
-  void Segment(const Rgb8Image& frame, const PixelStrip& strip, const SegmentationOptions& options,
+  void Segment(const Rgb8View& frame, const PixelStrip& strip, const SegmentationOptions& options,
                std::vector<ImageSegment>* segments);
 
   // The grey undistorted strip of the last Segment call and its edges (for figures).

@@ -101,7 +101,7 @@ PixelStrip VisionCorrector::RegionOfInterest(const CameraTipAxis& axis) const {
   return strip;
 }
 
-const VisionCorrectionResult& VisionCorrector::Correct(const Rgb8Image& frame,
+const VisionCorrectionResult& VisionCorrector::Correct(const Rgb8View& frame,
                                                        const Rigid3& cameraToTracker,
                                                        const Rigid3& tipToTracker) {
   // Eq. 7: the EM tip pose in Camera coordinates; eq. 6: b and d there.

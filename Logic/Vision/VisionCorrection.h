@@ -60,7 +60,7 @@ class VisionCorrector {
 
   // `cameraToTracker` = LapBodyToTracker · CameraToLapBody (telescope angle included);
   // `tipToTracker` is the raw EM chain EmBodyToTracker · EmTrackerToEmBody · TipToEmTracker.
-  const VisionCorrectionResult& Correct(const Rgb8Image& frame, const Rigid3& cameraToTracker,
+  const VisionCorrectionResult& Correct(const Rgb8View& frame, const Rigid3& cameraToTracker,
                                         const Rigid3& tipToTracker);
 
   // The segments and the selection of the last frame (for figures and tests).

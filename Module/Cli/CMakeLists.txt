@@ -6,6 +6,7 @@ add_executable(emtrust
   CsvWriter.cc
   DetectCommand.cc
   DetectionOutput.cc
+  DetectVision.cc
   DevicesCommand.cc
   DevicesRemote.cc
   EvaluateCommand.cc
@@ -26,7 +27,7 @@ target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(emtrust PRIVATE emtrust_host emtrust_devices emtrust_remote emtrust_live emtrust_pipeline emtrust_report emtrust_calibration
                                       emtrust_plusconfig emtrust_sequence emtrust_temporal
                                       emtrust_world emtrust_vision emtrust_camera_calibration
-                                      emtrust_vision_correction
+                                      emtrust_vision_correction emtrust_recording_vision
                                       opencv_imgcodecs CLI11::CLI11 nlohmann_json::nlohmann_json
                                       emtrust_warnings)
 # The simulator's device-set file in the source tree, the default of `emtrust simulate --config`.

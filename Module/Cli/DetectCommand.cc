@@ -1,4 +1,5 @@
 // emtrust detect RECORDING --calibration CALIB.xml --output OUT.csv|OUT.igs.mha [--json]
+//                [--video VIDEO.igs.mha] [--no-video]
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "Core/Geometry/InputError.h"
 #include "Core/Tracking/DetectionStatistics.h"
 #include "CsvWriter.h"
+#include "DetectVision.h"
 #include "DetectionOutput.h"
 #include "IO/Config/CalibrationFile.h"
 #include "JsonWriter.h"
@@ -24,6 +26,8 @@ struct DetectArguments {
   bool json = false;
   double errorLimit_mm = 2.0;
   std::string redundancyMethod;  // empty: the calibration file's
+  std::string video;             // empty: REC_Laparoscope.igs.mha beside the recording
+  bool noVideo = false;
 };
 
 // What the summary reports: state counts, and against ground truth when the recording has it.
@@ -37,7 +41,7 @@ struct DetectSummary {
   explicit DetectSummary(double errorLimit_mm) : table(errorLimit_mm) {}
   void Add(const FrameDetection& detection);
   void Print(const DistrustSettings& settings) const;
-  std::string Json(const DistrustSettings& settings) const;
+  std::string Json(const DistrustSettings& settings, const DetectVision& vision) const;
 };
 
 void DetectSummary::Add(const FrameDetection& detection) {
@@ -86,7 +90,8 @@ void DetectSummary::Print(const DistrustSettings& settings) const {
   PrintRow(table.Overall());
 }
 
-std::string DetectSummary::Json(const DistrustSettings& settings) const {
+std::string DetectSummary::Json(const DistrustSettings& settings,
+                                const DetectVision& vision) const {
   JsonObject json;
   json.Integer("Samples", samples)
       .Integer("Ok", ok)
@@ -103,18 +108,23 @@ std::string DetectSummary::Json(const DistrustSettings& settings) const {
         .Number("TrueNegative", c.Share(c.trueNegative))
         .Number("FalseNegative", c.Share(c.falseNegative));
   }
+  vision.AddJson(&json);
   return json.str();
 }
 
 void RunDetect(const DetectArguments& arguments) {
-  DistrustSettings settings = MakeDistrustSettings(
-      ReadCalibration(PlusConfiguration::Load(arguments.calibration)), arguments.calibration);
+  const EMTrustCalibration calibration =
+      ReadCalibration(PlusConfiguration::Load(arguments.calibration));
+  DistrustSettings settings = MakeDistrustSettings(calibration, arguments.calibration);
   if (!arguments.redundancyMethod.empty() &&
       !ParseRedundancyMethod(arguments.redundancyMethod.c_str(), &settings.redundancyMethod)) {
     throw InputError("--redundancy-method", "", "Paper or Rigid", arguments.redundancyMethod);
   }
+  const std::string videoPath =
+      DetectVision::ChooseVideo(arguments.recording, arguments.video, arguments.noVideo);
   const Sequence recording = ReadRecording(arguments.recording, "detect");
   RequireTransforms(recording, arguments.recording, {names::kShaftToEmTracker});
+  const DetectVision vision(videoPath, calibration, recording);
   std::unique_ptr<DetectionOutput> output = OpenDetectionOutput(arguments.output, recording);
 
   DetectSummary summary(arguments.errorLimit_mm);
@@ -124,7 +134,7 @@ void RunDetect(const DetectArguments& arguments) {
   detector.Run(
       recording,
       [&](const FrameDetection& detection) {
-        output->Add(detection);
+        output->Add(detection, vision.CellOf(detection.frameIndex));
         summary.Add(detection);
       },
       [&](const std::string& message) {
@@ -136,8 +146,9 @@ void RunDetect(const DetectArguments& arguments) {
          std::to_string(warnings) + " warnings in all (frames skipped or taken as INVALID)");
   output->Close();
   summary.Print(settings);
+  vision.Print();
   Warn("detect", "wrote " + arguments.output);
-  if (arguments.json) std::printf("%s\n", summary.Json(settings).c_str());
+  if (arguments.json) std::printf("%s\n", summary.Json(settings, vision).c_str());
 }
 
 }  // namespace
@@ -167,6 +178,12 @@ void AddDetectCommand(CLI::App& app) {
       ->capture_default_str();
   detect->add_option("--redundancy-method", arguments->redundancyMethod,
                      "Tip correction: Paper (eq. 3-4) or Rigid; default: the calibration's");
+  detect->add_option("--video", arguments->video,
+                     "Tracked laparoscope video (PLUS .igs.mha) for the vision-based correction "
+                     "(TipVisionToTracker, VisionReason); default: REC_Laparoscope.igs.mha "
+                     "beside RECORDING when present");
+  detect->add_flag("--no-video", arguments->noVideo, "No vision-based correction")
+      ->excludes("--video");
   detect->callback([arguments] { RunDetect(*arguments); });
 }
 

@@ -17,9 +17,10 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
 std::vector<std::string> CsvHeader() {
   std::vector<std::string> header{
       "Timestamp", "Distrust", "DistrustTranslation_mm", "DistrustRotation_deg", "State", "Reason"};
-  for (const char* matrix : {"TipToTracker", "TipRedundToTracker"}) {
+  for (const char* matrix : {"TipToTracker", "TipRedundToTracker", "TipVisionToTracker"}) {
     for (std::string& column : CsvWriter::MatrixColumns(matrix)) header.push_back(column);
   }
+  header.push_back("VisionReason");
   return header;
 }
 
@@ -27,7 +28,7 @@ class CsvOutput : public DetectionOutput {
  public:
   explicit CsvOutput(const std::string& path) : csv_(path, CsvHeader()) {}
 
-  void Add(const FrameDetection& detection) override {
+  void Add(const FrameDetection& detection, const VisionCell* vision) override {
     const SampleResult& sample = detection.sample;
     csv_.Number(sample.time_s);
     if (sample.state == TrustState::kUnknown) {
@@ -43,6 +44,16 @@ class CsvOutput : public DetectionOutput {
     } else {
       csv_.Empty(32);
     }
+    if (vision != nullptr && vision->corrected) {
+      csv_.Matrix(vision->tipVisionToTracker.matrix());
+    } else {
+      csv_.Empty(16);
+    }
+    if (vision != nullptr) {
+      csv_.Text(vision->reason);
+    } else {
+      csv_.Empty();
+    }
     csv_.EndRow();
   }
 
@@ -54,6 +65,12 @@ class CsvOutput : public DetectionOutput {
 
 // Replaces the field or transform when the recording has it already (a file that was annotated
 // before), so that running detect twice does not duplicate names.
+void RemoveField(SequenceFrame& frame, const char* name) {
+  frame.fields.erase(std::remove_if(frame.fields.begin(), frame.fields.end(),
+                                    [&](const SequenceField& f) { return f.name == name; }),
+                     frame.fields.end());
+}
+
 void SetField(SequenceFrame& frame, const char* name, std::string value) {
   for (SequenceField& field : frame.fields) {
     if (field.name == name) {
@@ -78,7 +95,7 @@ class SequenceOutput : public DetectionOutput {
   SequenceOutput(std::string path, const Sequence& recording)
       : path_(std::move(path)), annotated_(recording) {}
 
-  void Add(const FrameDetection& detection) override {
+  void Add(const FrameDetection& detection, const VisionCell* vision) override {
     const SampleResult& sample = detection.sample;
     SequenceFrame& frame = annotated_.frame(detection.frameIndex);
     const bool known = sample.state != TrustState::kUnknown;
@@ -93,13 +110,21 @@ class SequenceOutput : public DetectionOutput {
     if (sample.reason[0] != '\0') {
       SetField(frame, "Reason", sample.reason);
     } else {
-      frame.fields.erase(std::remove_if(frame.fields.begin(), frame.fields.end(),
-                                        [](const SequenceField& f) { return f.name == "Reason"; }),
-                         frame.fields.end());
+      RemoveField(frame, "Reason");
     }
     SetTransform(frame, "ShaftToTracker", sample.shaftToTracker, known);
     SetTransform(frame, "TipToTracker", sample.tipToTracker, known && sample.hasTip);
     SetTransform(frame, "TipRedundToTracker", sample.tipRedundToTracker, known && sample.hasTip);
+    if (vision != nullptr) {
+      SetField(frame, "VisionReason", vision->reason);
+      SetTransform(frame, "TipVisionToTracker", vision->tipVisionToTracker, vision->corrected);
+    } else {
+      RemoveField(frame, "VisionReason");
+      frame.transforms.erase(
+          std::remove_if(frame.transforms.begin(), frame.transforms.end(),
+                         [](const SequenceTransform& t) { return t.name == "TipVisionToTracker"; }),
+          frame.transforms.end());
+    }
   }
 
   void Close() override { WriteSequence(path_, annotated_); }

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "DetectVision.h"
 #include "IO/Sequence/Sequence.h"
 #include "Pipeline/RecordingDetector.h"
 
@@ -12,13 +13,15 @@ namespace emtrust::cli {
 class DetectionOutput {
  public:
   virtual ~DetectionOutput() = default;
-  virtual void Add(const FrameDetection& detection) = 0;
+  // `vision`: the vision-based correction of the video frame nearest to the sample, or null.
+  virtual void Add(const FrameDetection& detection, const VisionCell* vision) = 0;
   virtual void Close() = 0;  // throws InputError naming the file when it cannot be written
 };
 
 // A CSV table for "*.csv", otherwise a copy of `recording` with the results as per-frame fields
-// (Distrust, DistrustTranslation_mm, DistrustRotation_deg, State, Reason) and transforms
-// (ShaftToTracker, TipToTracker, TipRedundToTracker), written in the format the name says.
+// (Distrust, DistrustTranslation_mm, DistrustRotation_deg, State, Reason, and VisionReason where
+// a video frame is the sample's) and transforms (ShaftToTracker, TipToTracker,
+// TipRedundToTracker, TipVisionToTracker likewise), written in the format the name says.
 std::unique_ptr<DetectionOutput> OpenDetectionOutput(const std::string& path,
                                                      const Sequence& recording);
 

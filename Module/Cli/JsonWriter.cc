@@ -34,6 +34,12 @@ void JsonObject::Key(std::string_view key) {
   body_ += JsonQuoted(key) + ": ";
 }
 
+JsonObject& JsonObject::Object(std::string_view key, const JsonObject& value) {
+  Key(key);
+  body_ += value.str();
+  return *this;
+}
+
 JsonObject& JsonObject::Number(std::string_view key, double value) {
   Key(key);
   body_ += JsonNumber(value);

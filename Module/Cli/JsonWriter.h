@@ -16,6 +16,7 @@ class JsonObject {
   JsonObject& Boolean(std::string_view key, bool value);
   // A 4x4 matrix as 16 numbers, row-major.
   JsonObject& Matrix(std::string_view key, const Eigen::Matrix4d& matrix);
+  JsonObject& Object(std::string_view key, const JsonObject& value);
   std::string str() const { return "{" + body_ + "}"; }
 
  private:

@@ -20,4 +20,15 @@ SequenceFormat DetectFormat(std::string_view firstBytes) {
                                                               : SequenceFormat::kMetaImage;
 }
 
+std::string CompanionPath(const std::string& trackingPath, const std::string& suffix) {
+  for (const std::string_view extension : {".igs.mha", ".igs.nrrd", ".mha", ".nrrd"}) {
+    if (trackingPath.size() > extension.size() &&
+        sequence_internal::EndsWith(trackingPath, extension)) {
+      return trackingPath.substr(0, trackingPath.size() - extension.size()) + "_" + suffix +
+             ".igs.mha";
+    }
+  }
+  return trackingPath + "_" + suffix + ".igs.mha";
+}
+
 }  // namespace emtrust

@@ -90,18 +90,6 @@ ScenarioImages ImagesOf(const std::string& scenario) {
   return ScenarioImages{watched || scenario == "ultrasound-calibration", watched};
 }
 
-std::string CompanionPath(const std::string& trackingPath, const std::string& suffix) {
-  for (const char* extension : {".igs.mha", ".igs.nrrd", ".mha", ".nrrd"}) {
-    const std::string ending(extension);
-    if (trackingPath.size() > ending.size() &&
-        trackingPath.compare(trackingPath.size() - ending.size(), ending.size(), ending) == 0) {
-      return trackingPath.substr(0, trackingPath.size() - ending.size()) + "_" + suffix +
-             ".igs.mha";
-    }
-  }
-  return trackingPath + "_" + suffix + ".igs.mha";
-}
-
 std::size_t WriteUltrasoundRecording(const std::string& path, const World& world,
                                      const WorldImaging& imaging, const TrackingRecord& record,
                                      std::uint64_t seed, const RecordingProgress& progress) {

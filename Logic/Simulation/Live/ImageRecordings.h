@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "IO/Sequence/SequenceFormat.h"
 #include "Simulation/Live/WorldImaging.h"
 #include "Simulation/World/TrackingSimulation.h"
 
@@ -18,9 +19,6 @@ struct ScenarioImages {
   bool laparoscope = false;
 };
 ScenarioImages ImagesOf(const std::string& scenario);
-
-// "REC.igs.mha" → "REC_<suffix>.igs.mha" (also for .mha, .igs.nrrd, .nrrd).
-std::string CompanionPath(const std::string& trackingPath, const std::string& suffix);
 
 // Called with (frames written, frames in all) as a recording is written.
 using RecordingProgress = std::function<void(std::size_t, std::size_t)>;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "IO/Sequence/Sequence.h"
+#include "IO/Sequence/SequenceFormat.h"
 
 namespace emtrust {
 namespace {
@@ -88,6 +89,13 @@ TEST(SequenceTest, AssemblingRefusesAPixelBufferOfTheWrongSize) {
   EXPECT_THROW(Sequence(Rgb(2, 2), {}, frames, std::vector<std::uint8_t>(23)),
                std::invalid_argument);
   EXPECT_NO_THROW(Sequence(Rgb(2, 2), {}, frames, std::vector<std::uint8_t>(24)));
+}
+
+TEST(CompanionPath, PutsTheSuffixBeforeTheExtension) {
+  EXPECT_EQ(CompanionPath("a/rec.igs.mha", "Ultrasound"), "a/rec_Ultrasound.igs.mha");
+  EXPECT_EQ(CompanionPath("rec.igs.nrrd", "Laparoscope"), "rec_Laparoscope.igs.mha");
+  EXPECT_EQ(CompanionPath("rec.mha", "Ultrasound"), "rec_Ultrasound.igs.mha");
+  EXPECT_EQ(CompanionPath("rec", "Laparoscope"), "rec_Laparoscope.igs.mha");
 }
 
 }  // namespace

@@ -48,12 +48,6 @@ class ImageRecordings : public ::testing::Test {
   std::unique_ptr<WorldImaging> imaging_;
 };
 
-TEST(CompanionPath, PutsTheSuffixBeforeTheExtension) {
-  EXPECT_EQ(CompanionPath("a/rec.igs.mha", "Ultrasound"), "a/rec_Ultrasound.igs.mha");
-  EXPECT_EQ(CompanionPath("rec.igs.nrrd", "Laparoscope"), "rec_Laparoscope.igs.mha");
-  EXPECT_EQ(CompanionPath("rec.mha", "Ultrasound"), "rec_Ultrasound.igs.mha");
-}
-
 TEST_F(ImageRecordings, FreehandWritesThreeFilesAtTheDevicesRates) {
   Simulate("freehand", 2.0, 5);
   const Sequence tracking = ReadSequence(Path(""));
