@@ -115,15 +115,15 @@ class SequenceOutput : public DetectionOutput {
     SetTransform(frame, "ShaftToTracker", sample.shaftToTracker, known);
     SetTransform(frame, "TipToTracker", sample.tipToTracker, known && sample.hasTip);
     SetTransform(frame, "TipRedundToTracker", sample.tipRedundToTracker, known && sample.hasTip);
+    // Every frame has the transform, as every frame has the others: INVALID where no video
+    // frame corrected the sample.
+    const bool corrected = vision != nullptr && vision->corrected;
+    SetTransform(frame, "TipVisionToTracker",
+                 corrected ? vision->tipVisionToTracker : Rigid3::Identity(), corrected);
     if (vision != nullptr) {
       SetField(frame, "VisionReason", vision->reason);
-      SetTransform(frame, "TipVisionToTracker", vision->tipVisionToTracker, vision->corrected);
     } else {
       RemoveField(frame, "VisionReason");
-      frame.transforms.erase(
-          std::remove_if(frame.transforms.begin(), frame.transforms.end(),
-                         [](const SequenceTransform& t) { return t.name == "TipVisionToTracker"; }),
-          frame.transforms.end());
     }
   }
 

@@ -21,7 +21,8 @@ class DetectionOutput {
 // A CSV table for "*.csv", otherwise a copy of `recording` with the results as per-frame fields
 // (Distrust, DistrustTranslation_mm, DistrustRotation_deg, State, Reason, and VisionReason where
 // a video frame is the sample's) and transforms (ShaftToTracker, TipToTracker,
-// TipRedundToTracker, TipVisionToTracker likewise), written in the format the name says.
+// TipRedundToTracker, TipVisionToTracker: INVALID where not corrected), written in the format
+// the name says.
 std::unique_ptr<DetectionOutput> OpenDetectionOutput(const std::string& path,
                                                      const Sequence& recording);
 

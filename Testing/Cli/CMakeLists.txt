@@ -119,3 +119,14 @@ target_include_directories(emtrust_evaluate_cli_test SYSTEM PRIVATE ${OpenCV_INC
 target_compile_definitions(emtrust_evaluate_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_evaluate_cli_test emtrust)
+
+# `emtrust detect` with the vision-based correction on a simulated recording with video, against
+# the truth and against RecordingVision run in the test; its refusals.
+emtrust_add_test(emtrust_detect_vision_cli_test
+  SOURCES
+    DetectVisionCliTest.cc
+    CommandRun.cc
+  DEPENDS emtrust_recording_vision emtrust_sequence emtrust_plusconfig)
+target_compile_definitions(emtrust_detect_vision_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_detect_vision_cli_test emtrust)

@@ -121,7 +121,10 @@ TEST_F(CliTest, DetectWritesTheContractCsv) {
             0u)
       << header;
   EXPECT_NE(header.find(",TipToTracker_m33,TipRedundToTracker_m00,"), std::string::npos);
-  EXPECT_EQ(header.substr(header.size() - 22), "TipRedundToTracker_m33");
+  // The vision-based correction's columns come last (DetectVisionCliTest fills them).
+  EXPECT_NE(header.find(",TipRedundToTracker_m33,TipVisionToTracker_m00,"), std::string::npos);
+  const std::string last = "TipVisionToTracker_m33,VisionReason";
+  EXPECT_EQ(header.substr(header.size() - last.size()), last);
   int rows = 0, distorted = 0, unknown = 0;
   for (std::string line; std::getline(csv, line);) {
     ++rows;
