@@ -158,7 +158,8 @@ void AddDetectCommand(CLI::App& app) {
   CLI::App* detect = app.add_subcommand(
       "detect",
       "Compute the distrust of every shaft-sensor sample of a recording and correct the tip "
-      "sensor by redundancy. Writes one CSV row per frame with ShaftToEmTracker, or, for an "
+      "sensor by redundancy, and, with a tracked laparoscope video, by vision "
+      "(TipVisionToTracker). Writes one CSV row per frame with ShaftToEmTracker, or, for an "
       ".igs.mha/.igs.nrrd output, the recording with the results added to each frame.");
   detect->add_option("RECORDING", arguments->recording, "PLUS sequence file (.igs.mha/.igs.nrrd)")
       ->required()
