@@ -134,3 +134,14 @@ emtrust_add_test(emtrust_tipbody_cli_test
 target_compile_definitions(emtrust_tipbody_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_tipbody_cli_test emtrust)
+
+# `emtrust detect` with the vision-based correction on a simulated recording with video, against
+# the truth and against RecordingVision run in the test; its refusals.
+emtrust_add_test(emtrust_detect_vision_cli_test
+  SOURCES
+    DetectVisionCliTest.cc
+    CommandRun.cc
+  DEPENDS emtrust_recording_vision emtrust_sequence emtrust_plusconfig)
+target_compile_definitions(emtrust_detect_vision_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_detect_vision_cli_test emtrust)
