@@ -25,6 +25,7 @@ void OverlayEvaluation::Add(const OverlayFrameInput& input) {
   frame_.cameraToTracker = input.cameraToTracker;
   frame_.markerInTracker_mm = input.tipBodyToTracker.translation();
   frame_.segmentedMarker.reset();
+  std::optional<MarkerStatus> markerStatus;
   const Eigen::Vector3d markerInCamera_mm =
       input.cameraToTracker.inverse() * frame_.markerInTracker_mm;
   if (input.image != nullptr && markerInCamera_mm.z() > 0.0) {
@@ -34,6 +35,7 @@ void OverlayEvaluation::Add(const OverlayFrameInput& input) {
         segmenter_.Find(*input.image, camera_.UndistortedPixel(ray),
                         MarkerRadius_px(camera_, markerInCamera_mm, markerDiameter_mm_));
     if (found.status == MarkerStatus::kFound) frame_.segmentedMarker = found.centre;
+    markerStatus = found.status;
   }
   std::vector<Eigen::Vector3d>& estimates = frame_.estimatesInTracker_mm;
   estimates[kOptical] = frame_.markerInTracker_mm;
@@ -47,6 +49,7 @@ void OverlayEvaluation::Add(const OverlayFrameInput& input) {
     return;
   }
   ++(frame_.segmentedMarker ? segmented_ : projected_);
+  if (markerStatus) ++markerStatus_[int(*markerStatus)];
   if (input.tipVisionToTracker == nullptr) {
     errors_.error_mm[kVision] = std::numeric_limits<double>::quiet_NaN();
   }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+
 #include "Core/Geometry/RigidTransform.h"
 #include "Report/OverlayErrors.h"
 #include "Vision/ImageBuffer.h"
@@ -10,7 +12,7 @@ namespace emtrust {
 // One laparoscope frame of an evaluation: the camera, the tip body and every estimate of the tip
 // at the frame's time, all in Tracker coordinates.
 struct OverlayFrameInput {
-  const Rgb8Image* image = nullptr;  // the frame the marker is segmented in; null: projected only
+  const Rgb8View* image = nullptr;  // the frame the marker is segmented in; null: projected only
   Rigid3 cameraToTracker = Rigid3::Identity();
   Rigid3 tipBodyToTracker = Rigid3::Identity();  // optical: the reference marker at its origin
   bool distorted = false;                        // the frame's Distortion field is not "none"
@@ -38,6 +40,8 @@ class OverlayEvaluation {
   long segmented() const { return segmented_; }
   long projected() const { return projected_; }
   long rejected() const { return rejected_; }  // outside 5–20 cm, out of view, behind
+  // Of the accepted frames with an image, how many the segmenter left at each MarkerStatus.
+  long withMarkerStatus(MarkerStatus status) const { return markerStatus_[int(status)]; }
 
  private:
   CameraModel camera_;
@@ -50,6 +54,7 @@ class OverlayEvaluation {
   long segmented_ = 0;
   long projected_ = 0;
   long rejected_ = 0;
+  std::array<long, 4> markerStatus_{};
 };
 
 }  // namespace emtrust

@@ -58,6 +58,8 @@ struct Image8View {
         width(image.width),
         height(image.height),
         stride(image.stride) {}
+
+  const std::uint8_t* Row(int y) const { return pixels + static_cast<std::ptrdiff_t>(y) * stride; }
 };
 
 using Rgb8View = Image8View<3>;

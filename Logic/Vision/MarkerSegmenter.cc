@@ -220,7 +220,7 @@ MarkerSegmenter::MarkerSegmenter(const CameraModel& camera)
   rays_.reserve(4096);
 }
 
-void MarkerSegmenter::DarkestChannel(const Rgb8Image& frame, const cv::Rect& box) {
+void MarkerSegmenter::DarkestChannel(const Rgb8View& frame, const cv::Rect& box) {
   for (int v = box.y; v < box.y + box.height; ++v) {
     const std::uint8_t* in = frame.Row(v) + 3 * box.x;
     std::uint8_t* out = grey_.ptr<std::uint8_t>(v) + box.x;
@@ -228,7 +228,7 @@ void MarkerSegmenter::DarkestChannel(const Rgb8Image& frame, const cv::Rect& box
   }
 }
 
-const MarkerDetection& MarkerSegmenter::Find(const Rgb8Image& frame, const PixelPoint& predicted,
+const MarkerDetection& MarkerSegmenter::Find(const Rgb8View& frame, const PixelPoint& predicted,
                                              double expectedRadius_px,
                                              const MarkerSearchOptions& options) {
   if (frame.width != camera_.width_px() || frame.height != camera_.height_px()) {

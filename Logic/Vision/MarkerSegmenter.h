@@ -76,11 +76,11 @@ class MarkerSegmenter {
   // `frame` has the camera's size (else InputError), bytes red, green, blue; `predicted` and
   // `expectedRadius_px` are undistorted pixels (e.g. the optical projection and
   // MarkerRadius_px). The result stays valid until the next call.
-  const MarkerDetection& Find(const Rgb8Image& frame, const PixelPoint& predicted,
+  const MarkerDetection& Find(const Rgb8View& frame, const PixelPoint& predicted,
                               double expectedRadius_px, const MarkerSearchOptions& options = {});
 
  private:
-  void DarkestChannel(const Rgb8Image& frame, const cv::Rect& box);
+  void DarkestChannel(const Rgb8View& frame, const cv::Rect& box);
 
   CameraModel camera_;
   double focal_px_;

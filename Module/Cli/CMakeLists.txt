@@ -10,6 +10,7 @@ add_executable(emtrust
   DevicesCommand.cc
   DevicesRemote.cc
   EvaluateCommand.cc
+  EvaluateOverlay.cc
   JsonWriter.cc
   Progress.cc
   RecordingInput.cc

@@ -5,6 +5,7 @@
 // pooled.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "Commands.h"
 #include "Core/Geometry/InputError.h"
 #include "CsvWriter.h"
+#include "EvaluateOverlay.h"
 #include "IO/Config/CalibrationFile.h"
 #include "Progress.h"
 #include "RecordingInput.h"
@@ -33,6 +35,7 @@ struct EvaluateArguments {
   std::vector<double> criteria_mm{kPaperRocCriteria_mm.begin(), kPaperRocCriteria_mm.end()};
   std::optional<double> threshold;
   std::string groundTruth = "auto";
+  bool noVideo = false;
   bool json = false;
 };
 
@@ -65,9 +68,10 @@ void RequireGroundTruth(const Sequence& recording, const std::string& path, Grou
   throw InputError(path, "ground truth", wanted, held.empty() ? "no transforms" : "only " + held);
 }
 
-// Every recording through the detector, into one pool.
+// Every recording through the detector, into one pool, and its video into Table 3.
 EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettings& settings,
-                        GroundTruth truth, const std::optional<Rigid3>& tipToTipBody) {
+                        GroundTruth truth, const std::optional<Rigid3>& tipToTipBody,
+                        EvaluateOverlay* overlay) {
   EvaluationPool pool(truth, tipToTipBody);
   for (const std::string& path : arguments.recordings) {
     const Sequence recording = ReadRecording(path, "evaluate");
@@ -76,12 +80,22 @@ EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettin
     Progress progress("emtrust evaluate", recording.frameCount());
     int warnings = 0;
     RecordingDetector detector(settings, path);
+    EvaluateOverlay::Corrections redundancy(recording.frameCount());
     detector.Run(
-        recording, [&](const FrameDetection& detection) { pool.Add(detection); },
+        recording,
+        [&](const FrameDetection& detection) {
+          pool.Add(detection);
+          const SampleResult& sample = detection.sample;
+          if (sample.hasTip && sample.state != TrustState::kUnknown) {
+            redundancy[detection.frameIndex] =
+                sample.tipRedundToTracker * sample.tipToTracker.inverse();
+          }
+        },
         [&](const std::string& message) {
           if (++warnings <= 5) Warn("evaluate", message);
         },
         [&](std::size_t done) { progress.Update(done); });
+    if (!arguments.noVideo) overlay->Add(path, recording, redundancy);
   }
   return pool;
 }
@@ -150,11 +164,13 @@ nlohmann::json WriteRoc(const std::vector<RocSummary>& rocs, const std::filesyst
 }
 
 // DIR/report.html: the summary with its plots, in one page. Returns its path.
-std::string WritePage(const nlohmann::json& summary, const std::filesystem::path& folder) {
+std::string WritePage(const nlohmann::json& summary, const std::string& overlayAbsent,
+                      const std::filesystem::path& folder) {
   HtmlReportInput page;
   page.title = "EMTrust evaluation";
   page.date = CurrentUtcTime();
   page.summary = summary;
+  page.overlayAbsentReason = overlayAbsent;
   page.figures.push_back({"ROC curves of the distrust (the paper's Figure 6)",
                           (folder / "roc.png").string(),
                           "True over false positive rate for each criterion; J_max marked with its "
@@ -184,6 +200,33 @@ void PrintRoc(const std::vector<RocSummary>& rocs) {
   }
 }
 
+// Table 3 on standard error, in the paper's layout.
+void PrintOverlay(const nlohmann::json& table) {
+  std::fprintf(stderr,
+               "emtrust evaluate: overlay errors in mm (layout of Feuerstein 2008, Table 3)\n");
+  for (const char* group : {"Undistorted", "Distorted"}) {
+    std::fprintf(stderr, "  %-22s %7s %6s %6s %6s %6s %6s\n", group, "frames", "min", "mean", "SD",
+                 "RMS", "max");
+    for (const auto& [estimator, s] : table[group].items()) {
+      auto at = [&](const char* key) { return s[key].is_null() ? NAN : s[key].get<double>(); };
+      std::fprintf(stderr, "  %-22s %7.0f %6.2f %6.2f %6.2f %6.2f %6.2f\n", estimator.c_str(),
+                   at("Samples"), at("Min"), at("Mean"), at("SD"), at("RMS"), at("Max"));
+    }
+  }
+}
+
+// Table 3 into the summary and overlay.csv; returns why it is absent, or "".
+std::string AddOverlay(const EvaluateOverlay& overlay, const EvaluateArguments& arguments,
+                       const std::filesystem::path& folder, nlohmann::json* summary) {
+  if (arguments.noVideo) return "the evaluation was run with --no-video";
+  if (!overlay.ran()) return overlay.absentReason();
+  (*summary)["Overlay"] = overlay.TableJson();
+  (*summary)["OverlayFrames"] = overlay.FramesJson();
+  overlay.WriteCsv((folder / "overlay.csv").string());
+  PrintOverlay((*summary)["Overlay"]);
+  return "";
+}
+
 // Table 2 for each distrust, side by side (roc-distrusts.png), δ's own being Table 2 proper.
 nlohmann::json WriteRocByDistrust(const EvaluationPool& pool, const EvaluateArguments& arguments,
                                   const std::filesystem::path& folder) {
@@ -206,7 +249,9 @@ void RunEvaluate(const EvaluateArguments& arguments) {
   const EMTrustCalibration calibration =
       ReadCalibration(PlusConfiguration::Load(arguments.calibration));
   const DistrustSettings settings = MakeDistrustSettings(calibration, arguments.calibration);
-  const EvaluationPool pool = Evaluate(arguments, settings, truth, calibration.tipToTipBody);
+  EvaluateOverlay overlay(calibration);
+  const EvaluationPool pool =
+      Evaluate(arguments, settings, truth, calibration.tipToTipBody, &overlay);
   if (pool.samples().empty()) {
     throw InputError(arguments.recordings.front(), "", "EM samples with a tip and ground truth",
                      "none (" + std::to_string(pool.unknown()) + " UNKNOWN)");
@@ -224,11 +269,12 @@ void RunEvaluate(const EvaluateArguments& arguments) {
   summary["GroundTruth"] = {{"TipBody", pool.fromTipBody()},
                             {"Simulator", pool.fromSimulator()},
                             {"WithoutTruth", pool.withoutTruth()}};
+  const std::string overlayAbsent = AddOverlay(overlay, arguments, folder, &summary);
   std::FILE* file = std::fopen((folder / "summary.json").string().c_str(), "w");
   if (!file || std::fputs((summary.dump(2) + "\n").c_str(), file) < 0 || std::fclose(file) != 0) {
     throw InputError((folder / "summary.json").string(), "", "a file that can be written", "");
   }
-  const std::string page = WritePage(summary, folder);
+  const std::string page = WritePage(summary, overlayAbsent, folder);
   PrintRoc(rocs);
   Warn("evaluate", std::to_string(pool.samples().size()) + " samples of " +
                        std::to_string(arguments.recordings.size()) +
@@ -277,6 +323,8 @@ void AddEvaluateCommand(CLI::App& app) {
                    "auto: per frame the tip body (TipBodyToTracker with the calibration's "
                    "TipToTipBody), else the simulator's TipTrueToTracker; tipbody; simulator")
       ->capture_default_str();
+  evaluate->add_flag("--no-video", arguments->noVideo,
+                     "Leave out Table 3 (the overlay errors in REC_Laparoscope.igs.mha)");
   evaluate->add_flag("--json", arguments->json, "Print the summary as JSON on standard output");
   evaluate->callback([arguments] { RunEvaluate(*arguments); });
 }

@@ -145,3 +145,13 @@ emtrust_add_test(emtrust_detect_vision_cli_test
 target_compile_definitions(emtrust_detect_vision_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_detect_vision_cli_test emtrust)
+
+# `emtrust evaluate`'s Table 3 on a simulated paper-protocol recording with its video.
+emtrust_add_test(emtrust_evaluate_overlay_cli_test
+  SOURCES
+    EvaluateOverlayCliTest.cc
+    CommandRun.cc
+  DEPENDS nlohmann_json::nlohmann_json)
+target_compile_definitions(emtrust_evaluate_overlay_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_evaluate_overlay_cli_test emtrust)

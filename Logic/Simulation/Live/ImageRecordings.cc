@@ -72,7 +72,10 @@ SequenceFrame UltrasoundFrame(const World& world, const WorldTruth& truth,
 SequenceFrame LaparoscopeFrame(const WorldTruth& truth, const SampleTime& time, std::size_t index,
                                RecordLookup& lookup) {
   SequenceFrame frame = FrameAt(time, index);
-  AddBodies(&frame, lookup, time.recorded_s, {OpticalBody::kLapBody, OpticalBody::kTelescope});
+  // The tip body too, as a PLUS channel holds every tool of the tracker: the evaluation's
+  // reference marker is in the frame.
+  AddBodies(&frame, lookup, time.recorded_s,
+            {OpticalBody::kLapBody, OpticalBody::kTelescope, OpticalBody::kTipBody});
   AddTruth(&frame, "TipTrueToTracker", truth.tipToTracker.matrix());
   AddTruth(&frame, "CameraTrueToTracker", truth.cameraToTracker.matrix());
   frame.fields.push_back({"Distortion", truth.distortion});

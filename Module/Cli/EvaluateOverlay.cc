@@ -1,0 +1,142 @@
+#include "EvaluateOverlay.h"
+
+#include <filesystem>
+
+#include "Core/Geometry/InputError.h"
+#include "IO/Sequence/SequenceFormat.h"
+#include "Pipeline/RecordedPose.h"
+#include "Pipeline/RecordingDetector.h"
+#include "Progress.h"
+#include "RecordingInput.h"
+
+namespace emtrust::cli {
+namespace {
+
+bool Distorted(const SequenceFrame& video, const SequenceFrame& tracking) {
+  for (const SequenceFrame* frame : {&video, &tracking}) {
+    if (const std::string* value = FindField(frame->fields, "Distortion")) {
+      return *value != "none";
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+EvaluateOverlay::EvaluateOverlay(const EMTrustCalibration& calibration) {
+  std::string missing;
+  vision_ = VisionCalibrationOf(calibration, &missing);
+  if (!calibration.tipToTipBody) {
+    missing +=
+        std::string(missing.empty() ? "" : ", ") + "TipToTipBody (emtrust calibrate tipbody)";
+  }
+  if (!missing.empty()) {
+    vision_.reset();
+    reason_ = "the calibration has no " + missing;
+    return;
+  }
+  tipToTipBody_ = *calibration.tipToTipBody;
+  reason_ = "no recording has a laparoscope video beside it (REC_Laparoscope.igs.mha)";
+}
+
+void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& recording,
+                          const Corrections& redundancy) {
+  if (!vision_) return;
+  const std::string videoPath = CompanionPath(recordingPath, "Laparoscope");
+  if (!std::filesystem::is_regular_file(videoPath)) return;
+  const Sequence video = ReadRecording(videoPath, "evaluate");
+  RecordingVision::RequireVideo(video, videoPath);
+  const int width_px = int(video.geometry().width);
+  const int height_px = int(video.geometry().height);
+  if (evaluation_ == nullptr) {
+    width_px_ = width_px;
+    height_px_ = height_px;
+    const CameraModel& camera = vision_->camera;
+    evaluation_ = std::make_unique<OverlayEvaluation>(
+        camera.width_px() == width_px_ && camera.height_px() == height_px_
+            ? camera
+            : camera.Scaled(width_px_, height_px_),
+        tipToTipBody_);
+  } else if (width_px != width_px_ || height_px != height_px_) {
+    Warn("evaluate", videoPath + ": frames of " + std::to_string(width_px) + " x " +
+                         std::to_string(height_px) + ", not the first video's " +
+                         std::to_string(width_px_) + " x " + std::to_string(height_px_) +
+                         "; left out of Table 3");
+    return;
+  }
+  PoseTrack tipBodies(recording.frameCount() + 1);
+  for (std::size_t i = 0; i < recording.frameCount(); ++i) {
+    Rigid3 pose;
+    std::string problem;
+    const SequenceFrame& frame = recording.frame(i);
+    const TransformStatus status =
+        RecordedPose(frame, i, names::kTipBodyToTracker, recordingPath, &pose, &problem);
+    if (status != TransformStatus::kMissing) tipBodies.Add(frame.timestamp_s, pose, status);
+  }
+  Progress progress("emtrust evaluate: " + videoPath, video.frameCount(), 300);
+  int warnings = 0;
+  RecordingVision(*vision_, videoPath)
+      .Run(
+          recording, video,
+          [&](const RecordedVisionFrame& frame) {
+            AddFrame(frame, recording, redundancy, tipBodies);
+          },
+          [&](const std::string& message) {
+            if (++warnings <= 5) Warn("evaluate", message);
+          },
+          [&](std::size_t done) { progress.Update(done); });
+}
+
+bool EvaluateOverlay::TipBodyAt(const RecordedVisionFrame& frame, const PoseTrack& tipBodies,
+                                Rigid3* tipBodyToTracker) const {
+  std::string problem;
+  const TransformStatus own =
+      RecordedPose(*frame.videoFrame, frame.videoFrameIndex, names::kTipBodyToTracker, "video",
+                   tipBodyToTracker, &problem);
+  if (own != TransformStatus::kMissing) return IsValid(own);
+  const AlignedPose aligned = tipBodies.At(frame.time_s, vision_->maxPoseGap_s);
+  *tipBodyToTracker = aligned.pose;
+  return aligned.ok();
+}
+
+void EvaluateOverlay::AddFrame(const RecordedVisionFrame& frame, const Sequence& recording,
+                               const Corrections& redundancy, const PoseTrack& tipBodies) {
+  ++videoFrames_;
+  OverlayFrameInput input;
+  const bool known = frame.posesKnown && frame.image != nullptr && frame.emFrameIndex &&
+                     redundancy.at(*frame.emFrameIndex) &&
+                     TipBodyAt(frame, tipBodies, &input.tipBodyToTracker);
+  if (!known) {
+    ++withoutPoses_;
+    return;
+  }
+  input.image = frame.image;
+  input.cameraToTracker = frame.cameraToTracker;
+  input.distorted = Distorted(*frame.videoFrame, recording.frame(*frame.emFrameIndex));
+  input.tipToTracker = frame.tipToTracker;
+  // The nearest EM sample's correction, applied to the tip at the frame's time.
+  input.tipRedundToTracker = *redundancy[*frame.emFrameIndex] * frame.tipToTracker;
+  if (frame.correction != nullptr && frame.correction->corrected()) {
+    input.tipVisionToTracker = &frame.correction->tipVisionToTracker;
+  }
+  evaluation_->Add(input);
+}
+
+nlohmann::json EvaluateOverlay::TableJson() const { return evaluation_->table().ToJson(); }
+
+nlohmann::json EvaluateOverlay::FramesJson() const {
+  return {{"VideoFrames", videoFrames_},
+          {"WithoutPoses", withoutPoses_},
+          {"Segmented", evaluation_->segmented()},
+          {"Projected", evaluation_->projected()},
+          {"MarkerOutOfView", evaluation_->withMarkerStatus(MarkerStatus::kOutOfView)},
+          {"MarkerPartial", evaluation_->withMarkerStatus(MarkerStatus::kPartial)},
+          {"MarkerNotFound", evaluation_->withMarkerStatus(MarkerStatus::kNonePlausible)},
+          {"OutsideFiveToTwentyCm", evaluation_->rejected()}};
+}
+
+void EvaluateOverlay::WriteCsv(const std::string& path) const {
+  WriteOverlayCsv(evaluation_->table(), path);
+}
+
+}  // namespace emtrust::cli

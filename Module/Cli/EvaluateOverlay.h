@@ -1,0 +1,59 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "Core/Tracking/PoseTrack.h"
+#include "IO/Config/CalibrationFile.h"
+#include "IO/Sequence/Sequence.h"
+#include "Pipeline/RecordingVision.h"
+#include "Report/OverlayEvaluation.h"
+
+namespace emtrust::cli {
+
+// The paper's Table 3 for `emtrust evaluate`: each recording's laparoscope video
+// (REC_Laparoscope.igs.mha beside it) goes through the vision-based correction as `emtrust
+// detect` runs it (RecordingVision), and each frame with its tip body tracked goes into one
+// OverlayEvaluation with the raw tip at the frame's time, the redundancy correction of the
+// nearest EM sample applied to it, and the vision correction where there is one.
+class EvaluateOverlay {
+ public:
+  // Table 3 needs the vision calibration (camera, CameraToLapBody, tip axis) and TipToTipBody;
+  // without them it is left out, and absentReason() says why.
+  explicit EvaluateOverlay(const EMTrustCalibration& calibration);
+
+  // The redundancy correction of each of the recording's frames, in Tracker coordinates
+  // (TipRedundToTracker · TipToTracker⁻¹ of its EM sample), where the detector evaluated one.
+  using Corrections = std::vector<std::optional<Rigid3>>;
+  void Add(const std::string& recordingPath, const Sequence& recording,
+           const Corrections& redundancy);
+
+  bool ran() const { return evaluation_ != nullptr; }
+  const std::string& absentReason() const { return reason_; }
+  // {"Undistorted": {...}, "Distorted": {...}} (OverlayErrorTable) and the frames' counts.
+  nlohmann::json TableJson() const;
+  nlohmann::json FramesJson() const;
+  void WriteCsv(const std::string& path) const;
+
+ private:
+  void AddFrame(const RecordedVisionFrame& frame, const Sequence& recording,
+                const Corrections& redundancy, const PoseTrack& tipBodies);
+  // TipBodyToTracker at the frame: its own, else interpolated in the tracking recording.
+  bool TipBodyAt(const RecordedVisionFrame& frame, const PoseTrack& tipBodies,
+                 Rigid3* tipBodyToTracker) const;
+
+  std::optional<VisionCalibration> vision_;
+  Rigid3 tipToTipBody_ = Rigid3::Identity();
+  std::string reason_;
+  std::unique_ptr<OverlayEvaluation> evaluation_;  // made for the first video's frame size
+  int width_px_ = 0;
+  int height_px_ = 0;
+  long videoFrames_ = 0;
+  long withoutPoses_ = 0;  // camera, tip, EM sample or tip body not known at the frame
+};
+
+}  // namespace emtrust::cli
