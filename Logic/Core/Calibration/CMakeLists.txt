@@ -2,6 +2,8 @@
 # ultrasound calibration and its accuracy check.
 emtrust_add_library(emtrust_calibration
   SOURCES
+    BendingCalibration.cc
+    BendingModel.cc
     CircleFit.cc
     DualQuaternion.cc
     HandEyeCalibration.cc

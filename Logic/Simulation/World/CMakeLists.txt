@@ -21,7 +21,8 @@ emtrust_add_library(emtrust_world
     WorldConfig.cc
     WorldConfigFile.cc
     WorldRandom.cc
-  DEPENDS emtrust_emfield emtrust_render emtrust_tracking emtrust_plusconfig emtrust_sequence
+  DEPENDS emtrust_emfield emtrust_render emtrust_tracking emtrust_calibration emtrust_plusconfig
+          emtrust_sequence
   PRIVATE_DEPENDS tinyxml2::tinyxml2)
 # Per-sample simulation runs at many times real time: fixed-size Eigen code, as in EmField.
 target_compile_options(emtrust_world PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

@@ -1,5 +1,6 @@
 emtrust_add_test(emtrust_calibration_test
   SOURCES
+    BendingCalibrationTest.cc
     DualQuaternionTest.cc
     HandEyeCalibrationTest.cc
     HandEyeClosedFormTest.cc
