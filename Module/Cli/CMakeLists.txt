@@ -23,6 +23,7 @@ add_executable(emtrust
   VirtualCapture.cc
   TipAxisCommand.cc
   TipBodyCommand.cc
+  BendingCommand.cc
   CameraCommand.cc
   CameraViews.cc)
 target_include_directories(emtrust PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -136,6 +136,7 @@ void AddCalibrateCommand(CLI::App& app) {
   AddUltrasoundCommand(*calibrate);
   AddTipAxisCommand(*calibrate);
   AddTipBodyCommand(*calibrate);
+  AddBendingCommand(*calibrate);
   AddCameraCommand(*calibrate);
 }
 

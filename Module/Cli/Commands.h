@@ -21,6 +21,7 @@ void AddUltrasoundCommand(CLI::App& calibrate);
 // `calibrate tipaxis` (TipAxisCommand.cc) and `calibrate camera` (CameraCommand.cc).
 void AddTipAxisCommand(CLI::App& calibrate);
 void AddTipBodyCommand(CLI::App& calibrate);
+void AddBendingCommand(CLI::App& calibrate);
 void AddCameraCommand(CLI::App& calibrate);
 
 }  // namespace emtrust::cli

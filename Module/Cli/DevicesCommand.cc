@@ -240,7 +240,7 @@ void AddDevicesCommand(CLI::App& app) {
       ->add_option(
           "--scenario", arguments->scenario,
           "Simulator: the scenario to run, over and over (freehand, paper-protocol, mild-protocol, "
-          "handeye-calibration, tipaxis-calibration, ultrasound-calibration)")
+          "handeye-calibration, tipaxis-calibration, bending-calibration, ultrasound-calibration)")
       ->capture_default_str();
   devices->add_option("--seed", arguments->seed, "Simulator: seed of the noise and the motion")
       ->capture_default_str();

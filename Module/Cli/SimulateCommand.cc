@@ -102,7 +102,7 @@ void AddSimulateCommand(CLI::App& app) {
   simulate
       ->add_option(
           "--scenario", arguments->scenario,
-          "handeye-calibration, tipaxis-calibration, ultrasound-calibration, "
+          "handeye-calibration, tipaxis-calibration, bending-calibration, ultrasound-calibration, "
           "paper-protocol (the paper's error population), mild-protocol (the same with the "
           "metal farther away) or freehand")
       ->required();

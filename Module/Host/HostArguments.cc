@@ -28,7 +28,7 @@ std::optional<HostArguments> ParseHostArguments(int argc, char** argv, int* exit
   app.add_option(
          "--scenario", simulated.scenario,
          "Simulator scenario (freehand, paper-protocol, mild-protocol, handeye-calibration, "
-         "tipaxis-calibration, ultrasound-calibration)")
+         "tipaxis-calibration, bending-calibration, ultrasound-calibration)")
       ->capture_default_str()
       ->needs(simulatorOption);
   app.add_option("--seed", simulated.seed, "Simulator seed")

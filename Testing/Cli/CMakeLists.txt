@@ -155,3 +155,14 @@ emtrust_add_test(emtrust_evaluate_overlay_cli_test
 target_compile_definitions(emtrust_evaluate_overlay_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_evaluate_overlay_cli_test emtrust)
+
+# `calibrate bending` on the simulator's bending sweep (against its true section) and on a
+# straight tip it must refuse.
+emtrust_add_test(emtrust_bending_cli_test
+  SOURCES
+    BendingCliTest.cc
+    CommandRun.cc
+  DEPENDS emtrust_plusconfig)
+target_compile_definitions(emtrust_bending_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_bending_cli_test emtrust)

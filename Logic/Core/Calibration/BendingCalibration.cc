@@ -60,6 +60,9 @@ struct PoseError {
   double rotationNoise_rad;
 };
 
+struct Parameters;
+void FromModel(const BendingModel& model, const std::vector<Bending>& bendings, Parameters* p);
+
 struct Parameters {
   double tilt[2] = {0.0, 0.0};
   Eigen::Vector3d baseTranslation = Eigen::Vector3d::Zero();
@@ -81,7 +84,24 @@ struct Parameters {
     model.length_mm = length;
     return model;
   }
+  std::vector<Bending> Bendings() const {
+    std::vector<Bending> out;
+    for (const Eigen::Vector2d& b : bendings) out.push_back({b.x(), b.y()});
+    return out;
+  }
 };
+
+void FromModel(const BendingModel& model, const std::vector<Bending>& bendings, Parameters* p) {
+  const Eigen::AngleAxisd tilt(model.bendBaseToShaft.linear());
+  p->tilt[0] = tilt.angle() * tilt.axis().x();
+  p->tilt[1] = tilt.angle() * tilt.axis().y();
+  p->baseTranslation = model.bendBaseToShaft.translation();
+  p->endRotation = Eigen::Quaterniond(model.tipToBendEnd.linear());
+  p->endTranslation = model.tipToBendEnd.translation();
+  p->length = model.length_mm;
+  p->bendings.clear();
+  for (const Bending& b : bendings) p->bendings.emplace_back(b.a_rad, b.b_rad);
+}
 
 Eigen::Quaterniond MeanRotation(const std::vector<Rigid3>& poses) {
   Eigen::Matrix4d scatter = Eigen::Matrix4d::Zero();
@@ -134,8 +154,10 @@ Parameters Start(const std::vector<Rigid3>& poses, const Eigen::Matrix3d& meanRo
   return start;
 }
 
+// Ceres' cost (half the sum of squared whitened residuals) at convergence; with `fixTilt` the
+// base's axis, and so the straight pose, stays where `p` has it.
 double Refine(const std::vector<Rigid3>& poses, const BendingCalibrationOptions& options,
-              Parameters* p) {
+              Parameters* p, bool fixTilt = false) {
   ceres::Problem problem;
   const double rotationNoise_rad = RadFromDeg(options.rotationNoise_deg);
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -148,6 +170,7 @@ double Refine(const std::vector<Rigid3>& poses, const BendingCalibrationOptions&
   }
   problem.SetManifold(p->endRotation.coeffs().data(), new ceres::EigenQuaternionManifold);
   problem.SetParameterLowerBound(&p->length, 0, 0.0);
+  if (fixTilt) problem.SetParameterBlockConstant(p->tilt);
   ceres::Solver::Options solverOptions;
   solverOptions.linear_solver_type = ceres::DENSE_SCHUR;
   solverOptions.max_num_iterations = options.maxIterations;
@@ -215,7 +238,21 @@ BendingCalibrationResult CalibrateBending(const std::vector<Rigid3>& tipToShaft,
   for (const double sense : {1.0, -1.0}) {
     double translationCost = 0.0;
     Parameters p = Start(tipToShaft, mean, sense * normal, &translationCost);
-    const double cost = Refine(tipToShaft, options, &p);
+    double cost = Refine(tipToShaft, options, &p);
+    // A section shows its straight pose only weakly (it differs from a hinge at its middle by
+    // O(L θ³), the pseudo-rigid-body approximation, and a hinge's is free): the fit with the
+    // straight pose at the sweep's mean is kept unless the free one explains the data better
+    // by a likelihood ratio beyond chance (χ² of 2 degrees of freedom, 1 %: 9.21).
+    Parameters centred = p;
+    std::vector<Bending> bendings = p.Bendings();
+    BendingModel model = p.Model();
+    Recentre(&model, &bendings);
+    FromModel(model, bendings, &centred);
+    const double centredCost = Refine(tipToShaft, options, &centred, /*fixTilt=*/true);
+    if (2.0 * (centredCost - cost) < 9.21) {
+      p = centred;
+      cost = centredCost;
+    }
     if (cost >= bestCost) continue;
     bestCost = cost;
     best.model = p.Model();

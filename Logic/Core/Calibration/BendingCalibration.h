@@ -34,7 +34,9 @@ struct BendingCalibrationResult {
 // rotation vectors of the others about it lying in the plane normal to the section's axis
 // (its normal by SVD), the bendings from them, and the translations (base, length, end) linear
 // given the rotations, for both senses of the axis — then all parameters and every sample's
-// bending jointly by Levenberg–Marquardt (Ceres), weighted by the stated noise. Throws
+// bending jointly by Levenberg–Marquardt (Ceres), weighted by the stated noise; the straight
+// pose, which a section shows only weakly, is held at the sweep's mean unless freeing it fits
+// better beyond chance (a likelihood-ratio test). Throws
 // InputError (field "samples") for too few samples, a sweep that does not bend both ways in both
 // parameters, or a residual that says the model does not fit.
 BendingCalibrationResult CalibrateBending(const std::vector<Rigid3>& tipToShaft,

@@ -43,7 +43,12 @@ Bending Turned(const Bending& bending, double planeTurn_rad) {
 }
 
 void CentreHinge(BendingModel* model, std::vector<Bending>* bendings) {
-  if (model->length_mm > 0.0 || bendings->empty()) return;
+  if (model->length_mm > 0.0) return;
+  Recentre(model, bendings);
+}
+
+void Recentre(BendingModel* model, std::vector<Bending>* bendings) {
+  if (bendings->empty()) return;
   // Swing quaternions have no z in their vector part: their mean (the scatter's principal
   // eigenvector) is a swing too, and so is its square root.
   Eigen::Matrix4d scatter = Eigen::Matrix4d::Zero();

@@ -77,5 +77,8 @@ Bending Turned(const Bending& bending, double planeTurn_rad);
 // gives the same poses. Its straight pose is taken as the mean rotation of `bendings`, which
 // this sets, then the canonical form; for L > 0 the arc fixes it and nothing changes.
 void CentreHinge(BendingModel* model, std::vector<Bending>* bendings);
+// The same move for any L: exact for a hinge, for a section the start of a fit whose straight
+// pose is held at the sweep's mean (BendingCalibration).
+void Recentre(BendingModel* model, std::vector<Bending>* bendings);
 
 }  // namespace emtrust

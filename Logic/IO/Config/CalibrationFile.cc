@@ -51,6 +51,44 @@ double PositiveOr(const PlusConfiguration& configuration, const char* attribute,
   return *value;
 }
 
+constexpr const char* kBending = "EMTrustBending";
+
+std::optional<BendingCalibrationRecord> ReadBending(const PlusConfiguration& configuration) {
+  std::optional<double> unused;
+  const std::optional<Rigid3> base = ReadRigid(configuration, "BendBase", "Shaft", &unused);
+  const std::optional<Rigid3> end = ReadRigid(configuration, "Tip", "BendEnd", &unused);
+  const std::optional<double> length = configuration.NumberAttribute(kBending, "LengthMm");
+  if (!base && !end && !length) return std::nullopt;
+  if (!base || !end || !length || !(*length >= 0.0)) {
+    throw InputError(configuration.sourceName(), "<EMTrustBending>",
+                     "BendBaseToShaft, TipToBendEnd and LengthMm ≥ 0 together (emtrust calibrate "
+                     "bending writes them)",
+                     "a part of them");
+  }
+  BendingCalibrationRecord record;
+  record.model = BendingModel{*base, *end, *length};
+  auto angle = [&](const char* attribute) {
+    return RadFromDeg(configuration.NumberAttribute(kBending, attribute).value_or(0.0));
+  };
+  record.minimum = {angle("MinADeg"), angle("MinBDeg")};
+  record.maximum = {angle("MaxADeg"), angle("MaxBDeg")};
+  record.residualRms_mm = configuration.NumberAttribute(kBending, "ResidualRmsMm").value_or(0.0);
+  record.residualRms_deg = configuration.NumberAttribute(kBending, "ResidualRmsDeg").value_or(0.0);
+  return record;
+}
+
+void WriteBending(const BendingCalibrationRecord& record, PlusConfiguration* configuration) {
+  WriteRigid("BendBase", "Shaft", record.model.bendBaseToShaft, std::nullopt, configuration);
+  WriteRigid("Tip", "BendEnd", record.model.tipToBendEnd, std::nullopt, configuration);
+  configuration->SetNumberAttribute(kBending, "LengthMm", record.model.length_mm);
+  configuration->SetNumberAttribute(kBending, "MinADeg", DegFromRad(record.minimum.a_rad));
+  configuration->SetNumberAttribute(kBending, "MaxADeg", DegFromRad(record.maximum.a_rad));
+  configuration->SetNumberAttribute(kBending, "MinBDeg", DegFromRad(record.minimum.b_rad));
+  configuration->SetNumberAttribute(kBending, "MaxBDeg", DegFromRad(record.maximum.b_rad));
+  configuration->SetNumberAttribute(kBending, "ResidualRmsMm", record.residualRms_mm);
+  configuration->SetNumberAttribute(kBending, "ResidualRmsDeg", record.residualRms_deg);
+}
+
 }  // namespace
 
 EMTrustCalibration ReadCalibration(const PlusConfiguration& configuration) {
@@ -76,6 +114,7 @@ EMTrustCalibration ReadCalibration(const PlusConfiguration& configuration) {
     }
   }
   ReadCalibrationExtras(configuration, &calibration);
+  calibration.bending = ReadBending(configuration);
   return calibration;
 }
 
@@ -95,6 +134,7 @@ void WriteCalibration(const EMTrustCalibration& calibration, PlusConfiguration* 
   configuration->SetAttribute(kElement, "RedundancyMethod", ToString(calibration.redundancyMethod));
   configuration->SetNumberAttribute(kElement, "MaxPoseGapSec", calibration.maxPoseGap_s);
   WriteCalibrationExtras(calibration, configuration);
+  if (calibration.bending) WriteBending(*calibration.bending, configuration);
 }
 
 DistrustSettings MakeDistrustSettings(const EMTrustCalibration& calibration,

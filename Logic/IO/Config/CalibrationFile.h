@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "Core/Calibration/BendingModel.h"
 #include "Core/Tracking/DistrustMonitor.h"
 #include "IO/Config/PlusConfiguration.h"
 
@@ -21,6 +22,9 @@ namespace emtrust {
 //     <Transform From="Camera" To="LapBody" Matrix="…"/>  (telescope at its reference angle)
 //     <Transform From="Telescope" To="LapBody" Matrix="…"/>  (that reference angle)
 //     <Transform From="Tip" To="TipBody" Matrix="…" Error="…"/>  (the evaluation's tip body)
+//     <Transform From="BendBase" To="Shaft" Matrix="…"/>, <Transform From="Tip" To="BendEnd" …/>
+//   <EMTrustBending LengthMm="…" MinADeg="…" MaxADeg="…" MinBDeg="…" MaxBDeg="…"
+//                   ResidualRmsMm="…" ResidualRmsDeg="…"/>               (the bending model)
 //   <EMTrust … TipAxisBaseMm="x y z" TipAxisDirection="x y z"/>   (b and d, Tip coordinates)
 //   <EMTrustCamera Width="720" Height="576" FocalLengthPx="fx fy" PrincipalPointPx="cx cy"
 //                  Distortion="k1 k2 p1 p2 k3"/>                   (OpenCV's model)
@@ -31,6 +35,16 @@ struct CameraIntrinsics {
   Eigen::Vector2d focalLength_px = Eigen::Vector2d::Zero();
   Eigen::Vector2d principalPoint_px = Eigen::Vector2d::Zero();
   std::array<double, 5> distortion{};  // k1 k2 p1 p2 k3
+};
+
+// The flexible tip's bending model (emtrust calibrate bending) with the range its sweep covered
+// and its fit residual.
+struct BendingCalibrationRecord {
+  BendingModel model;
+  Bending minimum;
+  Bending maximum;
+  double residualRms_mm = 0.0;
+  double residualRms_deg = 0.0;
 };
 
 struct EMTrustCalibration {
@@ -52,6 +66,7 @@ struct EMTrustCalibration {
   // truth of an evaluation, TipBodyToTracker · TipToTipBody (Feuerstein 2008, figure 5).
   std::optional<Rigid3> tipToTipBody;
   std::optional<double> tipToTipBodyError_mm;
+  std::optional<BendingCalibrationRecord> bending;
 };
 
 // Reads what is present; throws InputError naming the file, element and attribute for a

@@ -60,6 +60,33 @@ class TipAxisScenario : public Scenario {
   SceneState still_;
 };
 
+// The bending calibration: the transducer held still in a clean field while both steering wheels
+// are turned through ±70° on a Lissajous path (3 and 4 cycles), every combination of the two
+// bendings visited, as an operator sweeps the tip through its range.
+class BendingSweepScenario : public Scenario {
+ public:
+  BendingSweepScenario(const WorldConfig& config, Random& random, std::optional<double> duration_s)
+      : scale_(duration_s ? *duration_s / kNatural_s : 1.0) {
+    still_.shaftToEmTracker = RandomShaftPose(random, config, RadFromDeg(30.0));
+    still_.lapBodyToTracker = ParkedLaparoscope(config, still_);
+  }
+
+  SceneState At(double time_s) const override {
+    SceneState scene = still_;
+    const double phase = 2.0 * kPi * time_s / (scale_ * kNatural_s);
+    scene.steering =
+        Steering{kSweep_rad * std::sin(3.0 * phase), kSweep_rad * std::sin(4.0 * phase + 0.5)};
+    return scene;
+  }
+  double duration_s() const override { return kNatural_s * scale_; }
+
+ private:
+  static constexpr double kNatural_s = 30.0;
+  static constexpr double kSweep_rad = 70.0 * kPi / 180.0;
+  double scale_;
+  SceneState still_;
+};
+
 // A rod's offset along the shaft's axis. A fixed offset draws nothing, so that the mild
 // protocol's motion and metal are those it always had for a given seed.
 double RodOffsetAlongAxis(Random& random, const ProtocolMetal& metal) {
@@ -97,6 +124,11 @@ std::unique_ptr<Scenario> MakeHandEyeScenario(const WorldConfig& config, Random&
 std::unique_ptr<Scenario> MakeTipAxisScenario(const WorldConfig& config, Random& random,
                                               std::optional<double> duration_s) {
   return std::make_unique<TipAxisScenario>(config, random, duration_s);
+}
+
+std::unique_ptr<Scenario> MakeBendingScenario(const WorldConfig& config, Random& random,
+                                              std::optional<double> duration_s) {
+  return std::make_unique<BendingSweepScenario>(config, random, duration_s);
 }
 
 std::unique_ptr<Scenario> MakePaperProtocolScenario(const WorldConfig& config, Random& random,

@@ -20,6 +20,11 @@ std::unique_ptr<Scenario> MakeHandEyeScenario(const WorldConfig& config, Random&
 std::unique_ptr<Scenario> MakeTipAxisScenario(const WorldConfig& config, Random& random,
                                               std::optional<double> duration_s);
 
+// Bending calibration: the transducer held still in a clean field, both steering wheels turned
+// through ±70° on a Lissajous path for 30 s (emtrust calibrate bending).
+std::unique_ptr<Scenario> MakeBendingScenario(const WorldConfig& config, Random& random,
+                                              std::optional<double> duration_s);
+
 // Where the paper's evaluation puts the metal. The plate lies under the working volume where the
 // configuration has it, raised towards it by `plateRaise_mm` (the paper's plate lay on the table
 // under the transducer); each rod passes `rodMin_mm`–`rodMax_mm` from a point of the shaft's axis

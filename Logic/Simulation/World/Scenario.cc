@@ -9,9 +9,10 @@
 namespace emtrust::world {
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names{
-      "handeye-calibration",   "tipaxis-calibration", "paper-protocol", "mild-protocol", "freehand",
-      "ultrasound-calibration"};
+  static const std::vector<std::string> names{"handeye-calibration",   "tipaxis-calibration",
+                                              "bending-calibration",   "paper-protocol",
+                                              "mild-protocol",         "freehand",
+                                              "ultrasound-calibration"};
   return names;
 }
 
@@ -24,6 +25,7 @@ std::unique_ptr<Scenario> MakeScenario(const std::string& name, const WorldConfi
   Random motion = MakeRandom(seed, RandomStream::kMotion);
   if (name == "handeye-calibration") return MakeHandEyeScenario(config, motion, duration_s);
   if (name == "tipaxis-calibration") return MakeTipAxisScenario(config, motion, duration_s);
+  if (name == "bending-calibration") return MakeBendingScenario(config, motion, duration_s);
   if (name == "paper-protocol") {
     return MakePaperProtocolScenario(config, motion, duration_s, PaperScaleMetal());
   }

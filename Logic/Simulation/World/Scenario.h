@@ -24,8 +24,8 @@ class Scenario {
   virtual UltrasoundPhantom PhantomInEmTracker() const { return {}; }
 };
 
-// "handeye-calibration", "tipaxis-calibration", "paper-protocol", "mild-protocol", "freehand",
-// "ultrasound-calibration".
+// "handeye-calibration", "tipaxis-calibration", "bending-calibration", "paper-protocol",
+// "mild-protocol", "freehand", "ultrasound-calibration".
 const std::vector<std::string>& ScenarioNames();
 
 // The scenario called `name`; `duration_s` stretches or shrinks a scripted one to that length

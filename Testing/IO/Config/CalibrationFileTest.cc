@@ -22,6 +22,13 @@ TEST(CalibrationFileTest, RoundTripsExactly) {
   calibration.maxPoseGap_s = 0.05;
   calibration.tipToTipBody = testing::RandomPose(random, 50.0);
   calibration.tipToTipBodyError_mm = 1.25;
+  BendingCalibrationRecord bending;
+  bending.model = {testing::RandomPose(random, 20.0), testing::RandomPose(random, 20.0), 28.5};
+  bending.minimum = {-1.2, -1.1};
+  bending.maximum = {1.25, 1.0};
+  bending.residualRms_mm = 1.5;
+  bending.residualRms_deg = 0.4;
+  calibration.bending = bending;
   PlusConfiguration configuration;
   WriteCalibration(calibration, &configuration);
 
@@ -38,6 +45,15 @@ TEST(CalibrationFileTest, RoundTripsExactly) {
   ASSERT_TRUE(back.tipToTipBody);
   EXPECT_TRUE(PosesNear(*back.tipToTipBody, *calibration.tipToTipBody, 1e-12, 1e-12));
   EXPECT_EQ(back.tipToTipBodyError_mm, 1.25);
+  ASSERT_TRUE(back.bending);
+  EXPECT_TRUE(
+      PosesNear(back.bending->model.bendBaseToShaft, bending.model.bendBaseToShaft, 1e-12, 1e-12));
+  EXPECT_TRUE(
+      PosesNear(back.bending->model.tipToBendEnd, bending.model.tipToBendEnd, 1e-12, 1e-12));
+  EXPECT_EQ(back.bending->model.length_mm, 28.5);
+  EXPECT_NEAR(back.bending->minimum.a_rad, -1.2, 1e-12);
+  EXPECT_NEAR(back.bending->maximum.b_rad, 1.0, 1e-12);
+  EXPECT_EQ(back.bending->residualRms_deg, 0.4);
   EXPECT_NE(configuration.ToString().find("<Transform From=\"Tip\" To=\"TipBody\" Matrix=\""),
             std::string::npos);
   EXPECT_NE(configuration.ToString().find("<Transform From=\"Shaft\" To=\"ShaftBody\" Matrix=\""),

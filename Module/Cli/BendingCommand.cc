@@ -1,0 +1,116 @@
+// emtrust calibrate bending RECORDING --calibration CALIB.xml [--json]
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "Commands.h"
+#include "Core/Calibration/BendingCalibration.h"
+#include "Core/Geometry/InputError.h"
+#include "IO/Config/CalibrationFile.h"
+#include "JsonWriter.h"
+#include "Pipeline/RecordedPose.h"
+#include "Pipeline/RecordingDetector.h"
+#include "RecordingInput.h"
+
+namespace emtrust::cli {
+namespace {
+
+struct BendingArguments {
+  std::string recording;
+  std::string calibration;
+  bool json = false;
+};
+
+// TipToShaft = ShaftToEmTracker⁻¹ · TipToEmTracker of every frame where both are valid, rigid.
+std::vector<Rigid3> TipToShaftPoses(const Sequence& recording, const std::string& path,
+                                    int* skipped) {
+  std::vector<Rigid3> poses;
+  *skipped = 0;
+  for (std::size_t i = 0; i < recording.frameCount(); ++i) {
+    const SequenceFrame& frame = recording.frame(i);
+    Rigid3 shaft, tip;
+    std::string problem;
+    const bool valid =
+        IsValid(RecordedPose(frame, i, names::kShaftToEmTracker, path, &shaft, &problem)) &&
+        IsValid(RecordedPose(frame, i, names::kTipToEmTracker, path, &tip, &problem));
+    if (!problem.empty()) Warn("calibrate", problem + "; frame skipped");
+    if (valid) {
+      poses.push_back(shaft.inverse() * tip);
+    } else {
+      ++*skipped;
+    }
+  }
+  return poses;
+}
+
+void PrintSummary(const BendingCalibrationResult& result, int skipped, const std::string& output) {
+  std::fprintf(stderr,
+               "emtrust calibrate: %d samples used (%d frames skipped); bending section %.2f mm "
+               "long; residual RMS %.3f mm, %.3f deg\n"
+               "emtrust calibrate: range covered a %.1f..%.1f deg, b %.1f..%.1f deg\n"
+               "emtrust calibrate: wrote the bending model to %s\n",
+               result.samples, skipped, result.model.length_mm, result.residualRms_mm,
+               result.residualRms_deg, DegFromRad(result.minimum.a_rad),
+               DegFromRad(result.maximum.a_rad), DegFromRad(result.minimum.b_rad),
+               DegFromRad(result.maximum.b_rad), output.c_str());
+}
+
+std::string SummaryJson(const BendingCalibrationResult& result) {
+  return JsonObject()
+      .Matrix("BendBaseToShaft", result.model.bendBaseToShaft.matrix())
+      .Matrix("TipToBendEnd", result.model.tipToBendEnd.matrix())
+      .Number("Length_mm", result.model.length_mm)
+      .Number("ResidualRms_mm", result.residualRms_mm)
+      .Number("ResidualRms_deg", result.residualRms_deg)
+      .Number("MinA_deg", DegFromRad(result.minimum.a_rad))
+      .Number("MaxA_deg", DegFromRad(result.maximum.a_rad))
+      .Number("MinB_deg", DegFromRad(result.minimum.b_rad))
+      .Number("MaxB_deg", DegFromRad(result.maximum.b_rad))
+      .Integer("Samples", result.samples)
+      .str();
+}
+
+void RunBending(const BendingArguments& arguments) {
+  PlusConfiguration configuration = PlusConfiguration::Load(arguments.calibration);
+  EMTrustCalibration calibration = ReadCalibration(configuration);
+  const Sequence recording = ReadRecording(arguments.recording, "calibrate");
+  RequireTransforms(recording, arguments.recording,
+                    {names::kShaftToEmTracker, names::kTipToEmTracker});
+  int skipped = 0;
+  const std::vector<Rigid3> poses = TipToShaftPoses(recording, arguments.recording, &skipped);
+  BendingCalibrationResult result;
+  try {
+    result = CalibrateBending(poses);
+  } catch (const InputError& error) {
+    throw InputError(arguments.recording + ": " + error.what());
+  }
+  calibration.bending = BendingCalibrationRecord{result.model, result.minimum, result.maximum,
+                                                 result.residualRms_mm, result.residualRms_deg};
+  WriteCalibration(calibration, &configuration);
+  configuration.Save(arguments.calibration);
+  PrintSummary(result, skipped, arguments.calibration);
+  if (arguments.json) std::printf("%s\n", SummaryJson(result).c_str());
+}
+
+}  // namespace
+
+void AddBendingCommand(CLI::App& calibrate) {
+  auto arguments = std::make_shared<BendingArguments>();
+  CLI::App* command = calibrate.add_subcommand(
+      "bending",
+      "Calibrate the flexible tip's bending model (the tip sensor's pose on the shaft sensor as "
+      "a constant-curvature section of unknown length, a hinge at length 0, with both sensors' "
+      "mounts) from a recording of the tip steered through its range both ways in a clean "
+      "field: frames with ShaftToEmTracker and TipToEmTracker. Updates CALIB.xml.");
+  command->add_option("RECORDING", arguments->recording, "PLUS sequence file (.igs.mha/.igs.nrrd)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command
+      ->add_option("--calibration", arguments->calibration,
+                   "Calibration file (PLUS configuration XML) to add the bending model to")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_flag("--json", arguments->json, "Print a JSON summary on standard output");
+  command->callback([arguments] { RunBending(*arguments); });
+}
+
+}  // namespace emtrust::cli
