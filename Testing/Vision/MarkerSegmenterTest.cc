@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdlib>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -265,6 +266,10 @@ std::size_t ConnectedComponentsAllocations() {
 // Our buffers are the frame's size from the start: after the first frame, what still allocates
 // is inside OpenCV's connected components (18 times a call with Debian's OpenCV 4.6).
 TEST(MarkerSegmenter, AllocatesOnlyInsideOpenCvPerFrame) {
+  // OpenCV's thread pool allocates as its threads happen to be scheduled (the count varied with
+  // the machine's load): on one thread the count is the algorithm's own.
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(1);
   const CameraModel camera = CameraModel::DefaultLaparoscope();
   const LaparoscopeRenderer renderer(camera, 5);
   MarkerSegmenter segmenter(camera);
@@ -278,6 +283,7 @@ TEST(MarkerSegmenter, AllocatesOnlyInsideOpenCvPerFrame) {
   const std::size_t before = testing::AllocationCount();
   for (int i = 0; i < 10; ++i) segmenter.Find(frame, predicted, radius_px);
   EXPECT_EQ(testing::AllocationCount() - before, 10 * opencv);
+  cv::setNumThreads(threads);
 }
 
 }  // namespace
