@@ -1,7 +1,6 @@
 // Runs `emtrust calibrate bending` as a user would: on the simulator's bending sweep against the
 // simulated tip's true section, and on recordings it must refuse.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -17,9 +16,7 @@ namespace fs = std::filesystem;
 using testing::JsonNumber;
 using testing::RunEmtrust;
 
-fs::path TempPath(const std::string& name) {
-  return fs::path(::testing::TempDir()) / ("bending_" + std::to_string(getpid()) + "_" + name);
-}
+fs::path TempPath(const std::string& name) { return testing::TempPath("bending", name); }
 
 std::string Simulate(const std::string& scenario, const fs::path& recording,
                      const fs::path& truth) {

@@ -2,7 +2,6 @@
 // (BoardRenderer, the default laparoscope's lens) with poses.csv from a known CameraToLapBody,
 // and on too few views.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <cstdio>
@@ -25,9 +24,7 @@ namespace fs = std::filesystem;
 
 using testing::RunEmtrust;
 
-fs::path TempPath(const std::string& name) {
-  return fs::path(::testing::TempDir()) / ("camera_" + std::to_string(getpid()) + "_" + name);
-}
+fs::path TempPath(const std::string& name) { return testing::TempPath("camera", name); }
 
 Rigid3 MakePose(double angle_rad, const Eigen::Vector3d& axis, const Eigen::Vector3d& t_mm) {
   Rigid3 pose = Rigid3::Identity();

@@ -1,12 +1,19 @@
 #include "CommandRun.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
 #include <cstdio>
 
 namespace emtrust::testing {
+
+std::filesystem::path TempPath(const std::string& prefix, const std::string& name) {
+  return std::filesystem::path(::testing::TempDir()) /
+         (prefix + "_" + std::to_string(getpid()) + "_" + name);
+}
 
 std::string RunEmtrust(const std::string& arguments, int* exitCode) {
   FILE* pipe = popen((std::string(EMTRUST_EXECUTABLE) + " " + arguments + " 2>&1").c_str(), "r");

@@ -1,7 +1,6 @@
 // Runs `emtrust calibrate tipaxis` as a user would: on the simulator's tip-axis calibration
 // session against the true axis the simulator writes, and on recordings it must refuse.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -22,9 +21,7 @@ namespace fs = std::filesystem;
 
 using testing::RunEmtrust;
 
-fs::path TempPath(const std::string& name) {
-  return fs::path(::testing::TempDir()) / ("tipaxis_" + std::to_string(getpid()) + "_" + name);
-}
+fs::path TempPath(const std::string& name) { return testing::TempPath("tipaxis", name); }
 
 EMTrustCalibration CalibrationIn(const fs::path& file) {
   return ReadCalibration(PlusConfiguration::Load(file.string()));

@@ -1,7 +1,6 @@
 // Runs `emtrust calibrate tipbody` as a user would: on the simulator's hand-eye session, whose
 // tip body is tracked, against the true TipToTipBody, and on recordings it must refuse.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -21,9 +20,7 @@ namespace fs = std::filesystem;
 using testing::JsonNumber;
 using testing::RunEmtrust;
 
-fs::path TempPath(const std::string& name) {
-  return fs::path(::testing::TempDir()) / ("tipbody_" + std::to_string(getpid()) + "_" + name);
-}
+fs::path TempPath(const std::string& name) { return testing::TempPath("tipbody", name); }
 
 EMTrustCalibration CalibrationIn(const fs::path& file) {
   return ReadCalibration(PlusConfiguration::Load(file.string()));

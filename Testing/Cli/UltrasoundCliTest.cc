@@ -1,7 +1,6 @@
 // Runs `emtrust calibrate ultrasound` as a user would: on a rendered single-wall recording with
 // known truth, on bad input, and on PLUS's N-wire recording (no wall: refused).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -25,9 +24,7 @@ namespace fs = std::filesystem;
 using testing::JsonNumber;
 using testing::RunEmtrust;
 
-fs::path TempPath(const std::string& name) {
-  return fs::path(::testing::TempDir()) / ("us_" + std::to_string(getpid()) + "_" + name);
-}
+fs::path TempPath(const std::string& name) { return testing::TempPath("us", name); }
 
 // 40 membrane views held for 5 frames each with the paper's EM noise, then the bead check.
 TEST(UltrasoundCli, CalibratesARenderedRecordingAndBeatsThePapersCheck) {

@@ -60,9 +60,6 @@ struct PoseError {
   double rotationNoise_rad;
 };
 
-struct Parameters;
-void FromModel(const BendingModel& model, const std::vector<Bending>& bendings, Parameters* p);
-
 struct Parameters {
   double tilt[2] = {0.0, 0.0};
   Eigen::Vector3d baseTranslation = Eigen::Vector3d::Zero();
