@@ -1,6 +1,7 @@
 # Logic/Core: plain C++17 numerics on Eigen and Ceres, one library per cohesive part.
 emtrust_add_library(emtrust_geometry
   SOURCES
+    Geometry/BendingModel.cc
     Geometry/InputError.cc
     Geometry/MatrixText.cc
     Geometry/RigidTransform.cc
@@ -15,8 +16,11 @@ emtrust_add_library(emtrust_tracking
     Tracking/PoseTrack.cc
     Tracking/RedundancyCorrection.cc
     Tracking/Roc.cc
+    Tracking/TipEstimator.cc
+    Tracking/TipModelFit.cc
     Tracking/TransformStatus.cc
-  DEPENDS emtrust_geometry)
+  DEPENDS emtrust_geometry
+  PRIVATE_DEPENDS Ceres::ceres)
 add_subdirectory(Calibration)
 add_subdirectory(Temporal)
 

@@ -14,6 +14,7 @@ emtrust_add_library(emtrust_pipeline
     RecordingDetector.cc
     RecordingSignal.cc
     TipBodySolve.cc
+    TipDistrustCalibration.cc
     UltrasoundFrames.cc
     UpstreamTiming.cc
   DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence emtrust_calibration emtrust_vision

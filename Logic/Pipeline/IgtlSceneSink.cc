@@ -40,7 +40,7 @@ void AppendQuoted(std::string* out, std::string_view text) {
 }  // namespace
 
 std::string TrustStatusJson(double time_s, TrustState state, double distrust, double translation_mm,
-                            double rotation_deg, std::string_view reason) {
+                            double rotation_deg, std::string_view reason, double tipDistrust_mm) {
   std::string json = "{\"Timestamp\": ";
   char time[32];
   std::snprintf(time, sizeof time, "%.6f", time_s);
@@ -53,6 +53,8 @@ std::string TrustStatusJson(double time_s, TrustState state, double distrust, do
   AppendNumber(&json, translation_mm);
   json += ", \"DistrustRotation_deg\": ";
   AppendNumber(&json, rotation_deg);
+  json += ", \"TipDistrust_mm\": ";
+  AppendNumber(&json, tipDistrust_mm);
   json += ", \"Reason\": ";
   AppendQuoted(&json, reason);
   json += '}';
@@ -66,7 +68,8 @@ void IgtlSceneSink::Publish(const Message& message) {
 }
 
 void IgtlSceneSink::ClearScalars() {
-  distrust_ = translation_mm_ = rotation_deg_ = std::numeric_limits<double>::quiet_NaN();
+  distrust_ = translation_mm_ = rotation_deg_ = tipDistrust_mm_ =
+      std::numeric_limits<double>::quiet_NaN();
 }
 
 void IgtlSceneSink::SetTransform(std::string_view name, const Rigid3& transform, double time_s) {
@@ -77,12 +80,13 @@ void IgtlSceneSink::SetScalar(std::string_view name, double value, double) {
   if (name == outputs::kDistrust) distrust_ = value;
   if (name == outputs::kDistrustTranslation) translation_mm_ = value;
   if (name == outputs::kDistrustRotation) rotation_deg_ = value;
+  if (name == outputs::kTipDistrust) tipDistrust_mm_ = value;
 }
 
 void IgtlSceneSink::SetState(TrustState state, std::string_view reason, double time_s) {
-  Publish(StringMessage{
-      kStatusDeviceName, time_s,
-      TrustStatusJson(time_s, state, distrust_, translation_mm_, rotation_deg_, reason)});
+  Publish(StringMessage{kStatusDeviceName, time_s,
+                        TrustStatusJson(time_s, state, distrust_, translation_mm_, rotation_deg_,
+                                        reason, tipDistrust_mm_)});
   ClearScalars();
 }
 

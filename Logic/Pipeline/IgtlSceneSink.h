@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -13,9 +14,11 @@ namespace emtrust {
 
 // Status text of one update, as `emtrust run` sends it in STRING `EMTrustStatus` (contract):
 // {"Timestamp": s, "State": "OK", "Distrust": x, "DistrustTranslation_mm": x,
-//  "DistrustRotation_deg": x, "Reason": "…"}; a distrust that is not known (NaN) is null.
+//  "DistrustRotation_deg": x, "TipDistrust_mm": x, "Reason": "…"}; a distrust that is not known
+// (NaN; the tip's without a bending calibration) is null.
 std::string TrustStatusJson(double time_s, TrustState state, double distrust, double translation_mm,
-                            double rotation_deg, std::string_view reason);
+                            double rotation_deg, std::string_view reason,
+                            double tipDistrust_mm = std::numeric_limits<double>::quiet_NaN());
 
 inline constexpr const char* kStatusDeviceName = "EMTrustStatus";
 
@@ -44,6 +47,7 @@ class IgtlSceneSink : public SceneSink {
   double distrust_;
   double translation_mm_;
   double rotation_deg_;
+  double tipDistrust_mm_;
 };
 
 }  // namespace emtrust

@@ -33,6 +33,7 @@ OnlinePipeline::OnlinePipeline(OnlineSettings settings, SceneSink* sink, SceneSi
       selectedTipToTracker_(512, 0.0),
       staleLimit_s_(settings_.staleLimit_s) {
   lastArrival_s_.fill(kNever);
+  if (settings_.tip) tipEstimator_.emplace(*settings_.tip);
   if (settings_.camera && settings_.cameraToLapBody && settings_.imageToTip) {
     overlay_.emplace(*settings_.camera, settings_.overlay);
   }
@@ -120,13 +121,10 @@ void OnlinePipeline::EvaluatePending(double now_s) {
       latest_.state = TrustState::kUnknown;
       std::memcpy(latest_.reason, reason, sizeof reason);
     }
+    if (tipEstimator_) tipEstimator_->Update(&latest_);
     // An UNKNOWN sample with a tip places the B-scan by the raw tip, outlined as unverified.
-    if (latest_.hasTip) {
-      const bool corrected = latest_.state == TrustState::kDistorted;
-      selectedTipToTracker_.Add(sample.time_s,
-                                corrected ? latest_.tipRedundToTracker : latest_.tipToTracker,
-                                TransformStatus::kOk);
-    }
+    if (latest_.hasTip)
+      selectedTipToTracker_.Add(sample.time_s, Shown(latest_), TransformStatus::kOk);
   }
   lastEmTime_s_ = sample.time_s;
   ++evaluatedSamples_;
@@ -143,11 +141,13 @@ void OnlinePipeline::Publish(const SampleResult& result) {
     if (result.hasTip) {
       sink_->SetTransform(outputs::kTipToTracker, result.tipToTracker, t);
       sink_->SetTransform(outputs::kTipRedundToTracker, result.tipRedundToTracker, t);
+      if (result.hasModel) {
+        sink_->SetTransform(outputs::kTipModelToTracker, result.tipModelToTracker, t);
+        sink_->SetTransform(outputs::kTipFusedToTracker, result.tipFusedToTracker, t);
+        sink_->SetScalar(outputs::kTipDistrust, result.tipDistrust_mm, t);
+      }
       if (settings_.imageToTip) {
-        const bool raw = result.state == TrustState::kOk;
-        sink_->SetTransform(outputs::kImageToTracker,
-                            ImageToTracker(raw ? result.tipToTracker : result.tipRedundToTracker),
-                            t);
+        sink_->SetTransform(outputs::kImageToTracker, ImageToTracker(Shown(result)), t);
       }
     }
   }
@@ -185,6 +185,12 @@ bool OnlinePipeline::Stale(double now_s, char* reason, std::size_t size) const {
     }
   }
   return false;
+}
+
+const Rigid3& OnlinePipeline::Shown(const SampleResult& result) {
+  if (result.state == TrustState::kCorrected && result.hasModel) return result.tipFusedToTracker;
+  if (result.state == TrustState::kDistorted) return result.tipRedundToTracker;
+  return result.tipToTracker;
 }
 
 Rigid3 OnlinePipeline::ImageToTracker(const Rigid3& tipToTracker) const {

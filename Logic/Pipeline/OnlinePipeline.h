@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "Core/Tracking/DistrustMonitor.h"
+#include "Core/Tracking/TipEstimator.h"
 #include "IGTL/Messages.h"
 #include "Pipeline/OnlineSettings.h"
 #include "Pipeline/SceneSink.h"
@@ -28,6 +29,10 @@ inline constexpr const char* kUltrasound = "Ultrasound";
 inline constexpr const char* kDistrust = "Distrust";
 inline constexpr const char* kDistrustTranslation = "DistrustTranslation_mm";
 inline constexpr const char* kDistrustRotation = "DistrustRotation_deg";
+// With a bending calibration (TipEstimator):
+inline constexpr const char* kTipModelToTracker = "TipModelToTracker";
+inline constexpr const char* kTipFusedToTracker = "TipFusedToTracker";
+inline constexpr const char* kTipDistrust = "TipDistrust_mm";
 }  // namespace outputs
 
 // What the vision-based correction sees of one laparoscope frame.
@@ -51,6 +56,9 @@ using VisionCorrection = std::function<std::optional<Rigid3>(const VisionFrame&)
 //    state, redundancy correction) and published with ShaftToTracker, TipToTracker,
 //    TipRedundToTracker, ImageToTracker (from the selected tip: raw when OK, corrected when
 //    DISTORTED) and the distrust scalars, then its state; an UNKNOWN sample only with its state.
+//    With a bending calibration, each evaluated sample also goes through the TipEstimator:
+//    TipModelToTracker, TipFusedToTracker and the TipDistrust_mm scalar are published, and a
+//    flagged sample is CORRECTED, shown by its fused tip.
 //  - IMAGE `ultrasoundImageName` (8-bit grey) is published as `Ultrasound` with ImageToTracker
 //    at its own time; IMAGE `videoImageName` (grey or RGB) as `Overlay`, the latest B-scan drawn
 //    into it through the camera, outlined in the colour of its state. While UNKNOWN for want of
@@ -132,6 +140,9 @@ class OnlinePipeline {
   bool Stale(double now_s, char* reason, std::size_t size) const;
   bool CopyVideoFrame(const ImageMessage& message);
   Rigid3 ImageToTracker(const Rigid3& tipToTracker) const;
+  // The tip a host shows for a sample: raw when OK or UNKNOWN, the fused tip when CORRECTED by
+  // it, the redundancy-corrected one when DISTORTED.
+  static const Rigid3& Shown(const SampleResult& result);
 
   const OnlineSettings settings_;
   SceneSink* sink_;
@@ -139,6 +150,7 @@ class OnlinePipeline {
 
   // The tracking half's own.
   DistrustMonitor monitor_;
+  std::optional<TipEstimator> tipEstimator_;
   PendingEm pending_;
   double lastEmTime_s_;
   double lastStaleReport_s_;

@@ -101,7 +101,9 @@ void OnlinePipeline::OnVideo(const ImageMessage& message, double now_s) {
     const Rigid3 cameraToTracker = context.lapBodyToTracker * CameraToLapBodyAt(context);
     TrustState state = context.stale ? TrustState::kUnknown : bscan_.state;
     Rigid3 imageToTracker = bscan_.imageToTracker;
-    if (vision_ && frameLatest_.state == TrustState::kDistorted && !context.stale) {
+    const bool flagged = frameLatest_.state == TrustState::kDistorted ||
+                         frameLatest_.state == TrustState::kCorrected;
+    if (vision_ && flagged && !context.stale) {
       const VisionFrame input{time_s, &frame_, &*settings_.camera, cameraToTracker, &frameLatest_};
       if (const std::optional<Rigid3> tip = vision_(input)) {
         imageSink_->SetTransform(outputs::kTipVisionToTracker, *tip, time_s);

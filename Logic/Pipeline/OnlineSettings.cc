@@ -14,6 +14,7 @@ OnlineSettings ReadOnlineSettings(const PlusConfiguration& configuration,
   const EMTrustCalibration calibration = ReadCalibration(configuration);
   OnlineSettings settings;
   settings.distrust = MakeDistrustSettings(calibration, source);
+  settings.tip = MakeTipEstimatorSettings(calibration);
   settings.distrust.opticalTimeOffset_s =
       configuration.DeviceTimeOffset_s(devices::kOptical).value_or(0.0);
   settings.emTimeOffset_s = configuration.DeviceTimeOffset_s(devices::kEm).value_or(0.0);

@@ -24,6 +24,7 @@ inline constexpr const char* kVideo = "VideoDevice";
 // Everything the online pipeline needs, most of it from a calibration file.
 struct OnlineSettings {
   DistrustSettings distrust;  // its opticalTimeOffset_s is the optical device's offset
+  std::optional<TipEstimatorSettings> tip;  // with a bending calibration
   double emTimeOffset_s = 0.0;
   double ultrasoundTimeOffset_s = 0.0;
   double videoTimeOffset_s = 0.0;

@@ -9,6 +9,12 @@ namespace emtrust {
 RecordingDetector::RecordingDetector(const DistrustSettings& settings, std::string sourceName)
     : settings_(settings), sourceName_(std::move(sourceName)) {}
 
+void RecordingDetector::SetTipEstimator(const TipEstimatorSettings& settings,
+                                        std::function<const Rigid3*(std::size_t)> visionAt) {
+  tipSettings_ = settings;
+  visionAt_ = std::move(visionAt);
+}
+
 TransformStatus RecordingDetector::Pose(const SequenceFrame& frame, std::size_t index,
                                         const char* name, Rigid3* pose,
                                         const std::function<void(const std::string&)>& warn) {
@@ -26,6 +32,8 @@ void RecordingDetector::Run(const Sequence& recording,
                             const std::function<void(const std::string&)>& warn,
                             const std::function<void(std::size_t)>& progress) {
   DistrustMonitor monitor(settings_);
+  std::optional<TipEstimator> tipEstimator;
+  if (tipSettings_) tipEstimator.emplace(*tipSettings_);
   double previousTime_s = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < recording.frameCount(); ++i) {
     const SequenceFrame& frame = recording.frame(i);
@@ -56,6 +64,7 @@ void RecordingDetector::Run(const Sequence& recording,
     detection.frameIndex = i;
     detection.frame = &frame;
     monitor.Evaluate(time_s, shaft, shaftStatus, &tip, tipStatus, &detection.sample);
+    if (tipEstimator) tipEstimator->Update(&detection.sample, visionAt_ ? visionAt_(i) : nullptr);
     Rigid3 truth;
     const SequenceTransform* truthTransform = FindTransform(frame, names::kTipTrueToTracker);
     if (truthTransform != nullptr && IsValid(truthTransform->status) &&

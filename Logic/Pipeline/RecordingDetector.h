@@ -2,9 +2,11 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "Core/Tracking/DistrustMonitor.h"
+#include "Core/Tracking/TipEstimator.h"
 #include "IO/Sequence/Sequence.h"
 
 namespace emtrust {
@@ -36,6 +38,11 @@ class RecordingDetector {
  public:
   RecordingDetector(const DistrustSettings& settings, std::string sourceName);
 
+  // With a bending model, each sample also goes through the tip estimator; `visionAt` gives the
+  // vision-corrected tip of a frame (by index) where a video frame corrected it, or null.
+  void SetTipEstimator(const TipEstimatorSettings& settings,
+                       std::function<const Rigid3*(std::size_t)> visionAt = {});
+
   void Run(const Sequence& recording, const std::function<void(const FrameDetection&)>& onFrame,
            const std::function<void(const std::string&)>& warn,
            const std::function<void(std::size_t)>& progress = {});
@@ -50,6 +57,8 @@ class RecordingDetector {
                        Rigid3* pose, const std::function<void(const std::string&)>& warn);
 
   DistrustSettings settings_;
+  std::optional<TipEstimatorSettings> tipSettings_;
+  std::function<const Rigid3*(std::size_t)> visionAt_;
   std::string sourceName_;
   std::size_t nonRigidTransforms_ = 0;
   std::size_t outOfOrderFrames_ = 0;

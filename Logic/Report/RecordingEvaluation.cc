@@ -22,6 +22,8 @@ const char* KeyOf(DistrustScore score) {
       return "DistrustTranslation_mm";
     case DistrustScore::kRotation:
       return "DistrustRotation_deg";
+    case DistrustScore::kTipDistrust:
+      return "TipDistrust_mm";
   }
   return "";
 }
@@ -34,20 +36,24 @@ const char* TitleOf(DistrustScore score) {
       return "translation |t| of the loop (mm)";
     case DistrustScore::kRotation:
       return "rotation angle of the loop (deg)";
+    case DistrustScore::kTipDistrust:
+      return "the tip's own distrust (mm)";
   }
   return "";
 }
 
-double ScoreOf(const Distrust& distrust, DistrustScore score) {
+double ScoreOf(const EvaluatedSample& sample, DistrustScore score) {
   switch (score) {
     case DistrustScore::kDistrust:
-      return distrust.value;
+      return sample.distrust.value;
     case DistrustScore::kTranslation:
-      return distrust.translation_mm;
+      return sample.distrust.translation_mm;
     case DistrustScore::kRotation:
-      return distrust.rotation_deg;
+      return sample.distrust.rotation_deg;
+    case DistrustScore::kTipDistrust:
+      return sample.tipDistrust_mm;
   }
-  return distrust.value;
+  return sample.distrust.value;
 }
 
 EvaluationPool::EvaluationPool(GroundTruth truth, std::optional<Rigid3> tipToTipBody)
@@ -84,9 +90,36 @@ void EvaluationPool::Add(const FrameDetection& detection) {
     return;
   }
   const std::string* distortion = FindField(detection.frame->fields, "Distortion");
-  samples_.push_back({distortion ? *distortion : "all", sample.state == TrustState::kDistorted,
-                      sample.distrust, (sample.tipToTracker.translation() - truth_mm).norm(),
-                      (sample.tipRedundToTracker.translation() - truth_mm).norm()});
+  EvaluatedSample evaluated{distortion ? *distortion : "all", sample.state != TrustState::kOk,
+                            sample.distrust, (sample.tipToTracker.translation() - truth_mm).norm(),
+                            (sample.tipRedundToTracker.translation() - truth_mm).norm()};
+  if (sample.hasModel) {
+    ++withModel_;
+    evaluated.tipDistrust_mm = sample.tipDistrust_mm;
+    evaluated.tipModelError_mm = (sample.tipModelToTracker.translation() - truth_mm).norm();
+    evaluated.tipFusedError_mm = (sample.tipFusedToTracker.translation() - truth_mm).norm();
+  }
+  samples_.push_back(evaluated);
+  // Errors, not positions: their change between samples is the estimate's jitter.
+  const Previous current{truth_mm, sample.tipToTracker.translation() - truth_mm,
+                         sample.tipFusedToTracker.translation() - truth_mm, sample.hasModel};
+  if (previous_ && (truth_mm - previous_->truth_mm).norm() < kHeldMotion_mm) {
+    jitter_.raw.Add((current.raw_mm - previous_->raw_mm).norm());
+    if (current.hasModel && previous_->hasModel) {
+      jitter_.fused.Add((current.fused_mm - previous_->fused_mm).norm());
+    }
+  }
+  previous_ = current;
+}
+
+DetectionTable TipDetectionAt(const std::vector<EvaluatedSample>& samples, double threshold_mm,
+                              double errorLimit_mm) {
+  DetectionTable table(errorLimit_mm);
+  for (const EvaluatedSample& s : samples) {
+    if (!s.hasModel()) continue;
+    table.Add(s.distortion, s.tipDistrust_mm > threshold_mm, s.tipError_mm, s.tipFusedError_mm);
+  }
+  return table;
 }
 
 DetectionTable DetectionAt(const std::vector<EvaluatedSample>& samples, double threshold,
@@ -103,7 +136,8 @@ std::vector<RocSummary> RocOf(const std::vector<EvaluatedSample>& samples,
   std::vector<ScoredError> scored;
   scored.reserve(samples.size());
   for (const EvaluatedSample& s : samples) {
-    scored.push_back({ScoreOf(s.distrust, score), s.tipError_mm});
+    if (score == DistrustScore::kTipDistrust && !s.hasModel()) continue;
+    scored.push_back({ScoreOf(s, score), s.tipError_mm});
   }
   return ComputeRocs(scored, criteria_mm);
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,6 +18,7 @@ struct TrustStatus {
   double distrust = 0.0;
   double translation_mm = 0.0;
   double rotation_deg = 0.0;
+  double tipDistrust_mm = std::numeric_limits<double>::quiet_NaN();  // absent: not known
   std::string reason;
 };
 

@@ -16,6 +16,7 @@ struct DistrustSample {
   double distrust = std::numeric_limits<double>::quiet_NaN();
   double translation_mm = std::numeric_limits<double>::quiet_NaN();
   double rotation_deg = std::numeric_limits<double>::quiet_NaN();
+  double tipDistrust_mm = std::numeric_limits<double>::quiet_NaN();
   double tipError_mm = std::numeric_limits<double>::quiet_NaN();
 };
 

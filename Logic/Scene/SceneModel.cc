@@ -66,6 +66,7 @@ class SceneModel::Writer : public SceneSink {
     if (name == outputs::kDistrust) pending_.distrust = value;
     if (name == outputs::kDistrustTranslation) pending_.translation_mm = value;
     if (name == outputs::kDistrustRotation) pending_.rotation_deg = value;
+    if (name == outputs::kTipDistrust) pending_.tipDistrust_mm = value;
     if (name == scene::kTipError) pending_.tipError_mm = value;
     bool wake = false;
     {
@@ -271,7 +272,7 @@ SceneNode SceneModel::Snapshot(const Entry& entry) const {
   if (node.kind == NodeKind::kStatus) {
     const DistrustSample& s = entry.status;
     node.text = TrustStatusJson(s.time_s, s.state, s.distrust, s.translation_mm, s.rotation_deg,
-                                node.reason);
+                                node.reason, s.tipDistrust_mm);
   }
   return node;
 }

@@ -9,6 +9,7 @@
 #include "JsonWriter.h"
 #include "Pipeline/RecordedPose.h"
 #include "Pipeline/RecordingDetector.h"
+#include "Pipeline/TipDistrustCalibration.h"
 #include "RecordingInput.h"
 
 namespace emtrust::cli {
@@ -18,6 +19,7 @@ struct BendingArguments {
   std::string recording;
   std::string calibration;
   bool json = false;
+  double falseAlarmRate = 0.01;
 };
 
 // TipToShaft = ShaftToEmTracker⁻¹ · TipToEmTracker of every frame where both are valid, rigid.
@@ -54,9 +56,41 @@ void PrintSummary(const BendingCalibrationResult& result, int skipped, const std
                DegFromRad(result.maximum.b_rad), output.c_str());
 }
 
-std::string SummaryJson(const BendingCalibrationResult& result) {
-  return JsonObject()
-      .Matrix("BendBaseToShaft", result.model.bendBaseToShaft.matrix())
+// The tip distrust's noise and threshold on the same clean sweep, where the calibration has the
+// hand-eye transforms and the recording the optical poses; otherwise says why it is left out.
+void CheckTipDistrust(const BendingArguments& arguments, const EMTrustCalibration& calibration,
+                      const Sequence& recording, BendingCalibrationRecord* record) {
+  if (!calibration.shaftToShaftBody || !calibration.emTrackerToEmBody ||
+      !calibration.distrustThreshold ||
+      FindTransform(recording.frame(0), names::kShaftBodyToTracker) == nullptr ||
+      FindTransform(recording.frame(0), names::kEmBodyToTracker) == nullptr) {
+    Warn("calibrate", "no tip distrust threshold: it needs the hand-eye calibration in " +
+                          arguments.calibration +
+                          " and ShaftBodyToTracker and EmBodyToTracker in " + arguments.recording +
+                          "; the state stays with the shaft's distrust");
+    return;
+  }
+  EMTrustCalibration withModel = calibration;
+  withModel.bending = *record;
+  const TipDistrustCalibration tip = CalibrateTipDistrust(
+      recording, MakeDistrustSettings(calibration, arguments.calibration),
+      *MakeTipEstimatorSettings(withModel), arguments.falseAlarmRate, arguments.recording);
+  record->tipNoise_mm = tip.noise_mm;
+  record->tipNoise_deg = tip.noise_deg;
+  record->tipDistrustThreshold_mm = tip.threshold_mm;
+  record->falseAlarmRate = arguments.falseAlarmRate;
+  std::fprintf(stderr,
+               "emtrust calibrate: the raw tip against the model from the shaft's optical pose, "
+               "%ld samples: noise %.3f mm, %.3f deg per pose; tip distrust threshold %.3f mm "
+               "(false alarms %.2g on this clean sweep)\n",
+               tip.samples, tip.noise_mm, tip.noise_deg, tip.threshold_mm,
+               arguments.falseAlarmRate);
+}
+
+std::string SummaryJson(const BendingCalibrationResult& result,
+                        const BendingCalibrationRecord& record) {
+  JsonObject json;
+  json.Matrix("BendBaseToShaft", result.model.bendBaseToShaft.matrix())
       .Matrix("TipToBendEnd", result.model.tipToBendEnd.matrix())
       .Number("Length_mm", result.model.length_mm)
       .Number("ResidualRms_mm", result.residualRms_mm)
@@ -65,8 +99,14 @@ std::string SummaryJson(const BendingCalibrationResult& result) {
       .Number("MaxA_deg", DegFromRad(result.maximum.a_rad))
       .Number("MinB_deg", DegFromRad(result.minimum.b_rad))
       .Number("MaxB_deg", DegFromRad(result.maximum.b_rad))
-      .Integer("Samples", result.samples)
-      .str();
+      .Integer("Samples", result.samples);
+  if (record.tipDistrustThreshold_mm) {
+    json.Number("TipNoise_mm", record.tipNoise_mm)
+        .Number("TipNoise_deg", record.tipNoise_deg)
+        .Number("TipDistrustThreshold_mm", *record.tipDistrustThreshold_mm)
+        .Number("FalseAlarmRate", record.falseAlarmRate);
+  }
+  return json.str();
 }
 
 void RunBending(const BendingArguments& arguments) {
@@ -83,12 +123,18 @@ void RunBending(const BendingArguments& arguments) {
   } catch (const InputError& error) {
     throw InputError(arguments.recording + ": " + error.what());
   }
-  calibration.bending = BendingCalibrationRecord{result.model, result.minimum, result.maximum,
-                                                 result.residualRms_mm, result.residualRms_deg};
+  BendingCalibrationRecord record;
+  record.model = result.model;
+  record.minimum = result.minimum;
+  record.maximum = result.maximum;
+  record.residualRms_mm = result.residualRms_mm;
+  record.residualRms_deg = result.residualRms_deg;
+  CheckTipDistrust(arguments, calibration, recording, &record);
+  calibration.bending = record;
   WriteCalibration(calibration, &configuration);
   configuration.Save(arguments.calibration);
   PrintSummary(result, skipped, arguments.calibration);
-  if (arguments.json) std::printf("%s\n", SummaryJson(result).c_str());
+  if (arguments.json) std::printf("%s\n", SummaryJson(result, record).c_str());
 }
 
 }  // namespace
@@ -110,6 +156,11 @@ void AddBendingCommand(CLI::App& calibrate) {
       ->required()
       ->check(CLI::ExistingFile);
   command->add_flag("--json", arguments->json, "Print a JSON summary on standard output");
+  command
+      ->add_option("--false-alarm-rate", arguments->falseAlarmRate,
+                   "Share of this clean sweep's samples above the tip distrust's threshold")
+      ->check(CLI::Range(1e-4, 0.5))
+      ->capture_default_str();
   command->callback([arguments] { RunBending(*arguments); });
 }
 

@@ -1,6 +1,7 @@
 // emtrust detect RECORDING --calibration CALIB.xml --output OUT.csv|OUT.igs.mha [--json]
 //                [--video VIDEO.igs.mha] [--no-video]
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -28,6 +29,13 @@ struct DetectArguments {
   std::string redundancyMethod;  // empty: the calibration file's
   std::string video;             // empty: REC_Laparoscope.igs.mha beside the recording
   bool noVideo = false;
+  std::string distrustSource;  // empty: the calibration's
+};
+
+// The true tip error of the bending model's estimates, per Distortion, in order of appearance.
+struct EstimatorErrors {
+  std::string distortion;
+  ErrorStatistics model, fused;
 };
 
 // What the summary reports: state counts, and against ground truth when the recording has it.
@@ -35,8 +43,10 @@ struct DetectSummary {
   long samples = 0;
   long ok = 0;
   long distorted = 0;
+  long corrected = 0;
   long unknown = 0;
   DetectionTable table;
+  std::vector<EstimatorErrors> estimators;
 
   explicit DetectSummary(double errorLimit_mm) : table(errorLimit_mm) {}
   void Add(const FrameDetection& detection);
@@ -49,16 +59,24 @@ void DetectSummary::Add(const FrameDetection& detection) {
   ++samples;
   ++(sample.state == TrustState::kOk          ? ok
      : sample.state == TrustState::kDistorted ? distorted
+     : sample.state == TrustState::kCorrected ? corrected
                                               : unknown);
   if (detection.tipTrueToTracker == nullptr || !sample.hasTip ||
       sample.state == TrustState::kUnknown) {
     return;
   }
   const Eigen::Vector3d truth = detection.tipTrueToTracker->translation();
-  const std::string* distortion = FindField(detection.frame->fields, "Distortion");
-  table.Add(distortion != nullptr ? *distortion : "all", sample.state == TrustState::kDistorted,
+  const std::string* field = FindField(detection.frame->fields, "Distortion");
+  const std::string distortion = field != nullptr ? *field : "all";
+  table.Add(distortion, sample.state != TrustState::kOk,
             (sample.tipToTracker.translation() - truth).norm(),
             (sample.tipRedundToTracker.translation() - truth).norm());
+  if (!sample.hasModel) return;
+  auto row = std::find_if(estimators.begin(), estimators.end(),
+                          [&](const EstimatorErrors& e) { return e.distortion == distortion; });
+  if (row == estimators.end()) row = estimators.insert(estimators.end(), {distortion, {}, {}});
+  row->model.Add((sample.tipModelToTracker.translation() - truth).norm());
+  row->fused.Add((sample.tipFusedToTracker.translation() - truth).norm());
 }
 
 void PrintRow(const DetectionRow& row) {
@@ -72,11 +90,11 @@ void PrintRow(const DetectionRow& row) {
 }
 
 void DetectSummary::Print(const DistrustSettings& settings) const {
-  const double share = samples == 0 ? 0.0 : 100.0 * distorted / double(samples);
+  const double share = samples == 0 ? 0.0 : 100.0 * (distorted + corrected) / double(samples);
   std::fprintf(stderr,
-               "emtrust detect: %ld EM samples: %ld OK, %ld DISTORTED (%.1f%%), %ld UNKNOWN; "
-               "threshold %.3f\n",
-               samples, ok, distorted, share, unknown, settings.threshold);
+               "emtrust detect: %ld EM samples: %ld OK, %ld DISTORTED, %ld CORRECTED (%.1f%% "
+               "flagged), %ld UNKNOWN; threshold %.3f\n",
+               samples, ok, distorted, corrected, share, unknown, settings.threshold);
   if (table.rows().empty()) return;
   std::fprintf(stderr,
                "emtrust detect: detection against a true tip error > %.1f mm (layout of "
@@ -88,6 +106,15 @@ void DetectSummary::Print(const DistrustSettings& settings) const {
                "false", "raw", "corrected");
   for (const DetectionRow& row : table.rows()) PrintRow(row);
   PrintRow(table.Overall());
+  if (estimators.empty()) return;
+  std::fprintf(stderr,
+               "emtrust detect: the bending model's estimates, tip position error in mm, RMS:\n"
+               "  %-10s %9s %9s\n",
+               "distortion", "model", "fused");
+  for (const EstimatorErrors& row : estimators) {
+    std::fprintf(stderr, "  %-10s %9.2f %9.2f\n", row.distortion.c_str(), row.model.rms(),
+                 row.fused.rms());
+  }
 }
 
 std::string DetectSummary::Json(const DistrustSettings& settings,
@@ -96,6 +123,7 @@ std::string DetectSummary::Json(const DistrustSettings& settings,
   json.Integer("Samples", samples)
       .Integer("Ok", ok)
       .Integer("Distorted", distorted)
+      .Integer("CorrectedSamples", corrected)
       .Integer("Unknown", unknown)
       .Number("DistrustThreshold", settings.threshold);
   if (!table.rows().empty()) {
@@ -107,6 +135,14 @@ std::string DetectSummary::Json(const DistrustSettings& settings,
         .Number("FalsePositive", c.Share(c.falsePositive))
         .Number("TrueNegative", c.Share(c.trueNegative))
         .Number("FalseNegative", c.Share(c.falseNegative));
+  }
+  if (!estimators.empty()) {
+    ErrorStatistics model, fused;
+    for (const EstimatorErrors& row : estimators) {
+      model += row.model;
+      fused += row.fused;
+    }
+    json.Number("TipModelErrorRms_mm", model.rms()).Number("TipFusedErrorRms_mm", fused.rms());
   }
   vision.AddJson(&json);
   return json.str();
@@ -125,12 +161,33 @@ void RunDetect(const DetectArguments& arguments) {
   const Sequence recording = ReadRecording(arguments.recording, "detect");
   RequireTransforms(recording, arguments.recording, {names::kShaftToEmTracker});
   const DetectVision vision(videoPath, calibration, recording);
-  std::unique_ptr<DetectionOutput> output = OpenDetectionOutput(arguments.output, recording);
+  std::optional<TipEstimatorSettings> tipSettings = MakeTipEstimatorSettings(calibration);
+  if (!arguments.distrustSource.empty()) {
+    DistrustSource source;
+    if (!ParseDistrustSource(arguments.distrustSource.c_str(), &source)) {
+      throw InputError("--distrust-source", "", "Shaft or Tip", arguments.distrustSource);
+    }
+    if (source == DistrustSource::kTip && !tipSettings) {
+      throw InputError(arguments.calibration, "EMTrustBending",
+                       "a bending calibration for --distrust-source Tip (run emtrust calibrate "
+                       "bending)",
+                       "none");
+    }
+    if (tipSettings) tipSettings->source = source;
+  }
+  std::unique_ptr<DetectionOutput> output =
+      OpenDetectionOutput(arguments.output, recording, tipSettings.has_value());
 
   DetectSummary summary(arguments.errorLimit_mm);
   Progress progress("emtrust detect", recording.frameCount());
   int warnings = 0;
   RecordingDetector detector(settings, arguments.recording);
+  if (tipSettings) {
+    detector.SetTipEstimator(*tipSettings, [&vision](std::size_t frameIndex) -> const Rigid3* {
+      const VisionCell* cell = vision.CellOf(frameIndex);
+      return cell != nullptr && cell->corrected ? &cell->tipVisionToTracker : nullptr;
+    });
+  }
   detector.Run(
       recording,
       [&](const FrameDetection& detection) {
@@ -185,6 +242,9 @@ void AddDetectCommand(CLI::App& app) {
                      "beside RECORDING when present");
   detect->add_flag("--no-video", arguments->noVideo, "No vision-based correction")
       ->excludes("--video");
+  detect->add_option("--distrust-source", arguments->distrustSource,
+                     "What sets the state with a bending calibration: Shaft (the paper's delta) "
+                     "or Tip (TipDistrust_mm); default: the calibration's");
   detect->callback([arguments] { RunDetect(*arguments); });
 }
 

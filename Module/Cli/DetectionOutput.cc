@@ -21,6 +21,12 @@ std::vector<std::string> CsvHeader() {
     for (std::string& column : CsvWriter::MatrixColumns(matrix)) header.push_back(column);
   }
   header.push_back("VisionReason");
+  for (const char* column : {"TipDistrust_mm", "TipModelResidual_mm", "TipModelResidual_deg"}) {
+    header.push_back(column);
+  }
+  for (const char* matrix : {"TipModelToTracker", "TipFusedToTracker"}) {
+    for (std::string& column : CsvWriter::MatrixColumns(matrix)) header.push_back(column);
+  }
   return header;
 }
 
@@ -53,6 +59,15 @@ class CsvOutput : public DetectionOutput {
       csv_.Text(vision->reason);
     } else {
       csv_.Empty();
+    }
+    if (sample.hasModel) {
+      csv_.Number(sample.tipDistrust_mm)
+          .Number(sample.modelResidual_mm)
+          .Number(sample.modelResidual_deg)
+          .Matrix(sample.tipModelToTracker.matrix())
+          .Matrix(sample.tipFusedToTracker.matrix());
+    } else {
+      csv_.Empty(35);
     }
     csv_.EndRow();
   }
@@ -92,8 +107,8 @@ void SetTransform(SequenceFrame& frame, const char* name, const Rigid3& pose, bo
 
 class SequenceOutput : public DetectionOutput {
  public:
-  SequenceOutput(std::string path, const Sequence& recording)
-      : path_(std::move(path)), annotated_(recording) {}
+  SequenceOutput(std::string path, const Sequence& recording, bool withModel)
+      : path_(std::move(path)), annotated_(recording), withModel_(withModel) {}
 
   void Add(const FrameDetection& detection, const VisionCell* vision) override {
     const SampleResult& sample = detection.sample;
@@ -125,6 +140,11 @@ class SequenceOutput : public DetectionOutput {
     } else {
       RemoveField(frame, "VisionReason");
     }
+    if (!withModel_) return;
+    SetField(frame, "TipDistrust_mm",
+             sample.hasModel ? FormatNumber(sample.tipDistrust_mm) : std::string("nan"));
+    SetTransform(frame, "TipModelToTracker", sample.tipModelToTracker, sample.hasModel);
+    SetTransform(frame, "TipFusedToTracker", sample.tipFusedToTracker, sample.hasModel);
   }
 
   void Close() override { WriteSequence(path_, annotated_); }
@@ -132,14 +152,15 @@ class SequenceOutput : public DetectionOutput {
  private:
   std::string path_;
   Sequence annotated_;
+  bool withModel_;
 };
 
 }  // namespace
 
 std::unique_ptr<DetectionOutput> OpenDetectionOutput(const std::string& path,
-                                                     const Sequence& recording) {
+                                                     const Sequence& recording, bool withModel) {
   if (EndsWith(path, ".csv")) return std::make_unique<CsvOutput>(path);
-  return std::make_unique<SequenceOutput>(path, recording);
+  return std::make_unique<SequenceOutput>(path, recording, withModel);
 }
 
 }  // namespace emtrust::cli

@@ -21,9 +21,10 @@ class DetectionOutput {
 // A CSV table for "*.csv", otherwise a copy of `recording` with the results as per-frame fields
 // (Distrust, DistrustTranslation_mm, DistrustRotation_deg, State, Reason, and VisionReason where
 // a video frame is the sample's) and transforms (ShaftToTracker, TipToTracker,
-// TipRedundToTracker, TipVisionToTracker: INVALID where not corrected), written in the format
-// the name says.
+// TipRedundToTracker, TipVisionToTracker: INVALID where not corrected; with a bending model
+// `withModel`, TipDistrust_mm, TipModelToTracker and TipFusedToTracker too), written in the
+// format the name says. The CSV has every column always, empty where not known.
 std::unique_ptr<DetectionOutput> OpenDetectionOutput(const std::string& path,
-                                                     const Sequence& recording);
+                                                     const Sequence& recording, bool withModel);
 
 }  // namespace emtrust::cli

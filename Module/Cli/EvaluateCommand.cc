@@ -5,6 +5,7 @@
 // pooled.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -70,8 +71,8 @@ void RequireGroundTruth(const Sequence& recording, const std::string& path, Grou
 
 // Every recording through the detector, into one pool, and its video into Table 3.
 EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettings& settings,
-                        GroundTruth truth, const std::optional<Rigid3>& tipToTipBody,
-                        EvaluateOverlay* overlay) {
+                        const std::optional<TipEstimatorSettings>& tipSettings, GroundTruth truth,
+                        const std::optional<Rigid3>& tipToTipBody, EvaluateOverlay* overlay) {
   EvaluationPool pool(truth, tipToTipBody);
   for (const std::string& path : arguments.recordings) {
     const Sequence recording = ReadRecording(path, "evaluate");
@@ -80,6 +81,8 @@ EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettin
     Progress progress("emtrust evaluate", recording.frameCount());
     int warnings = 0;
     RecordingDetector detector(settings, path);
+    if (tipSettings) detector.SetTipEstimator(*tipSettings);
+    pool.StartRecording();
     EvaluateOverlay::Corrections redundancy(recording.frameCount());
     detector.Run(
         recording,
@@ -232,13 +235,86 @@ nlohmann::json WriteRocByDistrust(const EvaluationPool& pool, const EvaluateArgu
                                   const std::filesystem::path& folder) {
   nlohmann::json json;
   std::vector<RocPanel> panels;
-  for (const DistrustScore score : kDistrustScores) {
+  std::vector<DistrustScore> scores(kDistrustScores.begin(), kDistrustScores.end());
+  if (pool.withModel() > 0) scores.push_back(DistrustScore::kTipDistrust);
+  for (const DistrustScore score : scores) {
     std::vector<RocSummary> rocs = RocOf(pool.samples(), arguments.criteria_mm, score);
     json[KeyOf(score)] = RocJson(rocs);
     panels.push_back({std::string("ROC of ") + TitleOf(score), std::move(rocs)});
   }
   WriteRocPanels(panels, (folder / "roc-distrusts.png").string());
   return json;
+}
+
+// The tip error of every estimator, RMS by Distortion and overall, and the frame-to-frame
+// jitter of the raw and the fused tip held still (estimators.csv, summary.json "Estimators").
+nlohmann::json WriteEstimators(const EvaluationPool& pool, const std::filesystem::path& folder) {
+  struct Row {
+    std::string distortion;
+    std::array<ErrorStatistics, 4> errors;  // raw, redundancy, model, fused
+  };
+  std::vector<Row> rows{{"overall", {}}};
+  for (const EvaluatedSample& s : pool.samples()) {
+    if (!s.hasModel()) continue;
+    auto row = std::find_if(rows.begin() + 1, rows.end(),
+                            [&](const Row& r) { return r.distortion == s.distortion; });
+    if (row == rows.end()) row = rows.insert(rows.end(), {s.distortion, {}});
+    const double errors[] = {s.tipError_mm, s.tipRedundError_mm, s.tipModelError_mm,
+                             s.tipFusedError_mm};
+    for (int i = 0; i < 4; ++i) {
+      row->errors[i].Add(errors[i]);
+      rows.front().errors[i].Add(errors[i]);
+    }
+  }
+  std::rotate(rows.begin(), rows.begin() + 1, rows.end());  // overall last, as in Table 1
+  constexpr const char* kNames[] = {"TipToTracker", "TipRedundToTracker", "TipModelToTracker",
+                                    "TipFusedToTracker"};
+  CsvWriter csv((folder / "estimators.csv").string(),
+                {"Distortion", "Samples", "TipToTracker_RMS_mm", "TipRedundToTracker_RMS_mm",
+                 "TipModelToTracker_RMS_mm", "TipFusedToTracker_RMS_mm"});
+  nlohmann::json json;
+  for (const Row& row : rows) {
+    csv.Text(row.distortion).Number(double(row.errors[0].count));
+    nlohmann::json& entry = json["ErrorRms_mm"][row.distortion];
+    for (int i = 0; i < 4; ++i) {
+      csv.Number(row.errors[i].rms());
+      entry[kNames[i]] = row.errors[i].rms();
+    }
+    entry["Samples"] = row.errors[0].count;
+    csv.EndRow();
+  }
+  csv.Close();
+  const JitterStatistics& jitter = pool.jitter();
+  json["JitterHeld_mm"] = {{"TipToTracker", jitter.raw.rms()},
+                           {"TipFusedToTracker", jitter.fused.rms()},
+                           {"Pairs", jitter.fused.count}};
+  return json;
+}
+
+nlohmann::json TipDetectionJson(const EvaluationPool& pool, const TipEstimatorSettings& tip,
+                                double errorLimit_mm) {
+  nlohmann::json json =
+      DetectionJson(TipDetectionAt(pool.samples(), tip.threshold_mm, errorLimit_mm));
+  json["Threshold_mm"] = tip.threshold_mm;
+  json["SetsTheState"] = tip.source == DistrustSource::kTip;
+  return json;
+}
+
+void PrintEstimators(const nlohmann::json& summary) {
+  std::fprintf(stderr,
+               "emtrust evaluate: tip position error by estimator, RMS in mm\n"
+               "  %-10s %7s %9s %9s %9s %9s\n",
+               "distortion", "samples", "raw", "redundancy", "model", "fused");
+  for (const auto& [distortion, e] : summary["Estimators"]["ErrorRms_mm"].items()) {
+    std::fprintf(stderr, "  %-10s %7.0f %9.2f %9.2f %9.2f %9.2f\n", distortion.c_str(),
+                 e["Samples"].get<double>(), e["TipToTracker"].get<double>(),
+                 e["TipRedundToTracker"].get<double>(), e["TipModelToTracker"].get<double>(),
+                 e["TipFusedToTracker"].get<double>());
+  }
+  const nlohmann::json& jitter = summary["Estimators"]["JitterHeld_mm"];
+  std::fprintf(stderr, "  jitter while held, RMS: raw %.2f mm, fused %.2f mm (%.0f pairs)\n",
+               jitter["TipToTracker"].get<double>(), jitter["TipFusedToTracker"].get<double>(),
+               jitter["Pairs"].get<double>());
 }
 
 void RunEvaluate(const EvaluateArguments& arguments) {
@@ -249,9 +325,10 @@ void RunEvaluate(const EvaluateArguments& arguments) {
   const EMTrustCalibration calibration =
       ReadCalibration(PlusConfiguration::Load(arguments.calibration));
   const DistrustSettings settings = MakeDistrustSettings(calibration, arguments.calibration);
+  const std::optional<TipEstimatorSettings> tipSettings = MakeTipEstimatorSettings(calibration);
   EvaluateOverlay overlay(calibration);
   const EvaluationPool pool =
-      Evaluate(arguments, settings, truth, calibration.tipToTipBody, &overlay);
+      Evaluate(arguments, settings, tipSettings, truth, calibration.tipToTipBody, &overlay);
   if (pool.samples().empty()) {
     throw InputError(arguments.recordings.front(), "", "EM samples with a tip and ground truth",
                      "none (" + std::to_string(pool.unknown()) + " UNKNOWN)");
@@ -266,6 +343,10 @@ void RunEvaluate(const EvaluateArguments& arguments) {
   summary["Detection"] = WriteDetection(arguments, pool, settings.threshold, folder);
   summary["ROC"] = WriteRoc(rocs, folder);
   summary["ROCByDistrust"] = WriteRocByDistrust(pool, arguments, folder);
+  if (tipSettings && pool.withModel() > 0) {
+    summary["Estimators"] = WriteEstimators(pool, folder);
+    summary["TipDetection"] = TipDetectionJson(pool, *tipSettings, arguments.errorLimit_mm);
+  }
   summary["GroundTruth"] = {{"TipBody", pool.fromTipBody()},
                             {"Simulator", pool.fromSimulator()},
                             {"WithoutTruth", pool.withoutTruth()}};
@@ -276,6 +357,7 @@ void RunEvaluate(const EvaluateArguments& arguments) {
   }
   const std::string page = WritePage(summary, overlayAbsent, folder);
   PrintRoc(rocs);
+  if (summary.contains("Estimators")) PrintEstimators(summary);
   Warn("evaluate", std::to_string(pool.samples().size()) + " samples of " +
                        std::to_string(arguments.recordings.size()) +
                        " recording(s) (truth: " + std::to_string(pool.fromTipBody()) +

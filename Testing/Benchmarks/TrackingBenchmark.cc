@@ -4,8 +4,12 @@
 // ratio says what the time alignment and the correction add.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <vector>
+
 #include "Core/Tracking/Distrust.h"
 #include "Core/Tracking/DistrustMonitor.h"
+#include "Core/Tracking/TipEstimator.h"
 #include "Support/AllocationCounter.h"
 #include "Support/SyntheticSetup.h"
 
@@ -58,6 +62,53 @@ void BM_DistrustAndCorrectionPerEmSample(benchmark::State& state) {
   state.SetLabel(ToString(settings.redundancyMethod));
 }
 BENCHMARK(BM_DistrustAndCorrectionPerEmSample)->Arg(0)->Arg(1);
+
+// The same with the bending model (issue 14): the distrust monitor, then the tip estimator —
+// the nearest-bending fits of the raw and the redundancy-corrected tip, the fused tip and the
+// tip's distrust — on a tip steered slowly through ±60°, as warm starts meet it. Goal: ≤ 10 µs
+// per sample on one core, no allocation; the ratio against the benchmark above is what it adds.
+void BM_WithBendingModelPerEmSample(benchmark::State& state) {
+  Fixture f;
+  DistrustSettings settings;
+  settings.shaftToShaftBody = f.setup.shaftToShaftBody;
+  settings.emTrackerToEmBody = f.setup.emTrackerToEmBody;
+  settings.threshold = 5.0;
+  DistrustMonitor monitor(settings, 512);
+  TipEstimatorSettings tipSettings;
+  tipSettings.fit.model.bendBaseToShaft.translation() = Eigen::Vector3d(5.85, 0.0, 10.0);
+  tipSettings.fit.model.tipToBendEnd.translation() = Eigen::Vector3d(-5.85, 0.0, 8.0);
+  tipSettings.fit.model.length_mm = 30.0;
+  tipSettings.fit.minimum = {RadFromDeg(-70.0), RadFromDeg(-70.0)};
+  tipSettings.fit.maximum = {RadFromDeg(70.0), RadFromDeg(70.0)};
+  TipEstimator estimator(tipSettings);
+  const TrackerNoise noise = f.setup.emNoise;
+  std::vector<Rigid3> tipToShaft;
+  for (int k = 0; k < 256; ++k) {
+    const Bending bending{RadFromDeg(60.0) * std::sin(0.05 * k),
+                          RadFromDeg(60.0) * std::cos(0.03 * k)};
+    tipToShaft.push_back(
+        testing::Perturb(f.random, TipToShaftOf(tipSettings.fit.model, bending), noise));
+  }
+  SampleResult result;
+  std::size_t i = 0;
+  double time_s = 0.0;
+  const std::size_t allocationsBefore = testing::AllocationCount();
+  for (auto _ : state) {
+    const std::size_t k = i++ & 255;
+    const HandEyeStation& s = f.stations[k];
+    time_s += 1.0 / 60.0;
+    monitor.AddShaftBodyToTracker(time_s, s.shaftBodyToTracker, TransformStatus::kOk);
+    monitor.AddEmBodyToTracker(time_s, s.emBodyToTracker, TransformStatus::kOk);
+    const Rigid3 tip = s.shaftToEmTracker * tipToShaft[k];
+    monitor.Evaluate(time_s - 0.008, s.shaftToEmTracker, TransformStatus::kOk, &tip,
+                     TransformStatus::kOk, &result);
+    estimator.Update(&result);
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["allocations_per_sample"] = benchmark::Counter(
+      double(testing::AllocationCount() - allocationsBefore) / double(state.iterations()));
+}
+BENCHMARK(BM_WithBendingModelPerEmSample);
 
 }  // namespace
 }  // namespace emtrust

@@ -166,3 +166,13 @@ emtrust_add_test(emtrust_bending_cli_test
 target_compile_definitions(emtrust_bending_cli_test PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_bending_cli_test emtrust)
+
+# The bending model end to end: sweep → calibrate bending → detect and evaluate (paper protocol).
+emtrust_add_test(emtrust_tip_estimator_cli_test
+  SOURCES
+    TipEstimatorCliTest.cc
+    CommandRun.cc
+  DEPENDS emtrust_plusconfig nlohmann_json::nlohmann_json)
+target_compile_definitions(emtrust_tip_estimator_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_tip_estimator_cli_test emtrust)

@@ -75,6 +75,10 @@ double Quantile(std::vector<double> values, double share) {
 
 constexpr std::size_t kVisionColumn = 38;  // after Timestamp … Reason and two matrices
 constexpr std::size_t kReasonColumn = kVisionColumn + 16;
+// Then the bending model's (issue 14), empty without a bending calibration.
+constexpr std::size_t kTipDistrustColumn = kReasonColumn + 1;
+constexpr std::size_t kModelColumn = kTipDistrustColumn + 3;
+constexpr std::size_t kColumns = kModelColumn + 32;
 
 class DetectVisionCli : public ::testing::Test {
  protected:
@@ -118,7 +122,7 @@ std::vector<CsvRow> DetectVisionCli::rows_;
 TEST_F(DetectVisionCli, TheVisionColumnsFollowTheExistingOnes) {
   ASSERT_GT(rows_.size(), 100u);
   const CsvRow& header = rows_.front();
-  ASSERT_EQ(header.size(), kReasonColumn + 1);
+  ASSERT_EQ(header.size(), kColumns);
   EXPECT_EQ(header[0], "Timestamp");
   EXPECT_EQ(header[5], "Reason");
   EXPECT_EQ(header[6], "TipToTracker_m00");
@@ -127,6 +131,10 @@ TEST_F(DetectVisionCli, TheVisionColumnsFollowTheExistingOnes) {
   EXPECT_EQ(header[kVisionColumn + 7], "TipVisionToTracker_m13");
   EXPECT_EQ(header[kReasonColumn - 1], "TipVisionToTracker_m33");
   EXPECT_EQ(header[kReasonColumn], "VisionReason");
+  EXPECT_EQ(header[kTipDistrustColumn], "TipDistrust_mm");
+  EXPECT_EQ(header[kModelColumn], "TipModelToTracker_m00");
+  EXPECT_EQ(header[kModelColumn + 16], "TipFusedToTracker_m00");
+  EXPECT_EQ(header[kColumns - 1], "TipFusedToTracker_m33");
 }
 
 TEST_F(DetectVisionCli, CorrectedRowsAreRigidAndNearTheTruthInWhatTheImageSees) {
@@ -138,7 +146,8 @@ TEST_F(DetectVisionCli, CorrectedRowsAreRigidAndNearTheTruthInWhatTheImageSees) 
   int withoutFrame = 0, notCorrected = 0;
   for (std::size_t r = 1; r < rows_.size(); ++r) {
     const CsvRow& row = rows_[r];
-    ASSERT_EQ(row.size(), kReasonColumn + 1) << "row " << r;
+    ASSERT_EQ(row.size(), kColumns) << "row " << r;
+    EXPECT_TRUE(row[kTipDistrustColumn].empty()) << "no bending calibration: empty";
     Eigen::Matrix4d tipVision;
     const bool hasMatrix = MatrixAt(row, kVisionColumn, &tipVision);
     const std::string& reason = row[kReasonColumn];

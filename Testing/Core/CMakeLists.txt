@@ -12,6 +12,7 @@ emtrust_add_test(emtrust_tracking_test
     PoseTrackTest.cc
     RedundancyCorrectionTest.cc
     RocTest.cc
+    TipModelFitTest.cc
   DEPENDS emtrust_tracking emtrust_synthetic)
 
 add_subdirectory(Calibration)

@@ -2,7 +2,10 @@
 // nothing once the monitor is built: it runs at the tracker's rate for hours.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "Core/Tracking/DistrustMonitor.h"
+#include "Core/Tracking/TipEstimator.h"
 #include "Support/AllocationCounter.h"
 #include "Support/SyntheticSetup.h"
 
@@ -34,6 +37,40 @@ TEST(DistrustMonitorAllocationTest, AddingAndEvaluatingSamplesAllocatesNothing) 
   }
   EXPECT_EQ(testing::AllocationCount() - before, 0u);
   EXPECT_EQ(result.state, TrustState::kUnknown);
+}
+
+// The bending model's per-sample fits (raw, redundancy-corrected, vision) and the fused tip too,
+// through cold restarts as well as warm starts.
+TEST(DistrustMonitorAllocationTest, TheTipEstimatorAllocatesNothing) {
+  testing::Random random(61);
+  const testing::SyntheticSetup setup = testing::SyntheticSetup::Make(random);
+  DistrustSettings settings;
+  settings.shaftToShaftBody = setup.shaftToShaftBody;
+  settings.emTrackerToEmBody = setup.emTrackerToEmBody;
+  settings.threshold = 5.0;
+  DistrustMonitor monitor(settings, 64);
+  TipEstimatorSettings tipSettings;
+  tipSettings.fit.model.length_mm = 30.0;
+  tipSettings.fit.model.tipToBendEnd.translation() = Eigen::Vector3d(0.0, 0.0, 8.0);
+  TipEstimator estimator(tipSettings);
+  const HandEyeStation station =
+      setup.NoisyStation(random, setup.RandomShaftToEmTracker(random, 1.0));
+  SampleResult result;
+
+  const std::size_t before = testing::AllocationCount();
+  for (int i = 0; i < 1000; ++i) {
+    const double time_s = i / 60.0;
+    monitor.AddShaftBodyToTracker(time_s, station.shaftBodyToTracker, TransformStatus::kOk);
+    monitor.AddEmBodyToTracker(time_s, station.emBodyToTracker, TransformStatus::kOk);
+    // Every tenth sample jumps far (a cold restart), the others bend slowly.
+    const Bending bending{i % 10 == 0 ? -0.9 : 0.5 * std::sin(0.01 * i), 0.3};
+    const Rigid3 tip = station.shaftToEmTracker * TipToShaftOf(tipSettings.fit.model, bending);
+    monitor.Evaluate(time_s - 0.005, station.shaftToEmTracker, TransformStatus::kOk, &tip,
+                     TransformStatus::kOk, &result);
+    estimator.Update(&result, i % 3 == 0 ? &result.tipToTracker : nullptr);
+  }
+  EXPECT_EQ(testing::AllocationCount() - before, 0u);
+  EXPECT_TRUE(result.hasModel);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "Core/Calibration/BendingModel.h"
+#include "Core/Geometry/BendingModel.h"
 
 namespace emtrust {
 

@@ -3,7 +3,6 @@
 emtrust_add_library(emtrust_calibration
   SOURCES
     BendingCalibration.cc
-    BendingModel.cc
     CircleFit.cc
     DualQuaternion.cc
     HandEyeCalibration.cc

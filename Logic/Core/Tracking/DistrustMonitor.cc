@@ -65,6 +65,7 @@ void DistrustMonitor::Evaluate(double time_s, const Rigid3& shaftToEmTracker,
   result->state = TrustState::kUnknown;
   result->reason[0] = '\0';
   result->hasTip = false;
+  result->hasModel = false;
   if (!IsValid(shaftStatus)) {
     std::snprintf(result->reason, sizeof result->reason, "ShaftToEmTracker is %s",
                   std::string_view(ToString(shaftStatus)).data());

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "Core/Geometry/BendingModel.h"
 #include "Core/Tracking/Distrust.h"
 #include "Core/Tracking/PoseTrack.h"
 #include "Core/Tracking/RedundancyCorrection.h"
@@ -31,6 +32,16 @@ struct SampleResult {
   bool hasTip = false;
   Rigid3 tipToTracker = Rigid3::Identity();        // EM chain, raw
   Rigid3 tipRedundToTracker = Rigid3::Identity();  // redundancy-corrected
+  // With a bending model (TipEstimator), when the tip and the shaft's optical pose are known:
+  // the reachable tip nearest to the raw one and what it leaves unexplained, the tip's own
+  // distrust, and the fused tip.
+  bool hasModel = false;
+  Bending bending;
+  Rigid3 tipModelToTracker = Rigid3::Identity();
+  double modelResidual_mm = 0.0;
+  double modelResidual_deg = 0.0;
+  double tipDistrust_mm = 0.0;
+  Rigid3 tipFusedToTracker = Rigid3::Identity();
 };
 
 // Online error detection (Feuerstein et al. 2008, "Online Error Detection"): keeps the recent

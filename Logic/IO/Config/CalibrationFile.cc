@@ -40,18 +40,18 @@ void WriteRigid(const std::string& from, const std::string& to, const std::optio
   configuration->SetCoordinateDefinition(definition);
 }
 
+constexpr const char* kBending = "EMTrustBending";
+
 double PositiveOr(const PlusConfiguration& configuration, const char* attribute, double fallback,
-                  bool allowZero) {
-  const std::optional<double> value = configuration.NumberAttribute(kElement, attribute);
+                  bool allowZero, const char* element = kElement) {
+  const std::optional<double> value = configuration.NumberAttribute(element, attribute);
   if (!value) return fallback;
   if (*value < 0.0 || (!allowZero && *value == 0.0)) {
-    throw InputError(configuration.sourceName(), std::string("<EMTrust ") + attribute + ">",
+    throw InputError(configuration.sourceName(), std::string("<") + element + " " + attribute + ">",
                      allowZero ? "a number ≥ 0" : "a number > 0", std::to_string(*value));
   }
   return *value;
 }
-
-constexpr const char* kBending = "EMTrustBending";
 
 std::optional<BendingCalibrationRecord> ReadBending(const PlusConfiguration& configuration) {
   std::optional<double> unused;
@@ -74,6 +74,18 @@ std::optional<BendingCalibrationRecord> ReadBending(const PlusConfiguration& con
   record.maximum = {angle("MaxADeg"), angle("MaxBDeg")};
   record.residualRms_mm = configuration.NumberAttribute(kBending, "ResidualRmsMm").value_or(0.0);
   record.residualRms_deg = configuration.NumberAttribute(kBending, "ResidualRmsDeg").value_or(0.0);
+  record.tipNoise_mm = PositiveOr(configuration, "TipNoiseMm", record.tipNoise_mm, false, kBending);
+  record.tipNoise_deg =
+      PositiveOr(configuration, "TipNoiseDeg", record.tipNoise_deg, false, kBending);
+  record.tipDistrustThreshold_mm =
+      configuration.NumberAttribute(kBending, "TipDistrustThresholdMm");
+  record.falseAlarmRate =
+      PositiveOr(configuration, "FalseAlarmRate", record.falseAlarmRate, false, kBending);
+  const std::string source = configuration.Attribute(kBending, "DistrustSource").value_or("Tip");
+  if (!ParseDistrustSource(source.c_str(), &record.distrustSource)) {
+    throw InputError(configuration.sourceName(), "<EMTrustBending DistrustSource>", "Shaft or Tip",
+                     source);
+  }
   return record;
 }
 
@@ -87,6 +99,14 @@ void WriteBending(const BendingCalibrationRecord& record, PlusConfiguration* con
   configuration->SetNumberAttribute(kBending, "MaxBDeg", DegFromRad(record.maximum.b_rad));
   configuration->SetNumberAttribute(kBending, "ResidualRmsMm", record.residualRms_mm);
   configuration->SetNumberAttribute(kBending, "ResidualRmsDeg", record.residualRms_deg);
+  configuration->SetNumberAttribute(kBending, "TipNoiseMm", record.tipNoise_mm);
+  configuration->SetNumberAttribute(kBending, "TipNoiseDeg", record.tipNoise_deg);
+  if (record.tipDistrustThreshold_mm) {
+    configuration->SetNumberAttribute(kBending, "TipDistrustThresholdMm",
+                                      *record.tipDistrustThreshold_mm);
+  }
+  configuration->SetNumberAttribute(kBending, "FalseAlarmRate", record.falseAlarmRate);
+  configuration->SetAttribute(kBending, "DistrustSource", ToString(record.distrustSource));
 }
 
 }  // namespace
@@ -155,6 +175,22 @@ DistrustSettings MakeDistrustSettings(const EMTrustCalibration& calibration,
   settings.rotationWeight_mmPerDeg = calibration.rotationWeight_mmPerDeg;
   settings.redundancyMethod = calibration.redundancyMethod;
   settings.maxPoseGap_s = calibration.maxPoseGap_s;
+  return settings;
+}
+
+std::optional<TipEstimatorSettings> MakeTipEstimatorSettings(
+    const EMTrustCalibration& calibration) {
+  if (!calibration.bending) return std::nullopt;
+  const BendingCalibrationRecord& bending = *calibration.bending;
+  TipEstimatorSettings settings;
+  settings.fit.model = bending.model;
+  settings.fit.minimum = bending.minimum;
+  settings.fit.maximum = bending.maximum;
+  settings.fit.noise_mm = bending.tipNoise_mm;
+  settings.fit.noise_deg = bending.tipNoise_deg;
+  settings.source =
+      bending.tipDistrustThreshold_mm ? bending.distrustSource : DistrustSource::kShaft;
+  settings.threshold_mm = bending.tipDistrustThreshold_mm.value_or(settings.threshold_mm);
   return settings;
 }
 

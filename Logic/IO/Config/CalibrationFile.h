@@ -4,8 +4,9 @@
 #include <optional>
 #include <string>
 
-#include "Core/Calibration/BendingModel.h"
+#include "Core/Geometry/BendingModel.h"
 #include "Core/Tracking/DistrustMonitor.h"
+#include "Core/Tracking/TipEstimator.h"
 #include "IO/Config/PlusConfiguration.h"
 
 namespace emtrust {
@@ -24,7 +25,9 @@ namespace emtrust {
 //     <Transform From="Tip" To="TipBody" Matrix="…" Error="…"/>  (the evaluation's tip body)
 //     <Transform From="BendBase" To="Shaft" Matrix="…"/>, <Transform From="Tip" To="BendEnd" …/>
 //   <EMTrustBending LengthMm="…" MinADeg="…" MaxADeg="…" MinBDeg="…" MaxBDeg="…"
-//                   ResidualRmsMm="…" ResidualRmsDeg="…"/>               (the bending model)
+//                   ResidualRmsMm="…" ResidualRmsDeg="…"                 (the bending model)
+//                   TipNoiseMm="…" TipNoiseDeg="…" TipDistrustThresholdMm="…"
+//                   FalseAlarmRate="…" DistrustSource="Tip"/>   (the tip's distrust, on clean data)
 //   <EMTrust … TipAxisBaseMm="x y z" TipAxisDirection="x y z"/>   (b and d, Tip coordinates)
 //   <EMTrustCamera Width="720" Height="576" FocalLengthPx="fx fy" PrincipalPointPx="cx cy"
 //                  Distortion="k1 k2 p1 p2 k3"/>                   (OpenCV's model)
@@ -45,6 +48,13 @@ struct BendingCalibrationRecord {
   Bending maximum;
   double residualRms_mm = 0.0;
   double residualRms_deg = 0.0;
+  // The raw tip against the model from the shaft's optical pose, on the clean sweep: the noise
+  // the per-sample fit weights by, and TipDistrust_mm's threshold at the stated false-alarm rate.
+  double tipNoise_mm = 2.0;
+  double tipNoise_deg = 0.7;
+  std::optional<double> tipDistrustThreshold_mm;
+  double falseAlarmRate = 0.01;
+  DistrustSource distrustSource = DistrustSource::kTip;
 };
 
 struct EMTrustCalibration {
@@ -80,6 +90,10 @@ void WriteCalibration(const EMTrustCalibration& calibration, PlusConfiguration* 
 // is missing (a file from `emtrust calibrate handeye` has all three).
 DistrustSettings MakeDistrustSettings(const EMTrustCalibration& calibration,
                                       const std::string& source);
+
+// The tip estimator's settings from the bending calibration, or none without one. A file
+// without a tip threshold (a model not yet checked on clean data) leaves the state to δ.
+std::optional<TipEstimatorSettings> MakeTipEstimatorSettings(const EMTrustCalibration& calibration);
 
 // Local time as PLUS writes calibration dates: "YYYY.MM.DD HH:MM:SS".
 std::string PlusDateNow();

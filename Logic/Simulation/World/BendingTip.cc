@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "Core/Calibration/BendingModel.h"
+#include "Core/Geometry/BendingModel.h"
 
 namespace emtrust::world {
 Rigid3 BendEndToBendBase(const Steering& steering, double length_mm) {

@@ -1,4 +1,4 @@
-#include "Core/Calibration/BendingModel.h"
+#include "Core/Geometry/BendingModel.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
