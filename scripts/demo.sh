@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, then runs the whole online chain headless on the
 # built-in simulator, as it would run against a PlusServer:
-#   1. co-calibration from simulated sessions: hand-eye (optical and EM trackers), tip axis;
+#   1. co-calibration from simulated sessions: hand-eye (optical and EM trackers), tip axis, the
+#      flexible tip's bending model with the tip's own distrust;
 #   2. `emtrust devices`: the simulator as a PlusServer-style device server, running the paper's
 #      protocol live (static and dynamic field distortion) and recording its ground truth;
 #   3. `emtrust run`: the bridge — distrust, state and tip correction for every EM sample, the
@@ -48,7 +49,12 @@ echo "   tip axis: the calibration cylinder turned twice round the tip"
   --output "$out/tipaxis.igs.mha"
 "$emtrust" calibrate tipaxis "$out/tipaxis.igs.mha" --calibration "$out/calibration.xml" --json \
   > "$out/tipaxis.json"
-cat "$out/calibration.json" "$out/tipaxis.json"
+echo "   bending model: both steering wheels swept through their range, no metal"
+"$emtrust" simulate --scenario bending-calibration --seed "$seed" --no-images \
+  --output "$out/bending.igs.mha"
+"$emtrust" calibrate bending "$out/bending.igs.mha" --calibration "$out/calibration.xml" --json \
+  > "$out/bending.json"
+cat "$out/calibration.json" "$out/tipaxis.json" "$out/bending.json"
 
 echo "== 2. Device server: the simulator live, paper's protocol (seed $((seed + 1)))"
 "$emtrust" devices --config "$config" --scenario paper-protocol --seed "$((seed + 1))" --port 0 \

@@ -7,6 +7,7 @@ emtrust_add_library(emtrust_report
     Base64.cc
     DetectionJson.cc
     DistrustPlot.cc
+    EstimatorTable.cc
     HtmlReport.cc
     HtmlTables.cc
     HtmlText.cc

@@ -21,6 +21,7 @@ using html::Criterion;
 using html::DetectionTables;
 using html::DistrustComparison;
 using html::Escape;
+using html::EstimatorTables;
 using html::Fixed;
 using html::Integer;
 using html::OverlayTables;
@@ -180,6 +181,9 @@ std::string Body(const HtmlReportInput& input, const SummaryView& s) {
           : input.overlayAbsentReason;
   html += Section("Table 3 — Overlay errors", OverlayTables(s), overlayAbsent) +
           Figures(input, FigurePlace::kOverlay);
+  if (!s.estimators.empty()) {
+    html += Section("Beyond the paper — the bending model's estimates", EstimatorTables(s), "");
+  }
   const std::string more = Figures(input, FigurePlace::kEnd);
   return more.empty() ? html
                       : html + "<h2>Figures</h2>\n<div class=\"gallery\">" + more + "</div>\n";

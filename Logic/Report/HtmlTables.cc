@@ -26,7 +26,10 @@ constexpr const char* kOutcomeHead =
     "true<br>positive</th><th>false<br>positive</th><th>true<br>negative</th><th>false<br>"
     "negative</th><th>correct";
 
-std::string OurDetection(const DetectionView& table, double errorLimit_mm, const char* which) {
+// `distrust` names the distrust flagged on, `corrected` the correction the last column shows.
+std::string OurDetection(const DetectionView& table, double errorLimit_mm, const char* which,
+                         const char* distrust = "δ",
+                         const char* corrected = "the redundancy-based correction") {
   std::string rows;
   for (const DetectionRowView& r : table.rows) {
     rows += Row({Escape(r.distortion), Integer(r.samples), Percent(r.truePositive),
@@ -34,15 +37,14 @@ std::string OurDetection(const DetectionView& table, double errorLimit_mm, const
                  Percent(r.correct), Fixed(r.tipRms_mm), Fixed(r.tipCorrectedRms_mm)},
                 r.distortion == "overall" ? "total" : nullptr);
   }
-  return "<h3>This evaluation, " + std::string(which) + " threshold δ = " + Fixed(table.threshold) +
-         "</h3>\n" +
+  return "<h3>This evaluation, " + std::string(which) + " threshold " + distrust + " = " +
+         Fixed(table.threshold) + "</h3>\n" +
          Table(HeaderRow({"distortion", "samples", kOutcomeHead, "tip RMS<br>raw (mm)",
                           "tip RMS<br>corrected (mm)"}),
                rows) +
-         Caption("Positive: distrust above δ (DISTORTED); erroneous: true tip error over " +
-                 Fixed(errorLimit_mm) +
-                 " mm. Shares of each row's samples. Corrected: the tip after the "
-                 "redundancy-based correction.");
+         Caption("Positive: distrust above " + std::string(distrust) +
+                 " (flagged); erroneous: true tip error over " + Fixed(errorLimit_mm) +
+                 " mm. Shares of each row's samples. Corrected: the tip after " + corrected + ".");
 }
 
 std::string PaperDetection() {
@@ -118,6 +120,8 @@ std::string EstimatorName(const std::string& key) {
   if (key == "ProjectedEMT") return "Projected EMT";
   if (key == "RedundancyCorrection") return "Redundancy-based correction";
   if (key == "VisionCorrection") return "Vision-based correction";
+  if (key == "ModelBased") return "Bending model";
+  if (key == "Fused") return "Fused";
   return Escape(key);
 }
 
@@ -224,6 +228,35 @@ std::string DistrustComparison(const SummaryView& s) {
          Caption(
              "The ROC of each distrust the project computes, on the same samples; the best "
              "AUC and J<sub>max</sub> per criterion in bold. Higher is better.");
+}
+
+std::string EstimatorTables(const SummaryView& s) {
+  if (s.estimators.empty()) return "";
+  const EstimatorView& e = s.estimators.front();
+  std::string rows;
+  for (const EstimatorRowView& r : e.rows) {
+    rows += Row({Escape(r.distortion), Integer(r.samples), Fixed(r.raw_mm), Fixed(r.redundancy_mm),
+                 Fixed(r.model_mm), Fixed(r.fused_mm)},
+                r.distortion == "overall" ? "total" : nullptr);
+  }
+  std::string html =
+      "<h3>Tip position error of every estimate, RMS (mm)</h3>\n" +
+      Table(HeaderRow({"distortion", "samples", "raw EM", "redundancy", "bending model", "fused"}),
+            rows) +
+      Caption(
+          "Each EM sample's tip against the truth: raw, corrected by redundancy (eq. 3–4), "
+          "the reachable pose nearest the raw one from the shaft's optical pose, and the "
+          "fused tip." +
+          (std::isfinite(e.jitterFused_mm)
+               ? " Frame-to-frame jitter while held: raw " + Fixed(e.jitterRaw_mm) + " mm, fused " +
+                     Fixed(e.jitterFused_mm) + " mm (" + Integer(e.jitterPairs) +
+                     " pairs of samples)."
+               : std::string()));
+  if (!e.tipDetection.rows.empty()) {
+    html += OurDetection(e.tipDetection, s.errorLimit_mm, "the tip's own distrust at its",
+                         "TipDistrust_mm", "the fusion");
+  }
+  return html;
 }
 
 std::string OverlayTables(const SummaryView& s) {

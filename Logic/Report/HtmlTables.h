@@ -12,5 +12,6 @@ std::string DetectionTables(const SummaryView& summary);     // Table 1, per thr
 std::string RocTables(const SummaryView& summary);           // Table 2
 std::string DistrustComparison(const SummaryView& summary);  // AUC, J_max per distrust
 std::string OverlayTables(const SummaryView& summary);       // Table 3
+std::string EstimatorTables(const SummaryView& summary);     // issue 14: every tip estimate
 
 }  // namespace emtrust::html

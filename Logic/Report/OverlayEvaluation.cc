@@ -6,7 +6,7 @@
 namespace emtrust {
 namespace {
 
-enum Estimator { kOptical, kRawEm, kRedundancy, kVision, kEstimators };
+enum Estimator { kOptical, kRawEm, kRedundancy, kVision, kModel, kFused, kEstimators };
 
 }  // namespace
 
@@ -16,8 +16,8 @@ OverlayEvaluation::OverlayEvaluation(const CameraModel& camera, const Rigid3& ti
       markerInTip_mm_(tipToTipBody.inverse().translation()),
       markerDiameter_mm_(markerDiameter_mm),
       segmenter_(camera),
-      table_({"Undistorted", "Distorted"},
-             {"ProjectedOT", "ProjectedEMT", "RedundancyCorrection", "VisionCorrection"}) {
+      table_({"Undistorted", "Distorted"}, {"ProjectedOT", "ProjectedEMT", "RedundancyCorrection",
+                                            "VisionCorrection", "ModelBased", "Fused"}) {
   frame_.estimatesInTracker_mm.resize(kEstimators);
 }
 
@@ -41,8 +41,11 @@ void OverlayEvaluation::Add(const OverlayFrameInput& input) {
   estimates[kOptical] = frame_.markerInTracker_mm;
   estimates[kRawEm] = input.tipToTracker * markerInTip_mm_;
   estimates[kRedundancy] = input.tipRedundToTracker * markerInTip_mm_;
-  estimates[kVision] =
-      input.tipVisionToTracker ? *input.tipVisionToTracker * markerInTip_mm_ : estimates[kRawEm];
+  // An estimate the frame lacks stands in as the raw one, and its error is dropped below.
+  auto orRaw = [&](const Rigid3* tip) { return tip ? *tip * markerInTip_mm_ : estimates[kRawEm]; };
+  estimates[kVision] = orRaw(input.tipVisionToTracker);
+  estimates[kModel] = orRaw(input.tipModelToTracker);
+  estimates[kFused] = orRaw(input.tipFusedToTracker);
   ComputeOverlayErrors(camera_, frame_, {}, &errors_);
   if (errors_.status != OverlayFrameStatus::kAccepted) {
     ++rejected_;
@@ -50,9 +53,10 @@ void OverlayEvaluation::Add(const OverlayFrameInput& input) {
   }
   ++(frame_.segmentedMarker ? segmented_ : projected_);
   if (markerStatus) ++markerStatus_[int(*markerStatus)];
-  if (input.tipVisionToTracker == nullptr) {
-    errors_.error_mm[kVision] = std::numeric_limits<double>::quiet_NaN();
-  }
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  if (input.tipVisionToTracker == nullptr) errors_.error_mm[kVision] = kNone;
+  if (input.tipModelToTracker == nullptr) errors_.error_mm[kModel] = kNone;
+  if (input.tipFusedToTracker == nullptr) errors_.error_mm[kFused] = kNone;
   table_.Add(input.distorted ? 1 : 0, errors_);
 }
 

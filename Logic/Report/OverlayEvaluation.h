@@ -19,6 +19,9 @@ struct OverlayFrameInput {
   Rigid3 tipToTracker = Rigid3::Identity();      // raw EM
   Rigid3 tipRedundToTracker = Rigid3::Identity();
   const Rigid3* tipVisionToTracker = nullptr;  // null where the vision correction gave none
+  // With a bending calibration (TipEstimator); null without one.
+  const Rigid3* tipModelToTracker = nullptr;
+  const Rigid3* tipFusedToTracker = nullptr;
 };
 
 // The paper's Table 3 over an evaluation's frames ("Overlay" of Feuerstein 2008): in each frame
@@ -26,7 +29,8 @@ struct OverlayFrameInput {
 // and the marker as optical tracking alone, raw EM, the redundancy-based and the vision-based
 // correction place it — each estimate of the tip carried to the marker by TipToTipBody⁻¹ — is
 // compared with it in millimetres in the image plane (eq. 10–11), undistorted and distorted
-// frames apart. The vision row counts the frames the correction was applied to.
+// frames apart. The vision row counts the frames the correction was applied to; the model-based
+// and fused rows (issue 14) the frames with a bending calibration.
 class OverlayEvaluation {
  public:
   static constexpr double kMarkerDiameter_mm = 11.5;  // the simulator's (NDI passive spheres)

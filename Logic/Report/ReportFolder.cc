@@ -145,6 +145,15 @@ std::string Summary(const RunEvaluation& evaluation, const DistrustPlotLimits& l
   return md.str();
 }
 
+std::vector<RocSummary> TipRocs(const RunEvaluation& evaluation) {
+  return ComputeRocs(evaluation.scoredByTip,
+                     {kPaperRocCriteria_mm.begin(), kPaperRocCriteria_mm.end()});
+}
+
+nlohmann::json EstimatorsJson(const RunEvaluation& evaluation) {
+  return {{"ErrorRms_mm", evaluation.estimators.ToJson()}};
+}
+
 nlohmann::json Json(const RunEvaluation& evaluation, const DistrustPlotLimits& limits,
                     const std::vector<RocSummary>& rocs) {
   nlohmann::json json;
@@ -166,6 +175,10 @@ nlohmann::json Json(const RunEvaluation& evaluation, const DistrustPlotLimits& l
                              {"TipRmsShown_mm", row.correctedError.rms()}});
   }
   if (!rows.empty()) json["ROC"] = RocJson(rocs);
+  if (!evaluation.estimators.empty()) {
+    json["Estimators"] = EstimatorsJson(evaluation);
+    json["TipDistrustROC"] = RocJson(TipRocs(evaluation));
+  }
   json["VisionCorrectedFrames"] = evaluation.visionAfter.count;
   if (evaluation.visionAfter.count > 0) {
     json["VisionTipRmsBefore_mm"] = evaluation.visionBefore.rms();
@@ -185,6 +198,11 @@ nlohmann::json PageSummary(const RunEvaluation& evaluation, const DistrustPlotLi
                           {"Unknown", evaluation.statusCounts[int(TrustState::kUnknown)]},
                           {"Calibrated", DetectionJson(evaluation.table)}};
   summary["ROC"] = RocJson(rocs);
+  if (!evaluation.estimators.empty()) {
+    summary["Estimators"] = EstimatorsJson(evaluation);
+    summary["ROCByDistrust"] = {{"Distrust", RocJson(rocs)},
+                                {"TipDistrust_mm", RocJson(TipRocs(evaluation))}};
+  }
   return summary;
 }
 

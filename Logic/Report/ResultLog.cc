@@ -20,6 +20,8 @@ bool ResultLog::Add(const Message& message, std::string* error) {
     Published* published = transform->deviceName == outputs::kTipToTracker         ? &tip_
                            : transform->deviceName == outputs::kTipRedundToTracker ? &redundant_
                            : transform->deviceName == outputs::kTipVisionToTracker ? &vision_
+                           : transform->deviceName == outputs::kTipModelToTracker  ? &model_
+                           : transform->deviceName == outputs::kTipFusedToTracker  ? &fused_
                                                                                    : nullptr;
     if (published != nullptr) {
       published->time_s = transform->timestamp_s;
@@ -49,6 +51,12 @@ void ResultLog::OnStatus(const TrustStatus& status) {
   row.status = status;
   const double t = status.time_s;
   row.tip_mm = At(tip_, t);
+  row.redundTip_mm = At(redundant_, t);
+  row.modelTip_mm = At(model_, t);
+  row.fusedTip_mm = At(fused_, t);
+  // A frame's CORRECTED status carries no distrust; an EM sample's always has the tip's.
+  row.correctedByFusion =
+      status.state == TrustState::kCorrected && std::isfinite(status.tipDistrust_mm);
   switch (status.state) {
     case TrustState::kOk:
       row.shownTip_mm = row.tip_mm;
@@ -57,12 +65,13 @@ void ResultLog::OnStatus(const TrustStatus& status) {
       row.shownTip_mm = At(redundant_, t);
       break;
     case TrustState::kCorrected:
-      row.shownTip_mm = At(vision_, t);
+      row.shownTip_mm = row.correctedByFusion ? row.fusedTip_mm : At(vision_, t);
       break;
     case TrustState::kUnknown:
       break;
   }
-  if (status.state != TrustState::kCorrected && sampleState_ != status.state) {
+  const bool sample = status.state != TrustState::kCorrected || row.correctedByFusion;
+  if (sample && sampleState_ != status.state) {
     sampleState_ = status.state;
     sampleStateSince_s_ = t;
   }
@@ -77,6 +86,7 @@ bool ResultLog::OnOverlay(const ImageMessage& image, std::string* error) {
   }
   ++overlays_;
   const bool corrected = !rows_.empty() && rows_.back().status.state == TrustState::kCorrected &&
+                         !rows_.back().correctedByFusion &&
                          std::abs(rows_.back().status.time_s - image.timestamp_s) <= kSameTime_s;
   if (!corrected && !sampleState_) return true;  // no status yet: its state is not known
   const TrustState state = corrected ? TrustState::kCorrected : *sampleState_;

@@ -18,8 +18,13 @@ struct ResultRow {
   TrustStatus status;
   std::optional<Eigen::Vector3d> tip_mm;  // TipToTracker: the tip as the EM tracker has it
   // The tip the overlay shows: TipToTracker when OK, TipRedundToTracker when DISTORTED,
-  // TipVisionToTracker when CORRECTED; none when UNKNOWN.
+  // TipVisionToTracker when CORRECTED by a frame, TipFusedToTracker when an EM sample is
+  // CORRECTED by the bending model; none when UNKNOWN.
   std::optional<Eigen::Vector3d> shownTip_mm;
+  // An EM sample's status (with TipDistrust_mm) CORRECTED by the fused tip, not a frame's.
+  bool correctedByFusion = false;
+  // Every estimate published for the sample (with a bending calibration, the model's too).
+  std::optional<Eigen::Vector3d> redundTip_mm, modelTip_mm, fusedTip_mm;
 };
 
 // A received Overlay frame kept as the example of its outline's state.
@@ -60,7 +65,7 @@ class ResultLog {
   std::optional<Eigen::Vector3d> At(const Published& published, double time_s) const;
 
   double settle_s_;
-  Published tip_, redundant_, vision_;
+  Published tip_, redundant_, vision_, model_, fused_;
   std::vector<ResultRow> rows_;
   std::optional<TrustState> sampleState_;  // of the latest EM sample; none before the first
   double sampleStateSince_s_ = 0.0;

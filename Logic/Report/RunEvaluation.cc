@@ -17,14 +17,15 @@ double ErrorOf(const std::optional<Eigen::Vector3d>& tip_mm,
 
 RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* truth,
                           double errorLimit_mm) {
-  RunEvaluation evaluation{DetectionTable(errorLimit_mm), {}, 0, {}, {}, {}, {}};
+  RunEvaluation evaluation{DetectionTable(errorLimit_mm), {}, 0, {}, {}, {}, {}, {}, {}};
   double lastSampleError_mm = kNaN;
   for (const ResultRow& row : rows) {
     const TrustStatus& status = row.status;
     ++evaluation.statusCounts[int(status.state)];
     std::optional<Eigen::Vector3d> true_mm;
     const TruthSample* sample = nullptr;
-    if (truth != nullptr && status.state == TrustState::kCorrected) {
+    const bool frame = status.state == TrustState::kCorrected && !row.correctedByFusion;
+    if (truth != nullptr && frame) {
       true_mm = truth->TipAt(status.time_s);
     } else if (truth != nullptr && (sample = truth->SampleAt(status.time_s)) != nullptr) {
       true_mm = sample->tipTrue_mm;
@@ -32,7 +33,7 @@ RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* 
     StatusPoint point{status.time_s, status.state, status.distrust, ErrorOf(row.tip_mm, true_mm),
                       ErrorOf(row.shownTip_mm, true_mm)};
     evaluation.points.push_back(point);
-    if (status.state == TrustState::kCorrected) {
+    if (frame) {
       if (true_mm && row.shownTip_mm && !std::isnan(lastSampleError_mm)) {
         evaluation.visionBefore.Add(lastSampleError_mm);
         evaluation.visionAfter.Add(point.shownError_mm);
@@ -45,10 +46,16 @@ RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* 
       ++evaluation.samplesWithoutTruth;
       continue;
     }
-    evaluation.table.Add(sample->distortion, status.state == TrustState::kDistorted,
-                         point.tipError_mm, point.shownError_mm);
+    evaluation.table.Add(sample->distortion, status.state != TrustState::kOk, point.tipError_mm,
+                         point.shownError_mm);
     if (std::isfinite(status.distrust))
       evaluation.scored.push_back({status.distrust, point.tipError_mm});
+    if (row.modelTip_mm && row.fusedTip_mm && std::isfinite(status.tipDistrust_mm)) {
+      evaluation.estimators.Add(
+          sample->distortion, point.tipError_mm, ErrorOf(row.redundTip_mm, true_mm),
+          ErrorOf(row.modelTip_mm, true_mm), ErrorOf(row.fusedTip_mm, true_mm));
+      evaluation.scoredByTip.push_back({status.tipDistrust_mm, point.tipError_mm});
+    }
   }
   return evaluation;
 }

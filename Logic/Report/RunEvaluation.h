@@ -5,6 +5,7 @@
 
 #include "Core/Tracking/DetectionStatistics.h"
 #include "Core/Tracking/Roc.h"
+#include "Report/EstimatorTable.h"
 #include "Report/ResultLog.h"
 #include "Report/TruthTrack.h"
 
@@ -21,7 +22,8 @@ struct StatusPoint {
 
 // A run of the bridge judged against the simulator's truth, in the layout of Feuerstein et al.
 // 2008, Table 1: an EM sample counts as erroneous when its tip is more than the error limit from
-// the truth, and as flagged when it is DISTORTED. UNKNOWN samples are in neither.
+// the truth, and as flagged when it is DISTORTED (or CORRECTED by the fused tip). UNKNOWN samples
+// are in neither.
 struct RunEvaluation {
   DetectionTable table;
   std::array<long, 4> statusCounts{};  // status messages by TrustState
@@ -33,6 +35,10 @@ struct RunEvaluation {
   std::vector<StatusPoint> points;
   // The samples of the table with their distrust, for the ROC (Table 2).
   std::vector<ScoredError> scored;
+  // With a bending calibration: every estimate's error (EstimatorTable) and the tip's distrust
+  // for its own ROC.
+  EstimatorTable estimators;
+  std::vector<ScoredError> scoredByTip;
 };
 
 // `truth` may be nullptr (a real setup): then only the counts and the distrust are known.

@@ -109,7 +109,9 @@ std::vector<OverlayGroupView> ReadOverlay(const json& summary) {
     OverlayGroupView view{name, {}};
     for (const std::string& estimator :
          Ordered(*group,
-                 {"ProjectedOT", "ProjectedEMT", "RedundancyCorrection", "VisionCorrection"}, "")) {
+                 {"ProjectedOT", "ProjectedEMT", "RedundancyCorrection", "VisionCorrection",
+                  "ModelBased", "Fused"},
+                 "")) {
       const std::string at = "Overlay." + name + "." + estimator;
       const json* s = Object(*group, estimator, at);
       if (!s) continue;
@@ -120,6 +122,32 @@ std::vector<OverlayGroupView> ReadOverlay(const json& summary) {
     groups.push_back(view);
   }
   return groups;
+}
+
+EstimatorView ReadEstimators(const json& summary, const json& estimators) {
+  EstimatorView view;
+  if (const json* errors = Object(estimators, "ErrorRms_mm", "Estimators.ErrorRms_mm")) {
+    for (const std::string& name :
+         Ordered(*errors, {"none", "all", "static", "dynamic"}, "overall")) {
+      const std::string at = "Estimators.ErrorRms_mm." + name;
+      const json* e = Object(*errors, name, at);
+      if (!e) continue;
+      view.rows.push_back({name, Number(*e, "Samples", at), Number(*e, "TipToTracker", at),
+                           Number(*e, "TipRedundToTracker", at),
+                           Number(*e, "TipModelToTracker", at),
+                           Number(*e, "TipFusedToTracker", at)});
+    }
+  }
+  const json* jitter = Object(estimators, "JitterHeld_mm", "Estimators.JitterHeld_mm");
+  view.jitterRaw_mm = jitter ? Number(*jitter, "TipToTracker", "Estimators.JitterHeld_mm") : kNaN;
+  view.jitterFused_mm =
+      jitter ? Number(*jitter, "TipFusedToTracker", "Estimators.JitterHeld_mm") : kNaN;
+  view.jitterPairs = jitter ? Number(*jitter, "Pairs", "Estimators.JitterHeld_mm") : kNaN;
+  const json* tip = Object(summary, "TipDetection", "TipDetection");
+  view.tipThreshold_mm = tip ? Number(*tip, "Threshold_mm", "TipDetection") : kNaN;
+  const json* table = tip ? Object(*tip, "Table", "TipDetection.Table") : nullptr;
+  if (table) view.tipDetection = ReadDetection(*table, view.tipThreshold_mm, "TipDetection.Table");
+  return view;
 }
 
 std::vector<std::string> ReadRecordings(const json& summary) {
@@ -154,6 +182,9 @@ SummaryView ReadSummaryView(const json& summary) {
     }
   }
   view.overlay = ReadOverlay(summary);
+  if (const json* estimators = Object(summary, "Estimators", "Estimators")) {
+    view.estimators.push_back(ReadEstimators(summary, *estimators));
+  }
   return view;
 }
 

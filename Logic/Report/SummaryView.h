@@ -30,6 +30,17 @@ struct OverlayGroupView {
   std::string name;  // Undistorted, Distorted
   std::vector<OverlayRowView> rows;
 };
+// The tip error of each estimator (issue 14: with a bending calibration), RMS by Distortion.
+struct EstimatorRowView {
+  std::string distortion;
+  double samples, raw_mm, redundancy_mm, model_mm, fused_mm;
+};
+struct EstimatorView {
+  std::vector<EstimatorRowView> rows;  // none, static, dynamic, any other, overall last
+  double jitterRaw_mm, jitterFused_mm, jitterPairs;
+  double tipThreshold_mm;
+  DetectionView tipDetection;  // Table 1 for TipDistrust_mm at its threshold
+};
 struct SummaryView {
   std::vector<std::string> recordings;
   double samples, unknown, errorLimit_mm;
@@ -38,6 +49,7 @@ struct SummaryView {
   std::vector<RocRowView> rocs;          // by criterion
   std::vector<std::pair<std::string, std::vector<RocRowView>>> rocsByDistrust;
   std::vector<OverlayGroupView> overlay;  // empty without an "Overlay"
+  std::vector<EstimatorView> estimators;  // empty, or one without a bending calibration
 };
 
 // Throws InputError naming the field (e.g. "Detection.Calibrated.none.TruePositive") that is

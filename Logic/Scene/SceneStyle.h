@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace emtrust {
@@ -14,7 +15,7 @@ struct SceneColour {
   std::uint8_t blue = 0;
 };
 
-enum class MarkerShape { kDisc, kSquare, kDiamond, kCross };
+enum class MarkerShape { kDisc, kSquare, kDiamond, kTriangle, kCross };
 
 // A tip pose marked in the view, with its legend's words.
 struct TipMarkerStyle {
@@ -24,8 +25,10 @@ struct TipMarkerStyle {
   MarkerShape shape;
 };
 
-// The measured tip, the two corrections and the simulator's truth, in legend order.
-const std::array<TipMarkerStyle, 4>& TipMarkerStyles();
+// The measured tip, the two corrections, the fused tip (with a bending calibration) and the
+// simulator's truth, in legend order.
+inline constexpr std::size_t kTipMarkers = 5;
+const std::array<TipMarkerStyle, kTipMarkers>& TipMarkerStyles();
 // A marked pose older than the measured tip by more than this is gone, not beside it: the
 // vision-based correction is published only for frames in which it found the tip.
 inline constexpr double kMarkerStaleAfter_s = 0.5;

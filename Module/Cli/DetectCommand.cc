@@ -16,6 +16,7 @@
 #include "Pipeline/RecordingDetector.h"
 #include "Progress.h"
 #include "RecordingInput.h"
+#include "Report/EstimatorTable.h"
 
 namespace emtrust::cli {
 namespace {
@@ -32,12 +33,6 @@ struct DetectArguments {
   std::string distrustSource;  // empty: the calibration's
 };
 
-// The true tip error of the bending model's estimates, per Distortion, in order of appearance.
-struct EstimatorErrors {
-  std::string distortion;
-  ErrorStatistics model, fused;
-};
-
 // What the summary reports: state counts, and against ground truth when the recording has it.
 struct DetectSummary {
   long samples = 0;
@@ -46,7 +41,7 @@ struct DetectSummary {
   long corrected = 0;
   long unknown = 0;
   DetectionTable table;
-  std::vector<EstimatorErrors> estimators;
+  EstimatorTable estimators;
 
   explicit DetectSummary(double errorLimit_mm) : table(errorLimit_mm) {}
   void Add(const FrameDetection& detection);
@@ -72,11 +67,10 @@ void DetectSummary::Add(const FrameDetection& detection) {
             (sample.tipToTracker.translation() - truth).norm(),
             (sample.tipRedundToTracker.translation() - truth).norm());
   if (!sample.hasModel) return;
-  auto row = std::find_if(estimators.begin(), estimators.end(),
-                          [&](const EstimatorErrors& e) { return e.distortion == distortion; });
-  if (row == estimators.end()) row = estimators.insert(estimators.end(), {distortion, {}, {}});
-  row->model.Add((sample.tipModelToTracker.translation() - truth).norm());
-  row->fused.Add((sample.tipFusedToTracker.translation() - truth).norm());
+  estimators.Add(distortion, (sample.tipToTracker.translation() - truth).norm(),
+                 (sample.tipRedundToTracker.translation() - truth).norm(),
+                 (sample.tipModelToTracker.translation() - truth).norm(),
+                 (sample.tipFusedToTracker.translation() - truth).norm());
 }
 
 void PrintRow(const DetectionRow& row) {
@@ -108,12 +102,16 @@ void DetectSummary::Print(const DistrustSettings& settings) const {
   PrintRow(table.Overall());
   if (estimators.empty()) return;
   std::fprintf(stderr,
-               "emtrust detect: the bending model's estimates, tip position error in mm, RMS:\n"
-               "  %-10s %9s %9s\n",
-               "distortion", "model", "fused");
-  for (const EstimatorErrors& row : estimators) {
-    std::fprintf(stderr, "  %-10s %9.2f %9.2f\n", row.distortion.c_str(), row.model.rms(),
-                 row.fused.rms());
+               "emtrust detect: tip position error in mm, RMS, of every estimate:\n"
+               "  %-10s %9s %10s %9s %9s\n",
+               "distortion", "raw", "redundancy", "model", "fused");
+  std::vector<EstimatorTable::Row> rows = estimators.rows();
+  rows.push_back(estimators.Overall());
+  for (const EstimatorTable::Row& row : rows) {
+    std::fprintf(
+        stderr, "  %-10s %9.2f %10.2f %9.2f %9.2f\n", row.distortion.c_str(),
+        row.errors[EstimatorTable::kRaw].rms(), row.errors[EstimatorTable::kRedundancy].rms(),
+        row.errors[EstimatorTable::kModel].rms(), row.errors[EstimatorTable::kFused].rms());
   }
 }
 
@@ -137,12 +135,9 @@ std::string DetectSummary::Json(const DistrustSettings& settings,
         .Number("FalseNegative", c.Share(c.falseNegative));
   }
   if (!estimators.empty()) {
-    ErrorStatistics model, fused;
-    for (const EstimatorErrors& row : estimators) {
-      model += row.model;
-      fused += row.fused;
-    }
-    json.Number("TipModelErrorRms_mm", model.rms()).Number("TipFusedErrorRms_mm", fused.rms());
+    const EstimatorTable::Row all = estimators.Overall();
+    json.Number("TipModelErrorRms_mm", all.errors[EstimatorTable::kModel].rms())
+        .Number("TipFusedErrorRms_mm", all.errors[EstimatorTable::kFused].rms());
   }
   vision.AddJson(&json);
   return json.str();

@@ -20,6 +20,7 @@
 #include "Progress.h"
 #include "RecordingInput.h"
 #include "Report/DetectionJson.h"
+#include "Report/EstimatorTable.h"
 #include "Report/HtmlReport.h"
 #include "Report/RecordingEvaluation.h"
 #include "Report/RocJson.h"
@@ -83,22 +84,26 @@ EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettin
     RecordingDetector detector(settings, path);
     if (tipSettings) detector.SetTipEstimator(*tipSettings);
     pool.StartRecording();
-    EvaluateOverlay::Corrections redundancy(recording.frameCount());
+    EvaluateOverlay::FrameCorrections corrections(recording.frameCount());
     detector.Run(
         recording,
         [&](const FrameDetection& detection) {
           pool.Add(detection);
           const SampleResult& sample = detection.sample;
+          const Rigid3 rawInverse = sample.tipToTracker.inverse();
           if (sample.hasTip && sample.state != TrustState::kUnknown) {
-            redundancy[detection.frameIndex] =
-                sample.tipRedundToTracker * sample.tipToTracker.inverse();
+            corrections.redundancy[detection.frameIndex] = sample.tipRedundToTracker * rawInverse;
+          }
+          if (sample.hasModel) {
+            corrections.model[detection.frameIndex] = sample.tipModelToTracker * rawInverse;
+            corrections.fused[detection.frameIndex] = sample.tipFusedToTracker * rawInverse;
           }
         },
         [&](const std::string& message) {
           if (++warnings <= 5) Warn("evaluate", message);
         },
         [&](std::size_t done) { progress.Update(done); });
-    if (!arguments.noVideo) overlay->Add(path, recording, redundancy);
+    if (!arguments.noVideo) overlay->Add(path, recording, corrections);
   }
   return pool;
 }
@@ -249,55 +254,28 @@ nlohmann::json WriteRocByDistrust(const EvaluationPool& pool, const EvaluateArgu
 // The tip error of every estimator, RMS by Distortion and overall, and the frame-to-frame
 // jitter of the raw and the fused tip held still (estimators.csv, summary.json "Estimators").
 nlohmann::json WriteEstimators(const EvaluationPool& pool, const std::filesystem::path& folder) {
-  struct Row {
-    std::string distortion;
-    std::array<ErrorStatistics, 4> errors;  // raw, redundancy, model, fused
-  };
-  std::vector<Row> rows{{"overall", {}}};
+  EstimatorTable table;
   for (const EvaluatedSample& s : pool.samples()) {
-    if (!s.hasModel()) continue;
-    auto row = std::find_if(rows.begin() + 1, rows.end(),
-                            [&](const Row& r) { return r.distortion == s.distortion; });
-    if (row == rows.end()) row = rows.insert(rows.end(), {s.distortion, {}});
-    const double errors[] = {s.tipError_mm, s.tipRedundError_mm, s.tipModelError_mm,
-                             s.tipFusedError_mm};
-    for (int i = 0; i < 4; ++i) {
-      row->errors[i].Add(errors[i]);
-      rows.front().errors[i].Add(errors[i]);
+    if (s.hasModel()) {
+      table.Add(s.distortion, s.tipError_mm, s.tipRedundError_mm, s.tipModelError_mm,
+                s.tipFusedError_mm);
     }
   }
-  std::rotate(rows.begin(), rows.begin() + 1, rows.end());  // overall last, as in Table 1
-  constexpr const char* kNames[] = {"TipToTracker", "TipRedundToTracker", "TipModelToTracker",
-                                    "TipFusedToTracker"};
-  CsvWriter csv((folder / "estimators.csv").string(),
-                {"Distortion", "Samples", "TipToTracker_RMS_mm", "TipRedundToTracker_RMS_mm",
-                 "TipModelToTracker_RMS_mm", "TipFusedToTracker_RMS_mm"});
-  nlohmann::json json;
-  for (const Row& row : rows) {
-    csv.Text(row.distortion).Number(double(row.errors[0].count));
-    nlohmann::json& entry = json["ErrorRms_mm"][row.distortion];
-    for (int i = 0; i < 4; ++i) {
-      csv.Number(row.errors[i].rms());
-      entry[kNames[i]] = row.errors[i].rms();
-    }
-    entry["Samples"] = row.errors[0].count;
-    csv.EndRow();
-  }
-  csv.Close();
+  table.WriteCsv((folder / "estimators.csv").string());
   const JitterStatistics& jitter = pool.jitter();
-  json["JitterHeld_mm"] = {{"TipToTracker", jitter.raw.rms()},
-                           {"TipFusedToTracker", jitter.fused.rms()},
-                           {"Pairs", jitter.fused.count}};
-  return json;
+  return {{"ErrorRms_mm", table.ToJson()},
+          {"JitterHeld_mm",
+           {{"TipToTracker", jitter.raw.rms()},
+            {"TipFusedToTracker", jitter.fused.rms()},
+            {"Pairs", jitter.fused.count}}}};
 }
 
 nlohmann::json TipDetectionJson(const EvaluationPool& pool, const TipEstimatorSettings& tip,
                                 double errorLimit_mm) {
-  nlohmann::json json =
-      DetectionJson(TipDetectionAt(pool.samples(), tip.threshold_mm, errorLimit_mm));
-  json["Threshold_mm"] = tip.threshold_mm;
-  json["SetsTheState"] = tip.source == DistrustSource::kTip;
-  return json;
+  return {
+      {"Threshold_mm", tip.threshold_mm},
+      {"SetsTheState", tip.source == DistrustSource::kTip},
+      {"Table", DetectionJson(TipDetectionAt(pool.samples(), tip.threshold_mm, errorLimit_mm))}};
 }
 
 void PrintEstimators(const nlohmann::json& summary) {

@@ -40,7 +40,7 @@ EvaluateOverlay::EvaluateOverlay(const EMTrustCalibration& calibration) {
 }
 
 void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& recording,
-                          const Corrections& redundancy) {
+                          const FrameCorrections& corrections) {
   if (!vision_) return;
   const std::string videoPath = CompanionPath(recordingPath, "Laparoscope");
   if (!std::filesystem::is_regular_file(videoPath)) return;
@@ -79,7 +79,7 @@ void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& reco
       .Run(
           recording, video,
           [&](const RecordedVisionFrame& frame) {
-            AddFrame(frame, recording, redundancy, tipBodies);
+            AddFrame(frame, recording, corrections, tipBodies);
           },
           [&](const std::string& message) {
             if (++warnings <= 5) Warn("evaluate", message);
@@ -100,11 +100,11 @@ bool EvaluateOverlay::TipBodyAt(const RecordedVisionFrame& frame, const PoseTrac
 }
 
 void EvaluateOverlay::AddFrame(const RecordedVisionFrame& frame, const Sequence& recording,
-                               const Corrections& redundancy, const PoseTrack& tipBodies) {
+                               const FrameCorrections& corrections, const PoseTrack& tipBodies) {
   ++videoFrames_;
   OverlayFrameInput input;
   const bool known = frame.posesKnown && frame.image != nullptr && frame.emFrameIndex &&
-                     redundancy.at(*frame.emFrameIndex) &&
+                     corrections.redundancy.at(*frame.emFrameIndex) &&
                      TipBodyAt(frame, tipBodies, &input.tipBodyToTracker);
   if (!known) {
     ++withoutPoses_;
@@ -115,7 +115,15 @@ void EvaluateOverlay::AddFrame(const RecordedVisionFrame& frame, const Sequence&
   input.distorted = Distorted(*frame.videoFrame, recording.frame(*frame.emFrameIndex));
   input.tipToTracker = frame.tipToTracker;
   // The nearest EM sample's correction, applied to the tip at the frame's time.
-  input.tipRedundToTracker = *redundancy[*frame.emFrameIndex] * frame.tipToTracker;
+  const std::size_t em = *frame.emFrameIndex;
+  input.tipRedundToTracker = *corrections.redundancy[em] * frame.tipToTracker;
+  Rigid3 model, fused;
+  if (corrections.model[em] && corrections.fused[em]) {
+    model = *corrections.model[em] * frame.tipToTracker;
+    fused = *corrections.fused[em] * frame.tipToTracker;
+    input.tipModelToTracker = &model;
+    input.tipFusedToTracker = &fused;
+  }
   if (frame.correction != nullptr && frame.correction->corrected()) {
     input.tipVisionToTracker = &frame.correction->tipVisionToTracker;
   }

@@ -26,11 +26,18 @@ class EvaluateOverlay {
   // without them it is left out, and absentReason() says why.
   explicit EvaluateOverlay(const EMTrustCalibration& calibration);
 
-  // The redundancy correction of each of the recording's frames, in Tracker coordinates
-  // (TipRedundToTracker · TipToTracker⁻¹ of its EM sample), where the detector evaluated one.
+  // A correction of each of the recording's frames, in Tracker coordinates (e.g.
+  // TipRedundToTracker · TipToTracker⁻¹ of its EM sample), where the detector gave one.
   using Corrections = std::vector<std::optional<Rigid3>>;
+  struct FrameCorrections {
+    explicit FrameCorrections(std::size_t frames)
+        : redundancy(frames), model(frames), fused(frames) {}
+    Corrections redundancy;
+    Corrections model;  // with a bending calibration
+    Corrections fused;
+  };
   void Add(const std::string& recordingPath, const Sequence& recording,
-           const Corrections& redundancy);
+           const FrameCorrections& corrections);
 
   bool ran() const { return evaluation_ != nullptr; }
   const std::string& absentReason() const { return reason_; }
@@ -41,7 +48,7 @@ class EvaluateOverlay {
 
  private:
   void AddFrame(const RecordedVisionFrame& frame, const Sequence& recording,
-                const Corrections& redundancy, const PoseTrack& tipBodies);
+                const FrameCorrections& corrections, const PoseTrack& tipBodies);
   // TipBodyToTracker at the frame: its own, else interpolated in the tracking recording.
   bool TipBodyAt(const RecordedVisionFrame& frame, const PoseTrack& tipBodies,
                  Rigid3* tipBodyToTracker) const;

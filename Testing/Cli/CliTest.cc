@@ -121,9 +121,11 @@ TEST_F(CliTest, DetectWritesTheContractCsv) {
             0u)
       << header;
   EXPECT_NE(header.find(",TipToTracker_m33,TipRedundToTracker_m00,"), std::string::npos);
-  // The vision-based correction's columns come last (DetectVisionCliTest fills them).
+  // Then the vision-based correction's columns (DetectVisionCliTest fills them), and last the
+  // bending model's, empty without one (TipEstimatorCliTest fills them).
   EXPECT_NE(header.find(",TipRedundToTracker_m33,TipVisionToTracker_m00,"), std::string::npos);
-  const std::string last = "TipVisionToTracker_m33,VisionReason";
+  EXPECT_NE(header.find(",TipVisionToTracker_m33,VisionReason,TipDistrust_mm,"), std::string::npos);
+  const std::string last = "TipFusedToTracker_m32,TipFusedToTracker_m33";
   EXPECT_EQ(header.substr(header.size() - last.size()), last);
   int rows = 0, distorted = 0, unknown = 0;
   for (std::string line; std::getline(csv, line);) {

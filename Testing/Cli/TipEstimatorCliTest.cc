@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -111,6 +112,10 @@ TEST_F(TipEstimatorCli, EvaluateComparesEveryEstimatorAndDistrust) {
   std::printf("AUC at 5 mm: delta %.3f, tip %.3f\n", auc("Distrust"), auc("TipDistrust_mm"));
   EXPECT_GT(auc("TipDistrust_mm"), auc("Distrust"));
   EXPECT_TRUE(fs::exists(folder / "estimators.csv"));
+  std::ifstream page(folder / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("Beyond the paper"), std::string::npos);
+  EXPECT_NE(html.find("TipDistrust_mm"), std::string::npos) << "in the distrusts compared";
   fs::remove_all(folder);
 }
 

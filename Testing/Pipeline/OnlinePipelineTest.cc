@@ -69,6 +69,30 @@ TEST(OnlinePipeline, DistortedSamplesShowTheTipCorrectedByRedundancy) {
                         trueTip * rig.settings.imageToTip->imageToTip, 1e-6, 1e-9));
 }
 
+// With a bending model (a hinge at the rig's tip sensor, straight at its mount), a field error
+// both sensors share moves the raw tip where no bending reaches, while the redundancy-corrected
+// tip fits the model: the fused tip is the true one, shown, and the sample CORRECTED.
+TEST(OnlinePipeline, WithABendingModelAFlaggedSampleShowsTheFusedTipAndIsCorrected) {
+  OnlineRig rig;
+  rig.emError.translation() = Eigen::Vector3d(4.0, -3.0, 0.0);
+  TipEstimatorSettings tip;
+  tip.fit.model.bendBaseToShaft = rig.setup.tipToShaft;
+  tip.fit.minimum = {-0.5, -0.5};
+  tip.fit.maximum = {0.5, 0.5};
+  tip.threshold_mm = 3.0;
+  rig.settings.tip = tip;
+  SceneRecord scene;
+  OnlinePipeline pipeline(rig.settings, &scene);
+  Feed(pipeline, rig, 0.0, 0.1);
+  EXPECT_EQ(scene.states.back().state, TrustState::kCorrected) << scene.states.back().reason;
+  EXPECT_NEAR(scene.scalars.at("TipDistrust_mm"), 5.0, 1e-6);
+  const Rigid3 trueTip = rig.TrueTipToTracker(24 * kSample_s);
+  EXPECT_TRUE(PosesNear(scene.transforms.at("TipFusedToTracker"), trueTip, 1e-6, 1e-9));
+  EXPECT_EQ(scene.transforms.count("TipModelToTracker"), 1u);
+  EXPECT_TRUE(PosesNear(scene.transforms.at("ImageToTracker"),
+                        trueTip * rig.settings.imageToTip->imageToTip, 1e-6, 1e-9));
+}
+
 TEST(OnlinePipeline, TheEmDevicesTimeOffsetAlignsItWithTheOpticalPoses) {
   OnlineRig rig;
   rig.emLatency_s = 0.03;  // 3 mm of motion at 100 mm/s: far above the 1 mm threshold

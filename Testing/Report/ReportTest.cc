@@ -33,6 +33,18 @@ TEST(TrustStatus, WhatTheBridgeWritesReadsBack) {
       ParseTrustStatus(TrustStatusJson(2.0, TrustState::kUnknown, NAN, NAN, NAN, "silent"), &error);
   ASSERT_TRUE(unknown) << error;
   EXPECT_TRUE(std::isnan(unknown->distrust));
+  EXPECT_TRUE(std::isnan(unknown->tipDistrust_mm)) << "null without a bending calibration";
+  const std::optional<TrustStatus> withTip = ParseTrustStatus(
+      TrustStatusJson(3.0, TrustState::kCorrected, 6.5, 2.25, 0.5, "", 3.5), &error);
+  ASSERT_TRUE(withTip) << error;
+  EXPECT_EQ(withTip->tipDistrust_mm, 3.5);
+  // A status of an older bridge, without the field, reads as not known.
+  const std::optional<TrustStatus> older = ParseTrustStatus(
+      R"({"Timestamp": 1, "State": "OK", "Distrust": 1, "DistrustTranslation_mm": 1,)"
+      R"( "DistrustRotation_deg": 0})",
+      &error);
+  ASSERT_TRUE(older) << error;
+  EXPECT_TRUE(std::isnan(older->tipDistrust_mm));
 }
 
 TEST(TrustStatus, WhatIsNotAStatusIsRefusedNamingTheField) {
@@ -64,9 +76,10 @@ struct Bridge {
     pose.translation() = position_mm;
     Add(TransformMessage{name, pose, time_s});
   }
-  void Status(double time_s, TrustState state) {
+  // `tipDistrust_mm`: an EM sample's with a bending calibration; NaN otherwise (a frame's).
+  void Status(double time_s, TrustState state, double tipDistrust_mm = NAN) {
     Add(StringMessage{kStatusDeviceName, time_s,
-                      TrustStatusJson(time_s, state, 1.0, 1.0, 0.0, "")});
+                      TrustStatusJson(time_s, state, 1.0, 1.0, 0.0, "", tipDistrust_mm)});
   }
   void Overlay(double time_s, std::uint8_t value) {
     ImageMessage image;
@@ -103,6 +116,25 @@ TEST(ResultLog, EachStatusKeepsTheTipItsUpdateShows) {
   EXPECT_EQ(rows[2].shownTip_mm->x(), 5.0) << "CORRECTED shows the vision tip";
   EXPECT_FALSE(rows[3].tip_mm) << "UNKNOWN came without transforms; an older one is not it";
   EXPECT_FALSE(rows[3].shownTip_mm);
+}
+
+TEST(ResultLog, ASampleCorrectedByTheFusedTipShowsItAndAFramesCorrectionTheVisionTip) {
+  Bridge bridge;
+  bridge.Transform(outputs::kTipToTracker, 1.0, {1, 0, 0});
+  bridge.Transform(outputs::kTipRedundToTracker, 1.0, {2, 0, 0});
+  bridge.Transform(outputs::kTipModelToTracker, 1.0, {3, 0, 0});
+  bridge.Transform(outputs::kTipFusedToTracker, 1.0, {4, 0, 0});
+  bridge.Status(1.0, TrustState::kCorrected, 3.0);
+  bridge.Transform(outputs::kTipVisionToTracker, 1.01, {5, 0, 0});
+  bridge.Status(1.01, TrustState::kCorrected);
+  const std::vector<ResultRow>& rows = bridge.log.rows();
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_TRUE(rows[0].correctedByFusion);
+  EXPECT_EQ(rows[0].shownTip_mm->x(), 4.0);
+  EXPECT_EQ(rows[0].redundTip_mm->x(), 2.0);
+  EXPECT_EQ(rows[0].modelTip_mm->x(), 3.0);
+  EXPECT_FALSE(rows[1].correctedByFusion);
+  EXPECT_EQ(rows[1].shownTip_mm->x(), 5.0);
 }
 
 TEST(ResultLog, AnOverlayIsKeptForAStateOnlyOnceTheStateHasSettled) {
@@ -207,6 +239,32 @@ TEST(RunEvaluation, TableOneCountsEachOutcomeAgainstTheTruth) {
   // Shown: raw when OK (1 and 3 mm), corrected when DISTORTED (0.5 mm twice).
   EXPECT_NEAR(overall.correctedError.rms(), std::sqrt((1.0 + 9.0 + 0.25 + 0.25) / 4.0), 1e-9);
   EXPECT_NEAR(overall.error.rms(), std::sqrt((1.0 + 9.0 + 9.0 + 1.0) / 4.0), 1e-9);
+}
+
+// With a bending calibration the samples CORRECTED by the fused tip are flagged ones in Table 1,
+// and every estimate's error is kept with the tip's distrust for its ROC.
+TEST(RunEvaluation, SamplesCorrectedByTheFusedTipAreFlaggedAndEveryEstimateIsJudged) {
+  const TruthTrack track(TruthOf({{1.0, "static"}, {2.0, "static"}}), 0.0, "truth");
+  Bridge bridge;
+  const auto sample = [&](double t, double error_mm, TrustState state, double tipDistrust_mm) {
+    bridge.Transform(outputs::kTipToTracker, t, {100.0 * t + error_mm, 0, 0});
+    bridge.Transform(outputs::kTipRedundToTracker, t, {100.0 * t + 2.0, 0, 0});
+    bridge.Transform(outputs::kTipModelToTracker, t, {100.0 * t + 1.0, 0, 0});
+    bridge.Transform(outputs::kTipFusedToTracker, t, {100.0 * t + 0.5, 0, 0});
+    bridge.Status(t, state, tipDistrust_mm);
+  };
+  sample(1.0, 6.0, TrustState::kCorrected, 5.5);  // true positive, shown: the fused tip
+  sample(2.0, 0.5, TrustState::kOk, 0.1);         // true negative
+  const RunEvaluation evaluation = EvaluateRun(bridge.log.rows(), &track);
+  const DetectionRow overall = evaluation.table.Overall();
+  EXPECT_EQ(overall.counts.truePositive, 1);
+  EXPECT_EQ(overall.counts.trueNegative, 1);
+  EXPECT_EQ(evaluation.visionAfter.count, 0) << "no frame was corrected";
+  ASSERT_EQ(evaluation.scoredByTip.size(), 2u);
+  const EstimatorTable::Row all = evaluation.estimators.Overall();
+  EXPECT_NEAR(all.errors[EstimatorTable::kFused].rms(), 0.5, 1e-9);
+  EXPECT_NEAR(all.errors[EstimatorTable::kModel].rms(), 1.0, 1e-9);
+  EXPECT_NEAR(all.errors[EstimatorTable::kRedundancy].rms(), 2.0, 1e-9);
 }
 
 TEST(ReportFolder, HoldsTheSnapshotsThePlotTheCsvAndTheSummaries) {

@@ -215,12 +215,13 @@ TEST(OverviewDirection, LooksOverTheLaparoscopesShoulderWithoutABScanAndKeepsItW
   EXPECT_FALSE(OverviewDirection(std::nullopt, std::nullopt));
 }
 
-TEST(TipMarkerStyles, MarkTheFourTipsInColoursApartFromEveryStatesColour) {
+TEST(TipMarkerStyles, MarkTheFiveTipsInColoursApartFromEveryStatesColour) {
   const auto& styles = TipMarkerStyles();
   EXPECT_STREQ(styles[0].node, outputs::kTipToTracker);
   EXPECT_STREQ(styles[1].node, outputs::kTipRedundToTracker);
   EXPECT_STREQ(styles[2].node, outputs::kTipVisionToTracker);
-  EXPECT_STREQ(styles[3].node, scene::kTipTrueToTracker);
+  EXPECT_STREQ(styles[3].node, outputs::kTipFusedToTracker);
+  EXPECT_STREQ(styles[4].node, scene::kTipTrueToTracker);
   const auto distance = [](int r, int g, int b, const SceneColour& c) {
     return std::abs(r - c.red) + std::abs(g - c.green) + std::abs(b - c.blue);
   };

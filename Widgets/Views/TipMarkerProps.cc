@@ -54,6 +54,8 @@ vtkSmartPointer<vtkPolyData> Symbol(MarkerShape shape) {
       return Polygon(4, 1.15 * r, 0.25 * kPi);
     case MarkerShape::kDiamond:
       return Polygon(4, 1.3 * r, 0.0);
+    case MarkerShape::kTriangle:
+      return Polygon(3, 1.4 * r, 0.5 * kPi);
     case MarkerShape::kCross:
       break;
   }
@@ -92,7 +94,7 @@ TipMarkerProps::TipMarkerProps(vtkRenderer* renderer) {
 }
 
 void TipMarkerProps::Update(const Poses& poses) {
-  std::array<bool, 4> present{};
+  std::array<bool, kTipMarkers> present{};
   for (std::size_t i = 0; i < markers_.size(); ++i) {
     present[i] = poses[i].has_value();
     markers_[i].actor->SetVisibility(present[i]);
@@ -104,7 +106,7 @@ void TipMarkerProps::Update(const Poses& poses) {
 }
 
 // The legend lists the markers shown; it changes only when a pose appears or goes.
-void TipMarkerProps::ListInLegend(const std::array<bool, 4>& present) {
+void TipMarkerProps::ListInLegend(const std::array<bool, kTipMarkers>& present) {
   listed_ = present;
   const auto& styles = TipMarkerStyles();
   const int entries = int(std::count(present.begin(), present.end(), true));

@@ -22,7 +22,7 @@ namespace emtrust::views {
 // the sensor sits, hides it; and a legend of those present.
 class TipMarkerProps {
  public:
-  using Poses = std::array<std::optional<Rigid3>, 4>;  // in TipMarkerStyles' order
+  using Poses = std::array<std::optional<Rigid3>, kTipMarkers>;  // in TipMarkerStyles' order
 
   explicit TipMarkerProps(vtkRenderer* renderer);
 
@@ -34,10 +34,10 @@ class TipMarkerProps {
     vtkNew<vtkPolyDataMapper2D> mapper;
     vtkNew<vtkActor2D> actor;
   };
-  void ListInLegend(const std::array<bool, 4>& present);
+  void ListInLegend(const std::array<bool, kTipMarkers>& present);
 
-  std::array<Marker, 4> markers_;
-  std::array<bool, 4> listed_{};
+  std::array<Marker, kTipMarkers> markers_;
+  std::array<bool, kTipMarkers> listed_{};
   vtkNew<vtkLegendBoxActor> legend_;
 };
 

@@ -59,7 +59,7 @@ class qSlicerEMTrustSceneViewPrivate {
   bool imageChanged = false;
   std::shared_ptr<const NodeImage> image;
   emtrust::TrustState state = emtrust::TrustState::kUnknown;
-  std::array<double, 4> markerTimes_s;  // TipMarkerStyles' order
+  std::array<double, emtrust::kTipMarkers> markerTimes_s;  // TipMarkerStyles' order
   std::optional<emtrust::Rigid3> cameraToTracker;
   // Reset by itself as items appear, until the user moves the camera.
   bool userMoved = false;

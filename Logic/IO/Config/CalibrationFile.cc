@@ -72,13 +72,21 @@ std::optional<BendingCalibrationRecord> ReadBending(const PlusConfiguration& con
   };
   record.minimum = {angle("MinADeg"), angle("MinBDeg")};
   record.maximum = {angle("MaxADeg"), angle("MaxBDeg")};
+  if (!(record.minimum.a_rad < record.maximum.a_rad) ||
+      !(record.minimum.b_rad < record.maximum.b_rad)) {
+    throw InputError(configuration.sourceName(), "<EMTrustBending MinADeg MaxADeg MinBDeg MaxBDeg>",
+                     "the range the sweep covered, minimum below maximum in both parameters",
+                     "an empty range");
+  }
   record.residualRms_mm = configuration.NumberAttribute(kBending, "ResidualRmsMm").value_or(0.0);
   record.residualRms_deg = configuration.NumberAttribute(kBending, "ResidualRmsDeg").value_or(0.0);
   record.tipNoise_mm = PositiveOr(configuration, "TipNoiseMm", record.tipNoise_mm, false, kBending);
   record.tipNoise_deg =
       PositiveOr(configuration, "TipNoiseDeg", record.tipNoise_deg, false, kBending);
-  record.tipDistrustThreshold_mm =
-      configuration.NumberAttribute(kBending, "TipDistrustThresholdMm");
+  if (configuration.NumberAttribute(kBending, "TipDistrustThresholdMm")) {
+    record.tipDistrustThreshold_mm =
+        PositiveOr(configuration, "TipDistrustThresholdMm", 0.0, false, kBending);
+  }
   record.falseAlarmRate =
       PositiveOr(configuration, "FalseAlarmRate", record.falseAlarmRate, false, kBending);
   const std::string source = configuration.Attribute(kBending, "DistrustSource").value_or("Tip");

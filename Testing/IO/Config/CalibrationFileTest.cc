@@ -28,6 +28,11 @@ TEST(CalibrationFileTest, RoundTripsExactly) {
   bending.maximum = {1.25, 1.0};
   bending.residualRms_mm = 1.5;
   bending.residualRms_deg = 0.4;
+  bending.tipNoise_mm = 1.75;
+  bending.tipNoise_deg = 0.375;
+  bending.tipDistrustThreshold_mm = 3.125;
+  bending.falseAlarmRate = 0.02;
+  bending.distrustSource = DistrustSource::kShaft;
   calibration.bending = bending;
   PlusConfiguration configuration;
   WriteCalibration(calibration, &configuration);
@@ -54,6 +59,16 @@ TEST(CalibrationFileTest, RoundTripsExactly) {
   EXPECT_NEAR(back.bending->minimum.a_rad, -1.2, 1e-12);
   EXPECT_NEAR(back.bending->maximum.b_rad, 1.0, 1e-12);
   EXPECT_EQ(back.bending->residualRms_deg, 0.4);
+  EXPECT_EQ(back.bending->tipNoise_mm, 1.75);
+  EXPECT_EQ(back.bending->tipNoise_deg, 0.375);
+  EXPECT_EQ(back.bending->tipDistrustThreshold_mm, 3.125);
+  EXPECT_EQ(back.bending->falseAlarmRate, 0.02);
+  EXPECT_EQ(back.bending->distrustSource, DistrustSource::kShaft);
+  const std::optional<TipEstimatorSettings> tip = MakeTipEstimatorSettings(back);
+  ASSERT_TRUE(tip);
+  EXPECT_EQ(tip->source, DistrustSource::kShaft);
+  EXPECT_EQ(tip->threshold_mm, 3.125);
+  EXPECT_EQ(tip->fit.noise_mm, 1.75);
   EXPECT_NE(configuration.ToString().find("<Transform From=\"Tip\" To=\"TipBody\" Matrix=\""),
             std::string::npos);
   EXPECT_NE(configuration.ToString().find("<Transform From=\"Shaft\" To=\"ShaftBody\" Matrix=\""),
@@ -96,6 +111,28 @@ TEST(CalibrationFileTest, RejectsNonRigidTransformsAndBadParameters) {
       ReadCalibration(PlusConfiguration::Parse(
           "<PlusConfiguration><EMTrust DistrustThreshold=\"-1\"/></PlusConfiguration>", "c.xml")),
       InputError);
+}
+
+TEST(CalibrationFileTest, RejectsABendingModelWithoutItsRangeOrWithABadThreshold) {
+  const std::string transforms =
+      "<CoordinateDefinitions>"
+      "<Transform From=\"BendBase\" To=\"Shaft\" Matrix=\"1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\"/>"
+      "<Transform From=\"Tip\" To=\"BendEnd\" Matrix=\"1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\"/>"
+      "</CoordinateDefinitions>";
+  const auto read = [&](const std::string& attributes) {
+    return ReadCalibration(PlusConfiguration::Parse("<PlusConfiguration>" + transforms +
+                                                        "<EMTrustBending LengthMm=\"30\" " +
+                                                        attributes + "/></PlusConfiguration>",
+                                                    "c.xml"));
+  };
+  const std::string range = "MinADeg=\"-70\" MaxADeg=\"70\" MinBDeg=\"-70\" MaxBDeg=\"70\" ";
+  EXPECT_NO_THROW(read(range));
+  EXPECT_FALSE(read(range).bending->tipDistrustThreshold_mm);
+  EXPECT_EQ(MakeTipEstimatorSettings(read(range))->source, DistrustSource::kShaft)
+      << "no threshold: the state stays with delta";
+  EXPECT_THROW(read(""), InputError);
+  EXPECT_THROW(read(range + "TipDistrustThresholdMm=\"-2\""), InputError);
+  EXPECT_THROW(read(range + "DistrustSource=\"Both\""), InputError);
 }
 
 TEST(CalibrationFileTest, DistrustSettingsNeedTheHandEyeResult) {
