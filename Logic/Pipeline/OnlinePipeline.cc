@@ -1,5 +1,6 @@
 #include "Pipeline/OnlinePipeline.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -14,6 +15,9 @@ constexpr double kNever = -std::numeric_limits<double>::infinity();
 // PlusServer sends the transforms of one tracker sample back to back; a tip sample later than
 // this (host clock) after its shaft sample is not waited for.
 constexpr double kTipWait_s = 0.02;
+// A frame's vision-corrected tip joins the fused tip of an EM sample this near it in time (about
+// one EM period at PLUS's usual 40 Hz and less than a 25 fps frame interval).
+constexpr double kVisionForFusion_s = 0.03;
 constexpr const char* kLapBodyToTracker = "LapBodyToTracker";
 constexpr const char* kTelescopeToTracker = "TelescopeToTracker";
 constexpr const char* kStreamNames[] = {names::kShaftToEmTracker, names::kShaftBodyToTracker,
@@ -121,7 +125,12 @@ void OnlinePipeline::EvaluatePending(double now_s) {
       latest_.state = TrustState::kUnknown;
       std::memcpy(latest_.reason, reason, sizeof reason);
     }
-    if (tipEstimator_) tipEstimator_->Update(&latest_);
+    if (tipEstimator_) {
+      const bool vision =
+          visionTip_.fresh && std::abs(visionTip_.time_s - sample.time_s) <= kVisionForFusion_s;
+      tipEstimator_->Update(&latest_, vision ? &visionTip_.tipToTracker : nullptr);
+      if (vision) visionTip_.fresh = false;
+    }
     // An UNKNOWN sample with a tip places the B-scan by the raw tip, outlined as unverified.
     if (latest_.hasTip)
       selectedTipToTracker_.Add(sample.time_s, Shown(latest_), TransformStatus::kOk);

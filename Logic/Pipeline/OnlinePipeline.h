@@ -58,7 +58,8 @@ using VisionCorrection = std::function<std::optional<Rigid3>(const VisionFrame&)
 //    DISTORTED) and the distrust scalars, then its state; an UNKNOWN sample only with its state.
 //    With a bending calibration, each evaluated sample also goes through the TipEstimator:
 //    TipModelToTracker, TipFusedToTracker and the TipDistrust_mm scalar are published, and a
-//    flagged sample is CORRECTED, shown by its fused tip.
+//    flagged sample is CORRECTED, shown by its fused tip; a frame's vision-corrected tip joins
+//    the fusion of the next EM sample within 30 ms of it.
 //  - IMAGE `ultrasoundImageName` (8-bit grey) is published as `Ultrasound` with ImageToTracker
 //    at its own time; IMAGE `videoImageName` (grey or RGB) as `Overlay`, the latest B-scan drawn
 //    into it through the camera, outlined in the colour of its state. While UNKNOWN for want of
@@ -164,6 +165,14 @@ class OnlinePipeline {
   std::array<double, kStreamCount> lastArrival_s_;
   double staleLimit_s_;
   SampleResult latest_;
+  // The vision-corrected tip of the newest frame, for the fused tip of the next EM sample within
+  // kVisionForFusion_s of the frame (used once).
+  struct VisionTip {
+    bool fresh = false;
+    double time_s = 0.0;
+    Rigid3 tipToTracker = Rigid3::Identity();
+  };
+  VisionTip visionTip_;
 
   // The image half's own.
   std::optional<BScanOverlay> overlay_;

@@ -106,6 +106,10 @@ void OnlinePipeline::OnVideo(const ImageMessage& message, double now_s) {
     if (vision_ && flagged && !context.stale) {
       const VisionFrame input{time_s, &frame_, &*settings_.camera, cameraToTracker, &frameLatest_};
       if (const std::optional<Rigid3> tip = vision_(input)) {
+        {
+          std::lock_guard<std::mutex> lock(shared_);
+          visionTip_ = {true, time_s, *tip};
+        }
         imageSink_->SetTransform(outputs::kTipVisionToTracker, *tip, time_s);
         imageSink_->SetState(TrustState::kCorrected, "", time_s);
         imageToTracker = ImageToTracker(*tip);

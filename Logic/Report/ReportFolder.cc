@@ -96,7 +96,7 @@ std::string TableRow(const DetectionRow& row) {
 // Table 2 in the paper's layout, with a sentence a user can choose a threshold from.
 std::string RocTable(const std::vector<RocSummary>& rocs) {
   std::ostringstream md;
-  md << "\nReceiver operating characteristics of the distrust for tip errors of at least each "
+  md << "\nReceiver operating characteristics of the distrust δ for tip errors of at least each "
         "criterion (Feuerstein et al. 2008, Table 2; `roc.png`):\n\n"
      << "| criterion (mm) | samples above | AUC | J max | threshold | TPR | SPC | FP min (mm) | "
         "FN max (mm) |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -116,6 +116,36 @@ std::string RocTable(const std::vector<RocSummary>& rocs) {
   return md.str();
 }
 
+std::vector<RocSummary> TipRocs(const RunEvaluation& evaluation) {
+  return ComputeRocs(evaluation.scoredByTip,
+                     {kPaperRocCriteria_mm.begin(), kPaperRocCriteria_mm.end()});
+}
+
+nlohmann::json EstimatorsJson(const RunEvaluation& evaluation) {
+  return {{"ErrorRms_mm", evaluation.estimators.ToJson()}};
+}
+
+// With a bending calibration: every estimate's tip RMS, and the ROC of the tip's distrust.
+std::string EstimatorSummary(const RunEvaluation& evaluation) {
+  std::ostringstream md;
+  md << "\nEvery estimate of the tip, RMS in mm against the truth (raw EM, redundancy-corrected, "
+        "the bending model's nearest reachable pose, fused):\n\n"
+     << "| distortion | samples | raw | redundancy | model | fused |\n|---|---|---|---|---|---|\n";
+  std::vector<EstimatorTable::Row> rows = evaluation.estimators.rows();
+  rows.push_back(evaluation.estimators.Overall());
+  for (const EstimatorTable::Row& row : rows) {
+    md << "| " << row.distortion << " | " << row.errors[EstimatorTable::kRaw].count;
+    for (int i = 0; i < EstimatorTable::kEstimates; ++i) md << " | " << Millimetres(row.errors[i]);
+    md << " |\n";
+  }
+  md << "\nAUC of the tip's own distrust (TipDistrust_mm) for tip errors of at least";
+  for (const RocSummary& r : TipRocs(evaluation)) {
+    md << ' ' << Cell(r.criterion_mm, "%g") << " mm: " << Cell(r.auc, "%.3f") << ';';
+  }
+  md << " (`summary.json` TipDistrustROC).\n";
+  return md.str();
+}
+
 std::string Summary(const RunEvaluation& evaluation, const DistrustPlotLimits& limits,
                     const std::vector<RocSummary>& rocs) {
   std::ostringstream md;
@@ -129,8 +159,9 @@ std::string Summary(const RunEvaluation& evaluation, const DistrustPlotLimits& l
     return md.str();
   }
   md << "\nEM samples against a true tip error above " << Cell(limits.errorLimit_mm)
-     << " mm (Feuerstein et al. 2008, Table 1); positive = DISTORTED. Tip RMS in mm: raw, and "
-        "as shown (redundancy-corrected when DISTORTED).\n\n"
+     << " mm (Feuerstein et al. 2008, Table 1); positive = flagged (DISTORTED, or CORRECTED by "
+        "the fused tip). Tip RMS in mm: raw, and as shown (redundancy-corrected when DISTORTED, "
+        "the fused tip when CORRECTED).\n\n"
      << "| distortion | samples | true positive | false positive | true negative | false "
         "negative | tip RMS raw | tip RMS shown |\n|---|---|---|---|---|---|---|---|\n";
   for (const DetectionRow& row : evaluation.table.rows()) md << TableRow(row);
@@ -142,16 +173,8 @@ std::string Summary(const RunEvaluation& evaluation, const DistrustPlotLimits& l
     md << "\n" << evaluation.samplesWithoutTruth << " samples had no truth (left out).\n";
   }
   md << RocTable(rocs);
+  if (!evaluation.estimators.empty()) md << EstimatorSummary(evaluation);
   return md.str();
-}
-
-std::vector<RocSummary> TipRocs(const RunEvaluation& evaluation) {
-  return ComputeRocs(evaluation.scoredByTip,
-                     {kPaperRocCriteria_mm.begin(), kPaperRocCriteria_mm.end()});
-}
-
-nlohmann::json EstimatorsJson(const RunEvaluation& evaluation) {
-  return {{"ErrorRms_mm", evaluation.estimators.ToJson()}};
 }
 
 nlohmann::json Json(const RunEvaluation& evaluation, const DistrustPlotLimits& limits,

@@ -20,6 +20,14 @@ struct Fixture {
   testing::Random random{70};
   testing::SyntheticSetup setup = testing::SyntheticSetup::Make(random);
   std::vector<HandEyeStation> stations = setup.Stations(random, 256, 1.0, false);
+
+  DistrustSettings Settings() const {
+    DistrustSettings settings;
+    settings.shaftToShaftBody = setup.shaftToShaftBody;
+    settings.emTrackerToEmBody = setup.emTrackerToEmBody;
+    settings.threshold = 5.0;
+    return settings;
+  }
 };
 
 void BM_BareLoopBaseline(benchmark::State& state) {
@@ -36,10 +44,7 @@ BENCHMARK(BM_BareLoopBaseline);
 
 void BM_DistrustAndCorrectionPerEmSample(benchmark::State& state) {
   Fixture f;
-  DistrustSettings settings;
-  settings.shaftToShaftBody = f.setup.shaftToShaftBody;
-  settings.emTrackerToEmBody = f.setup.emTrackerToEmBody;
-  settings.threshold = 5.0;
+  DistrustSettings settings = f.Settings();
   settings.redundancyMethod = static_cast<RedundancyMethod>(state.range(0));
   DistrustMonitor monitor(settings, 512);
   SampleResult result;
@@ -67,13 +72,12 @@ BENCHMARK(BM_DistrustAndCorrectionPerEmSample)->Arg(0)->Arg(1);
 // the nearest-bending fits of the raw and the redundancy-corrected tip, the fused tip and the
 // tip's distrust — on a tip steered slowly through ±60°, as warm starts meet it. Goal: ≤ 10 µs
 // per sample on one core, no allocation; the ratio against the benchmark above is what it adds.
+// Arg 0: the transducer held at one station, each sample near the model (the usual case);
+// arg 1: the optical poses interpolated between unrelated stations, so that every sample is far
+// from the model and restarts cold (the worst case).
 void BM_WithBendingModelPerEmSample(benchmark::State& state) {
   Fixture f;
-  DistrustSettings settings;
-  settings.shaftToShaftBody = f.setup.shaftToShaftBody;
-  settings.emTrackerToEmBody = f.setup.emTrackerToEmBody;
-  settings.threshold = 5.0;
-  DistrustMonitor monitor(settings, 512);
+  DistrustMonitor monitor(f.Settings(), 512);
   TipEstimatorSettings tipSettings;
   tipSettings.fit.model.bendBaseToShaft.translation() = Eigen::Vector3d(5.85, 0.0, 10.0);
   tipSettings.fit.model.tipToBendEnd.translation() = Eigen::Vector3d(-5.85, 0.0, 8.0);
@@ -95,7 +99,7 @@ void BM_WithBendingModelPerEmSample(benchmark::State& state) {
   const std::size_t allocationsBefore = testing::AllocationCount();
   for (auto _ : state) {
     const std::size_t k = i++ & 255;
-    const HandEyeStation& s = f.stations[k];
+    const HandEyeStation& s = f.stations[state.range(0) == 0 ? 0 : k];
     time_s += 1.0 / 60.0;
     monitor.AddShaftBodyToTracker(time_s, s.shaftBodyToTracker, TransformStatus::kOk);
     monitor.AddEmBodyToTracker(time_s, s.emBodyToTracker, TransformStatus::kOk);
@@ -107,8 +111,9 @@ void BM_WithBendingModelPerEmSample(benchmark::State& state) {
   }
   state.counters["allocations_per_sample"] = benchmark::Counter(
       double(testing::AllocationCount() - allocationsBefore) / double(state.iterations()));
+  state.SetLabel(state.range(0) == 0 ? "held, near the model" : "every sample far, cold");
 }
-BENCHMARK(BM_WithBendingModelPerEmSample);
+BENCHMARK(BM_WithBendingModelPerEmSample)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace emtrust

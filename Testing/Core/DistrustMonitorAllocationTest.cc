@@ -12,14 +12,19 @@
 namespace emtrust {
 namespace {
 
-TEST(DistrustMonitorAllocationTest, AddingAndEvaluatingSamplesAllocatesNothing) {
-  testing::Random random(60);
-  const testing::SyntheticSetup setup = testing::SyntheticSetup::Make(random);
+// The setup's true hand-eye transforms, threshold 5.
+DistrustSettings SettingsOf(const testing::SyntheticSetup& setup) {
   DistrustSettings settings;
   settings.shaftToShaftBody = setup.shaftToShaftBody;
   settings.emTrackerToEmBody = setup.emTrackerToEmBody;
   settings.threshold = 5.0;
-  DistrustMonitor monitor(settings, 64);
+  return settings;
+}
+
+TEST(DistrustMonitorAllocationTest, AddingAndEvaluatingSamplesAllocatesNothing) {
+  testing::Random random(60);
+  const testing::SyntheticSetup setup = testing::SyntheticSetup::Make(random);
+  DistrustMonitor monitor(SettingsOf(setup), 64);
   const HandEyeStation station =
       setup.NoisyStation(random, setup.RandomShaftToEmTracker(random, 1.0));
   const Rigid3 tip = station.shaftToEmTracker * setup.tipToShaft;
@@ -44,11 +49,7 @@ TEST(DistrustMonitorAllocationTest, AddingAndEvaluatingSamplesAllocatesNothing) 
 TEST(DistrustMonitorAllocationTest, TheTipEstimatorAllocatesNothing) {
   testing::Random random(61);
   const testing::SyntheticSetup setup = testing::SyntheticSetup::Make(random);
-  DistrustSettings settings;
-  settings.shaftToShaftBody = setup.shaftToShaftBody;
-  settings.emTrackerToEmBody = setup.emTrackerToEmBody;
-  settings.threshold = 5.0;
-  DistrustMonitor monitor(settings, 64);
+  DistrustMonitor monitor(SettingsOf(setup), 64);
   TipEstimatorSettings tipSettings;
   tipSettings.fit.model.length_mm = 30.0;
   tipSettings.fit.model.tipToBendEnd.translation() = Eigen::Vector3d(0.0, 0.0, 8.0);
