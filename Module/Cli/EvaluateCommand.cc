@@ -82,7 +82,13 @@ EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettin
     Progress progress("emtrust evaluate", recording.frameCount());
     int warnings = 0;
     RecordingDetector detector(settings, path);
-    if (tipSettings) detector.SetTipEstimator(*tipSettings);
+    std::vector<std::optional<Rigid3>> visionTips;
+    if (tipSettings && !arguments.noVideo) visionTips = overlay->VisionTips(path, recording);
+    if (tipSettings) {
+      detector.SetTipEstimator(*tipSettings, [&visionTips](std::size_t frame) -> const Rigid3* {
+        return frame < visionTips.size() && visionTips[frame] ? &*visionTips[frame] : nullptr;
+      });
+    }
     pool.StartRecording();
     EvaluateOverlay::FrameCorrections corrections(recording.frameCount());
     detector.Run(

@@ -1,6 +1,7 @@
 #include "EvaluateOverlay.h"
 
 #include <filesystem>
+#include <limits>
 
 #include "Core/Geometry/InputError.h"
 #include "IO/Sequence/SequenceFormat.h"
@@ -85,6 +86,32 @@ void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& reco
             if (++warnings <= 5) Warn("evaluate", message);
           },
           [&](std::size_t done) { progress.Update(done); });
+}
+
+std::vector<std::optional<Rigid3>> EvaluateOverlay::VisionTips(const std::string& recordingPath,
+                                                               const Sequence& recording) const {
+  std::vector<std::optional<Rigid3>> tips(recording.frameCount());
+  const std::string videoPath = CompanionPath(recordingPath, "Laparoscope");
+  if (!vision_ || !std::filesystem::is_regular_file(videoPath)) return tips;
+  const Sequence video = ReadRecording(videoPath, "evaluate");
+  RecordingVision::RequireVideo(video, videoPath);
+  std::vector<double> gaps_s(recording.frameCount(), std::numeric_limits<double>::infinity());
+  Progress progress("emtrust evaluate: vision for the fused tip, " + videoPath, video.frameCount(),
+                    300);
+  RecordingVision(*vision_, videoPath)
+      .Run(
+          recording, video,
+          [&](const RecordedVisionFrame& frame) {
+            if (!frame.emFrameIndex || frame.emGap_s >= gaps_s[*frame.emFrameIndex]) return;
+            gaps_s[*frame.emFrameIndex] = frame.emGap_s;  // the nearest frame has the sample
+            const bool corrected = frame.correction != nullptr && frame.correction->corrected();
+            tips[*frame.emFrameIndex] =
+                corrected ? std::optional<Rigid3>(frame.correction->tipVisionToTracker)
+                          : std::nullopt;
+          },
+          [](const std::string&) {},  // the pass for Table 3 warns
+          [&](std::size_t done) { progress.Update(done); });
+  return tips;
 }
 
 bool EvaluateOverlay::TipBodyAt(const RecordedVisionFrame& frame, const PoseTrack& tipBodies,

@@ -38,6 +38,11 @@ class EvaluateOverlay {
   };
   void Add(const std::string& recordingPath, const Sequence& recording,
            const FrameCorrections& corrections);
+  // The vision-corrected tip of each of the recording's frames (that of the video frame nearest
+  // its EM sample, where the correction was applied), for the fused tip as `detect` has it: a
+  // pass of its own over the video before the detector runs; empty where Table 3 is left out.
+  std::vector<std::optional<Rigid3>> VisionTips(const std::string& recordingPath,
+                                                const Sequence& recording) const;
 
   bool ran() const { return evaluation_ != nullptr; }
   const std::string& absentReason() const { return reason_; }

@@ -119,5 +119,29 @@ TEST_F(TipEstimatorCli, EvaluateComparesEveryEstimatorAndDistrust) {
   fs::remove_all(folder);
 }
 
+// With the laparoscope video, Table 3 places the tip body's marker by the model-based and the
+// fused tip too, and the fused tip takes the vision-corrected one where a frame gives it.
+TEST_F(TipEstimatorCli, EvaluateWithTheVideoHasTheModelAndFusedRowsInTableThree) {
+  const fs::path recording = TempPath("video.igs.mha"), folder = TempPath("video-evaluation");
+  RunOk(
+      "simulate --scenario paper-protocol --duration 40 --seed 4 --video-size 360x288 "
+      "--output " +
+      recording.string());
+  const std::string out =
+      RunOk("evaluate " + recording.string() + " --calibration " + Calibration().string() +
+            " --output " + folder.string() + " --json");
+  const nlohmann::json summary = nlohmann::json::parse(out.substr(out.find('{')));
+  const nlohmann::json& distorted = summary["Overlay"]["Distorted"];
+  std::printf("%s\n", distorted.dump(1).c_str());
+  ASSERT_GT(distorted["Fused"]["Samples"].get<double>(), 50.0);
+  EXPECT_EQ(distorted["Fused"]["Samples"], distorted["ModelBased"]["Samples"]);
+  EXPECT_LT(distorted["Fused"]["RMS"].get<double>(),
+            distorted["ProjectedEMT"]["RMS"].get<double>());
+  for (const char* suffix : {"", "_Laparoscope", "_Ultrasound"}) {
+    fs::remove(TempPath(std::string("video") + suffix + ".igs.mha"));
+  }
+  fs::remove_all(folder);
+}
+
 }  // namespace
 }  // namespace emtrust
