@@ -38,6 +38,7 @@ class qSlicerEMTrustStateWidgetPrivate : public Ui_qSlicerEMTrustStateWidget {
   double distrust = kNaN;
   double translation_mm = kNaN;
   double rotation_deg = kNaN;
+  double tipDistrust_mm = kNaN;  // with a bending calibration
   double threshold = kNaN;
 };
 
@@ -49,11 +50,11 @@ void qSlicerEMTrustStateWidgetPrivate::observe(emtrust::SceneModel* newModel) {
   model = newModel;
   state = emtrust::TrustState::kUnknown;
   reason.clear();
-  distrust = translation_mm = rotation_deg = kNaN;
+  distrust = translation_mm = rotation_deg = tipDistrust_mm = kNaN;
   if (model) {
-    for (const char* name :
-         {emtrust::scene::kStatus, emtrust::outputs::kDistrust,
-          emtrust::outputs::kDistrustTranslation, emtrust::outputs::kDistrustRotation}) {
+    for (const char* name : {emtrust::scene::kStatus, emtrust::outputs::kDistrust,
+                             emtrust::outputs::kDistrustTranslation,
+                             emtrust::outputs::kDistrustRotation, emtrust::outputs::kTipDistrust}) {
       if (const auto node = model->Node(name)) read(*node);
       observers.push_back(model->Observe(name, [this](const emtrust::SceneNode& node) {
         read(node);
@@ -74,6 +75,8 @@ void qSlicerEMTrustStateWidgetPrivate::read(const emtrust::SceneNode& node) {
     translation_mm = node.value;
   } else if (node.name == emtrust::outputs::kDistrustRotation) {
     rotation_deg = node.value;
+  } else if (node.name == emtrust::outputs::kTipDistrust) {
+    tipDistrust_mm = node.value;
   }
 }
 
@@ -86,6 +89,12 @@ QString qSlicerEMTrustStateWidgetPrivate::sentence() const {
       return qSlicerEMTrustStateWidget::tr(
           "The EM field is distorted: the tip shown is corrected by the shaft sensor.");
     case emtrust::TrustState::kCorrected:
+      // With a bending calibration every flagged sample is corrected by the fused tip.
+      if (std::isfinite(tipDistrust_mm)) {
+        return qSlicerEMTrustStateWidget::tr(
+            "The tip's pose is off the poses it can reach: the tip shown is fused from the "
+            "shaft's optical pose through the bending model.");
+      }
       return qSlicerEMTrustStateWidget::tr(
           "The EM field is distorted: the tip shown is corrected from the laparoscope image.");
     case emtrust::TrustState::kUnknown:
@@ -109,6 +118,11 @@ void qSlicerEMTrustStateWidgetPrivate::show() {
   distrustLabel->setText(Number(current ? distrust : kNaN));
   translationLabel->setText(Number(current ? translation_mm : kNaN, " mm"));
   rotationLabel->setText(Number(current ? rotation_deg : kNaN, "°"));
+  // The tip's row only where a bending calibration gives its distrust.
+  const bool tip = std::isfinite(tipDistrust_mm);
+  tipDistrustCaption->setVisible(tip);
+  tipDistrustLabel->setVisible(tip);
+  tipDistrustLabel->setText(Number(current ? tipDistrust_mm : kNaN, " mm"));
   thresholdLabel->setText(Number(threshold));
 }
 

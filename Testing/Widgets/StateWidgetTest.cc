@@ -102,6 +102,38 @@ TEST_F(StateWidgetTest, ShowsTheDistrustOfARealPipelineWithItsPartsAndTheThresho
   EXPECT_EQ(Text(widget_, "thresholdLabel"), "2.50");
 }
 
+// With a bending calibration (a hinge at the rig's tip sensor) the tip's own distrust is shown,
+// and a sample CORRECTED by the fused tip says so, not that the image corrected it.
+TEST(StateWidgetBendingTest, ShowsTheTipsDistrustAndWhatCorrectedTheTip) {
+  OnlineRig rig;
+  TipEstimatorSettings tip;
+  tip.fit.model.bendBaseToShaft = rig.setup.tipToShaft;
+  tip.fit.minimum = {-0.5, -0.5};
+  tip.fit.maximum = {0.5, 0.5};
+  tip.threshold_mm = 3.0;
+  rig.settings.tip = tip;
+  rig.emError.translation() = Eigen::Vector3d(4.0, -3.0, 0.0);
+  SceneModel model;
+  std::unique_ptr<SceneSink> writer = model.NewWriter();
+  OnlinePipeline pipeline(rig.settings, writer.get());
+  qSlicerEMTrustStateWidget widget;
+  widget.resize(380, 230);
+  widget.setSceneModel(&model);
+  EXPECT_FALSE(widget.findChild<QLabel*>("tipDistrustLabel")->isVisibleTo(&widget))
+      << "no row before a tip distrust is known";
+  for (double t = 0.0; t < 0.5; t += kSample_s) {
+    for (const Message& m : rig.TrackingSample(t)) pipeline.OnMessage(m, t);
+    pipeline.Tick(t);
+  }
+  model.DispatchChanges();
+  EXPECT_GT(ShareOf(widget, TrustState::kCorrected, "state-corrected-fused"), 0.6);
+  EXPECT_EQ(Text(widget, "stateLabel"), "CORRECTED");
+  EXPECT_TRUE(widget.findChild<QLabel*>("tipDistrustLabel")->isVisibleTo(&widget));
+  EXPECT_EQ(Text(widget, "tipDistrustLabel"), "5.00 mm");
+  EXPECT_TRUE(Text(widget, "sentenceLabel").contains("bending model"))
+      << Text(widget, "sentenceLabel").toStdString();
+}
+
 TEST_F(StateWidgetTest, AStalledUpstreamTurnsItUnknownWithTheReasonAndNoStaleNumbers) {
   widget_.setSceneModel(&model_);
   Feed(0.0, 0.5);
