@@ -75,12 +75,7 @@ TEST(OnlinePipeline, DistortedSamplesShowTheTipCorrectedByRedundancy) {
 TEST(OnlinePipeline, WithABendingModelAFlaggedSampleShowsTheFusedTipAndIsCorrected) {
   OnlineRig rig;
   rig.emError.translation() = Eigen::Vector3d(4.0, -3.0, 0.0);
-  TipEstimatorSettings tip;
-  tip.fit.model.bendBaseToShaft = rig.setup.tipToShaft;
-  tip.fit.minimum = {-0.5, -0.5};
-  tip.fit.maximum = {0.5, 0.5};
-  tip.threshold_mm = 3.0;
-  rig.settings.tip = tip;
+  rig.settings.tip = rig.HingeAtTheTip();
   SceneRecord scene;
   OnlinePipeline pipeline(rig.settings, &scene);
   Feed(pipeline, rig, 0.0, 0.1);

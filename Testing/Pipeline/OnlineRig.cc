@@ -37,6 +37,15 @@ Rigid3 OnlineRig::TrueShaftToEmTracker(double time_s) const {
   return pose;
 }
 
+TipEstimatorSettings OnlineRig::HingeAtTheTip() const {
+  TipEstimatorSettings tip;
+  tip.fit.model.bendBaseToShaft = setup.tipToShaft;
+  tip.fit.minimum = {-0.5, -0.5};
+  tip.fit.maximum = {0.5, 0.5};
+  tip.threshold_mm = 3.0;
+  return tip;
+}
+
 Rigid3 OnlineRig::TrueTipToTracker(double time_s) const {
   return setup.emBodyToTracker * setup.emTrackerToEmBody * TrueShaftToEmTracker(time_s) *
          setup.tipToShaft;

@@ -28,6 +28,10 @@ struct OnlineRig {
   // TelescopeToTracker sent with the tracking.
   Rigid3 telescopeTurn = Rigid3::Identity();
 
+  // A bending model for the rig's rigid tip: a hinge at the tip sensor, straight at its mount
+  // (±0.5 rad), TipDistrust_mm's threshold 3 mm; settings.tip takes it.
+  TipEstimatorSettings HingeAtTheTip() const;
+
   Rigid3 TrueShaftToEmTracker(double time_s) const;
   Rigid3 TrueTipToTracker(double time_s) const;
   // The messages of one tracker sample at `time_s`: both optical bodies, the laparoscope, both

@@ -106,12 +106,7 @@ TEST_F(StateWidgetTest, ShowsTheDistrustOfARealPipelineWithItsPartsAndTheThresho
 // and a sample CORRECTED by the fused tip says so, not that the image corrected it.
 TEST(StateWidgetBendingTest, ShowsTheTipsDistrustAndWhatCorrectedTheTip) {
   OnlineRig rig;
-  TipEstimatorSettings tip;
-  tip.fit.model.bendBaseToShaft = rig.setup.tipToShaft;
-  tip.fit.minimum = {-0.5, -0.5};
-  tip.fit.maximum = {0.5, 0.5};
-  tip.threshold_mm = 3.0;
-  rig.settings.tip = tip;
+  rig.settings.tip = rig.HingeAtTheTip();
   rig.emError.translation() = Eigen::Vector3d(4.0, -3.0, 0.0);
   SceneModel model;
   std::unique_ptr<SceneSink> writer = model.NewWriter();
