@@ -57,13 +57,13 @@ void PrintSummary(const BendingCalibrationResult& result, int skipped, const std
 }
 
 // The tip distrust's noise and threshold on the same clean sweep, where the calibration has the
-// hand-eye transforms and the recording the optical poses; otherwise says why it is left out.
+// hand-eye transforms and the recording the optical poses; otherwise, or when the sweep has too
+// few samples with them, says why it is left out and keeps the bending model without it.
 void CheckTipDistrust(const BendingArguments& arguments, const EMTrustCalibration& calibration,
                       const Sequence& recording, BendingCalibrationRecord* record) {
   if (!calibration.shaftToShaftBody || !calibration.emTrackerToEmBody ||
-      !calibration.distrustThreshold ||
-      FindTransform(recording.frame(0), names::kShaftBodyToTracker) == nullptr ||
-      FindTransform(recording.frame(0), names::kEmBodyToTracker) == nullptr) {
+      !calibration.distrustThreshold || !Holds(recording, names::kShaftBodyToTracker) ||
+      !Holds(recording, names::kEmBodyToTracker)) {
     Warn("calibrate", "no tip distrust threshold: it needs the hand-eye calibration in " +
                           arguments.calibration +
                           " and ShaftBodyToTracker and EmBodyToTracker in " + arguments.recording +
@@ -72,9 +72,16 @@ void CheckTipDistrust(const BendingArguments& arguments, const EMTrustCalibratio
   }
   EMTrustCalibration withModel = calibration;
   withModel.bending = *record;
-  const TipDistrustCalibration tip = CalibrateTipDistrust(
-      recording, MakeDistrustSettings(calibration, arguments.calibration),
-      *MakeTipEstimatorSettings(withModel), arguments.falseAlarmRate, arguments.recording);
+  TipDistrustCalibration tip;
+  try {
+    tip = CalibrateTipDistrust(recording, MakeDistrustSettings(calibration, arguments.calibration),
+                               *MakeTipEstimatorSettings(withModel), arguments.falseAlarmRate,
+                               arguments.recording);
+  } catch (const InputError& error) {
+    Warn("calibrate", std::string("no tip distrust threshold: ") + error.what() +
+                          "; the state stays with the shaft's distrust");
+    return;
+  }
   record->tipNoise_mm = tip.noise_mm;
   record->tipNoise_deg = tip.noise_deg;
   record->tipDistrustThreshold_mm = tip.threshold_mm;

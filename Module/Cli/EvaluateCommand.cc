@@ -41,11 +41,6 @@ struct EvaluateArguments {
   bool json = false;
 };
 
-bool Holds(const Sequence& recording, const char* name) {
-  const std::vector<std::string> names = recording.TransformNames();
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 // Refuses a recording with no ground truth `truth` may use, naming what it holds.
 void RequireGroundTruth(const Sequence& recording, const std::string& path, GroundTruth truth,
                         bool haveTipToTipBody) {

@@ -20,6 +20,11 @@ Sequence ReadRecording(const std::string& path, const char* verb) {
   return recording;
 }
 
+bool Holds(const Sequence& recording, const char* name) {
+  const std::vector<std::string> names = recording.TransformNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 void RequireTransforms(const Sequence& recording, const std::string& path,
                        const std::vector<std::string>& required) {
   for (const SequenceFrame& frame : recording.frames()) {

@@ -19,6 +19,9 @@ std::vector<HandEyeStation> StationsOf(const Sequence& recording, const std::str
                                        int* skipped, const char* body = "ShaftBodyToTracker",
                                        const char* sensor = "ShaftToEmTracker");
 
+// Whether some frame of the recording holds the transform `name`.
+bool Holds(const Sequence& recording, const char* name);
+
 // Throws InputError naming `path` unless some frame holds every transform in `required`; the
 // message lists the transforms the recording does hold (a PLUS recording with other names).
 void RequireTransforms(const Sequence& recording, const std::string& path,

@@ -57,6 +57,26 @@ TEST(BendingCli, CalibratesTheSimulatorsBendingSweep) {
   fs::remove(calibration);
 }
 
+// The tip distrust's threshold needs 1 / rate clean samples: a sweep too short for the rate asked
+// keeps its bending model, without a threshold, and says why.
+TEST(BendingCli, ASweepTooShortForTheFalseAlarmRateKeepsTheModelWithoutAThreshold) {
+  const fs::path recording = TempPath("short.igs.mha"), calibration = TempPath("calib3.xml");
+  Simulate("bending-calibration", recording, calibration);
+  int exitCode = 0;
+  const std::string out = RunEmtrust("calibrate bending " + recording.string() + " --calibration " +
+                                         calibration.string() + " --false-alarm-rate 0.0001",
+                                     &exitCode);
+  ASSERT_EQ(exitCode, 0) << out;
+  EXPECT_NE(out.find("no tip distrust threshold"), std::string::npos) << out;
+  EXPECT_NE(out.find("at least 10000 samples"), std::string::npos) << out;
+  const EMTrustCalibration found = ReadCalibration(PlusConfiguration::Load(calibration.string()));
+  ASSERT_TRUE(found.bending);
+  EXPECT_FALSE(found.bending->tipDistrustThreshold_mm);
+  EXPECT_EQ(MakeTipEstimatorSettings(found)->source, DistrustSource::kShaft);
+  fs::remove(recording);
+  fs::remove(calibration);
+}
+
 TEST(BendingCli, AStraightTipIsRefusedForItsRange) {
   const fs::path recording = TempPath("straight.igs.mha"), calibration = TempPath("calib2.xml");
   Simulate("handeye-calibration", recording, calibration);

@@ -1,6 +1,5 @@
 #pragma once
 
-#include "Core/Geometry/BendingModel.h"
 #include "Core/Tracking/Distrust.h"
 #include "Core/Tracking/PoseTrack.h"
 #include "Core/Tracking/RedundancyCorrection.h"
@@ -36,7 +35,6 @@ struct SampleResult {
   // the reachable tip nearest to the raw one and what it leaves unexplained, the tip's own
   // distrust, and the fused tip.
   bool hasModel = false;
-  Bending bending;
   Rigid3 tipModelToTracker = Rigid3::Identity();
   double modelResidual_mm = 0.0;
   double modelResidual_deg = 0.0;

@@ -77,7 +77,6 @@ void TipEstimator::Update(SampleResult* sample, const Rigid3* tipVisionToTracker
   const Eigen::Vector2d fused = information.ldlt().solve(weighted);
 
   sample->hasModel = true;
-  sample->bending = raw.bending;
   sample->tipModelToTracker = raw.tipModelToTracker;
   sample->modelResidual_mm = raw.residual_mm;
   sample->modelResidual_deg = raw.residual_deg;
