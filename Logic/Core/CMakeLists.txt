@@ -10,6 +10,7 @@ emtrust_add_library(emtrust_geometry
 
 emtrust_add_library(emtrust_tracking
   SOURCES
+    Tracking/ChiSquare.cc
     Tracking/DetectionStatistics.cc
     Tracking/Distrust.cc
     Tracking/DistrustMonitor.cc

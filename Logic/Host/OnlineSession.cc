@@ -19,6 +19,7 @@
 #include "IO/Config/CalibrationFile.h"
 #include "Pipeline/IgtlSceneSink.h"
 #include "Pipeline/OnlinePipeline.h"
+#include "Pipeline/TipSearch.h"
 #include "Scene/SceneModel.h"
 #include "Vision/VisionCorrection.h"
 
@@ -277,8 +278,11 @@ class OnlineSession::Impl {
         [corrector = calibration_.vision, enabled = &visionEnabled_](const VisionFrame& frame) {
           std::optional<Rigid3> tip;
           if (!enabled->load() || !frame.latest->hasTip) return tip;
+          // With a bending calibration, around the fused tip (TipSearch).
+          const TipSearch search = TipSearchOf(*frame.latest, corrector->options().roiMargin_mm);
           const VisionCorrectionResult& result =
-              corrector->Correct(*frame.frame, frame.cameraToTracker, frame.latest->tipToTracker);
+              corrector->Correct(*frame.frame, frame.cameraToTracker,
+                                 search.tipFromRaw * frame.latest->tipToTracker, search.margin_mm);
           if (result.corrected()) tip = result.tipVisionToTracker;
           return tip;
         });

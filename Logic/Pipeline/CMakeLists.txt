@@ -15,6 +15,7 @@ emtrust_add_library(emtrust_pipeline
     RecordingSignal.cc
     TipBodySolve.cc
     TipDistrustCalibration.cc
+    TipSearch.cc
     UltrasoundFrames.cc
     UpstreamTiming.cc
   DEPENDS emtrust_tracking emtrust_temporal emtrust_sequence emtrust_calibration emtrust_vision

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 #include "Pipeline/OnlinePipeline.h"
 
@@ -39,37 +40,36 @@ void AppendQuoted(std::string* out, std::string_view text) {
 
 }  // namespace
 
-std::string TrustStatusJson(double time_s, TrustState state, double distrust, double translation_mm,
-                            double rotation_deg, std::string_view reason, double tipDistrust_mm) {
+std::string TrustStatusJson(double time_s, TrustState state, const TrustScalars& scalars,
+                            std::string_view reason) {
   std::string json = "{\"Timestamp\": ";
   char time[32];
   std::snprintf(time, sizeof time, "%.6f", time_s);
   json += time;
   json += ", \"State\": ";
   AppendQuoted(&json, ToString(state));
-  json += ", \"Distrust\": ";
-  AppendNumber(&json, distrust);
-  json += ", \"DistrustTranslation_mm\": ";
-  AppendNumber(&json, translation_mm);
-  json += ", \"DistrustRotation_deg\": ";
-  AppendNumber(&json, rotation_deg);
-  json += ", \"TipDistrust_mm\": ";
-  AppendNumber(&json, tipDistrust_mm);
+  const std::pair<const char*, double> numbers[] = {
+      {"Distrust", scalars.distrust},
+      {"DistrustTranslation_mm", scalars.translation_mm},
+      {"DistrustRotation_deg", scalars.rotation_deg},
+      {"TipDistrust_mm", scalars.tipDistrust_mm},
+      {"TipFusedSigma_mm", scalars.tipFusedSigma_mm}};
+  for (const auto& [name, value] : numbers) {
+    json += ", \"";
+    json += name;
+    json += "\": ";
+    AppendNumber(&json, value);
+  }
   json += ", \"Reason\": ";
   AppendQuoted(&json, reason);
   json += '}';
   return json;
 }
 
-IgtlSceneSink::IgtlSceneSink(Sender send) : send_(std::move(send)) { ClearScalars(); }
+IgtlSceneSink::IgtlSceneSink(Sender send) : send_(std::move(send)) {}
 
 void IgtlSceneSink::Publish(const Message& message) {
   send_(std::make_shared<const Bytes>(Encode(message)));
-}
-
-void IgtlSceneSink::ClearScalars() {
-  distrust_ = translation_mm_ = rotation_deg_ = tipDistrust_mm_ =
-      std::numeric_limits<double>::quiet_NaN();
 }
 
 void IgtlSceneSink::SetTransform(std::string_view name, const Rigid3& transform, double time_s) {
@@ -77,17 +77,17 @@ void IgtlSceneSink::SetTransform(std::string_view name, const Rigid3& transform,
 }
 
 void IgtlSceneSink::SetScalar(std::string_view name, double value, double) {
-  if (name == outputs::kDistrust) distrust_ = value;
-  if (name == outputs::kDistrustTranslation) translation_mm_ = value;
-  if (name == outputs::kDistrustRotation) rotation_deg_ = value;
-  if (name == outputs::kTipDistrust) tipDistrust_mm_ = value;
+  if (name == outputs::kDistrust) scalars_.distrust = value;
+  if (name == outputs::kDistrustTranslation) scalars_.translation_mm = value;
+  if (name == outputs::kDistrustRotation) scalars_.rotation_deg = value;
+  if (name == outputs::kTipDistrust) scalars_.tipDistrust_mm = value;
+  if (name == outputs::kTipFusedSigma) scalars_.tipFusedSigma_mm = value;
 }
 
 void IgtlSceneSink::SetState(TrustState state, std::string_view reason, double time_s) {
-  Publish(StringMessage{kStatusDeviceName, time_s,
-                        TrustStatusJson(time_s, state, distrust_, translation_mm_, rotation_deg_,
-                                        reason, tipDistrust_mm_)});
-  ClearScalars();
+  Publish(
+      StringMessage{kStatusDeviceName, time_s, TrustStatusJson(time_s, state, scalars_, reason)});
+  scalars_ = TrustScalars{};
 }
 
 void IgtlSceneSink::SetImage(std::string_view name, const SceneImage& image) {

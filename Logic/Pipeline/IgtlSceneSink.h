@@ -12,13 +12,23 @@
 
 namespace emtrust {
 
+// The numbers of one update, NaN where not known: δ and its parts (UNKNOWN samples), the tip's
+// own distrust and the fused tip's 1-σ (without a bending calibration, or where no estimate of
+// the tip fits the model).
+struct TrustScalars {
+  double distrust = std::numeric_limits<double>::quiet_NaN();
+  double translation_mm = std::numeric_limits<double>::quiet_NaN();
+  double rotation_deg = std::numeric_limits<double>::quiet_NaN();
+  double tipDistrust_mm = std::numeric_limits<double>::quiet_NaN();
+  double tipFusedSigma_mm = std::numeric_limits<double>::quiet_NaN();
+};
+
 // Status text of one update, as `emtrust run` sends it in STRING `EMTrustStatus` (contract):
 // {"Timestamp": s, "State": "OK", "Distrust": x, "DistrustTranslation_mm": x,
-//  "DistrustRotation_deg": x, "TipDistrust_mm": x, "Reason": "…"}; a distrust that is not known
-// (NaN; the tip's without a bending calibration) is null.
-std::string TrustStatusJson(double time_s, TrustState state, double distrust, double translation_mm,
-                            double rotation_deg, std::string_view reason,
-                            double tipDistrust_mm = std::numeric_limits<double>::quiet_NaN());
+//  "DistrustRotation_deg": x, "TipDistrust_mm": x, "TipFusedSigma_mm": x, "Reason": "…"}; a
+// number that is not known is null.
+std::string TrustStatusJson(double time_s, TrustState state, const TrustScalars& scalars,
+                            std::string_view reason);
 
 inline constexpr const char* kStatusDeviceName = "EMTrustStatus";
 
@@ -37,17 +47,12 @@ class IgtlSceneSink : public SceneSink {
   void SetImage(std::string_view name, const SceneImage& image) override;
 
  private:
-  void ClearScalars();
-
   void Publish(const Message& message);
 
   Sender send_;
   std::shared_ptr<BufferPool> images_ = BufferPool::Create();
   ImageMessage imageFields_;  // the header fields of the image being sent; no pixels
-  double distrust_;
-  double translation_mm_;
-  double rotation_deg_;
-  double tipDistrust_mm_;
+  TrustScalars scalars_;
 };
 
 }  // namespace emtrust

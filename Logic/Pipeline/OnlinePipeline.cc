@@ -152,8 +152,10 @@ void OnlinePipeline::Publish(const SampleResult& result) {
       sink_->SetTransform(outputs::kTipRedundToTracker, result.tipRedundToTracker, t);
       if (result.hasModel) {
         sink_->SetTransform(outputs::kTipModelToTracker, result.tipModelToTracker, t);
-        sink_->SetTransform(outputs::kTipFusedToTracker, result.tipFusedToTracker, t);
+        if (result.hasFused)
+          sink_->SetTransform(outputs::kTipFusedToTracker, result.tipFusedToTracker, t);
         sink_->SetScalar(outputs::kTipDistrust, result.tipDistrust_mm, t);
+        sink_->SetScalar(outputs::kTipFusedSigma, result.tipFusedSigma_mm, t);
       }
       if (settings_.imageToTip) {
         sink_->SetTransform(outputs::kImageToTracker, ImageToTracker(Shown(result)), t);
@@ -197,8 +199,10 @@ bool OnlinePipeline::Stale(double now_s, char* reason, std::size_t size) const {
 }
 
 const Rigid3& OnlinePipeline::Shown(const SampleResult& result) {
-  if (result.state == TrustState::kCorrected && result.hasModel) return result.tipFusedToTracker;
-  if (result.state == TrustState::kDistorted) return result.tipRedundToTracker;
+  if (result.state == TrustState::kCorrected && result.hasFused) return result.tipFusedToTracker;
+  // With a bending calibration the redundancy-corrected tip is one of the fused tip's estimates:
+  // a flagged sample it could not vouch for shows the raw tip, in red.
+  if (result.state == TrustState::kDistorted && !result.hasModel) return result.tipRedundToTracker;
   return result.tipToTracker;
 }
 

@@ -33,6 +33,7 @@ inline constexpr const char* kDistrustRotation = "DistrustRotation_deg";
 inline constexpr const char* kTipModelToTracker = "TipModelToTracker";
 inline constexpr const char* kTipFusedToTracker = "TipFusedToTracker";
 inline constexpr const char* kTipDistrust = "TipDistrust_mm";
+inline constexpr const char* kTipFusedSigma = "TipFusedSigma_mm";
 }  // namespace outputs
 
 // What the vision-based correction sees of one laparoscope frame.
@@ -57,9 +58,10 @@ using VisionCorrection = std::function<std::optional<Rigid3>(const VisionFrame&)
 //    TipRedundToTracker, ImageToTracker (from the selected tip: raw when OK, corrected when
 //    DISTORTED) and the distrust scalars, then its state; an UNKNOWN sample only with its state.
 //    With a bending calibration, each evaluated sample also goes through the TipEstimator:
-//    TipModelToTracker, TipFusedToTracker and the TipDistrust_mm scalar are published, and a
-//    flagged sample is CORRECTED, shown by its fused tip; a frame's vision-corrected tip joins
-//    the fusion of the next EM sample within 30 ms of it.
+//    TipModelToTracker and the TipDistrust_mm and TipFusedSigma_mm scalars are published (NaN
+//    where no estimate of the tip fits the model), TipFusedToTracker only where one does; a
+//    flagged sample is CORRECTED, shown by its fused tip, only where that is certain enough;
+//    a frame's vision-corrected tip joins the fusion of the next EM sample within 30 ms of it.
 //  - IMAGE `ultrasoundImageName` (8-bit grey) is published as `Ultrasound` with ImageToTracker
 //    at its own time; IMAGE `videoImageName` (grey or RGB) as `Overlay`, the latest B-scan drawn
 //    into it through the camera, outlined in the colour of its state. While UNKNOWN for want of
@@ -142,7 +144,8 @@ class OnlinePipeline {
   bool CopyVideoFrame(const ImageMessage& message);
   Rigid3 ImageToTracker(const Rigid3& tipToTracker) const;
   // The tip a host shows for a sample: raw when OK or UNKNOWN, the fused tip when CORRECTED by
-  // it, the redundancy-corrected one when DISTORTED.
+  // it, when DISTORTED the redundancy-corrected one without a bending calibration and the raw
+  // one with it.
   static const Rigid3& Shown(const SampleResult& result);
 
   const OnlineSettings settings_;

@@ -209,10 +209,18 @@ void RecordingVision::Run(const Sequence& tracking, const Sequence& video,
       }
       out.cameraToTracker = lapBody * cameraToLapBody;
       out.tipToTracker = emBody * calibration_.emTrackerToEmBody * tip;
+      out.searchedTipToTracker = out.tipToTracker;
+      out.searchMargin_mm = corrector.options().roiMargin_mm;
+      if (out.emFrameIndex && *out.emFrameIndex < searches_.size()) {
+        const TipSearch& search = searches_[*out.emFrameIndex];
+        out.searchedTipToTracker = search.tipFromRaw * out.tipToTracker;
+        out.searchMargin_mm = search.margin_mm;
+      }
       if (frame.imageStatus == ImageStatus::kInvalid) {
         out.reason = "image INVALID";
       } else {
-        out.correction = &corrector.Correct(image, out.cameraToTracker, out.tipToTracker);
+        out.correction = &corrector.Correct(image, out.cameraToTracker, out.searchedTipToTracker,
+                                            out.searchMargin_mm);
         out.reason = Describe(out.correction->status);
       }
     }

@@ -8,6 +8,7 @@
 
 #include "IO/Config/CalibrationFile.h"
 #include "IO/Sequence/Sequence.h"
+#include "Pipeline/TipSearch.h"
 #include "Vision/CameraModel.h"
 #include "Vision/ImageBuffer.h"
 #include "Vision/VisionCorrection.h"
@@ -43,6 +44,9 @@ struct RecordedVisionFrame {
   bool posesKnown = false;
   Rigid3 cameraToTracker = Rigid3::Identity();  // LapBodyToTracker · CameraToLapBody(telescope)
   Rigid3 tipToTracker = Rigid3::Identity();     // EmBodyToTracker · Y · TipToEmTracker, raw
+  // Where the correction looked: the raw tip, or the fused one (SetTipSearches), and how far.
+  Rigid3 searchedTipToTracker = Rigid3::Identity();
+  double searchMargin_mm = 0.0;
   const VisionCorrectionResult* correction = nullptr;
   // "corrected", the correction's Describe(status), or why it could not run.
   std::string reason;
@@ -66,6 +70,11 @@ class RecordingVision {
   // Throws InputError naming `source` unless `video` holds 8-bit RGB frames.
   static void RequireVideo(const Sequence& video, const std::string& source);
 
+  // Where to look for the tip of each tracking frame's EM sample (RecordingTipSearches): the
+  // video frame nearest to it searches around its fused tip, carried to the frame's time. Without
+  // them, every frame searches around the raw tip with the corrector's own margin.
+  void SetTipSearches(std::vector<TipSearch> searches) { searches_ = std::move(searches); }
+
   // Calls `onFrame` for every video frame in order. Problems with a frame's own transforms go
   // to `warn`; the tracking recording's are RecordingDetector's to report.
   void Run(const Sequence& tracking, const Sequence& video,
@@ -76,6 +85,7 @@ class RecordingVision {
  private:
   VisionCalibration calibration_;
   std::string videoSource_;
+  std::vector<TipSearch> searches_;
 };
 
 }  // namespace emtrust

@@ -1,6 +1,7 @@
 #include "Report/EstimatorTable.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "Core/Geometry/InputError.h"
@@ -8,18 +9,21 @@
 namespace emtrust {
 
 const char* EstimatorTable::NameOf(Estimate estimate) {
-  constexpr const char* kNames[] = {"TipToTracker", "TipRedundToTracker", "TipModelToTracker",
-                                    "TipFusedToTracker"};
+  constexpr const char* kNames[] = {"TipToTracker",      "TipRedundToTracker",
+                                    "TipModelToTracker", "TipFusedToTracker",
+                                    "TipShown",          "TipToTrackerWhereFused"};
   return kNames[estimate];
 }
 
-void EstimatorTable::Add(const std::string& distortion, double raw_mm, double redundancy_mm,
-                         double model_mm, double fused_mm) {
+void EstimatorTable::Add(const std::string& distortion, const TipErrors& e) {
   auto row = std::find_if(rows_.begin(), rows_.end(),
                           [&](const Row& r) { return r.distortion == distortion; });
   if (row == rows_.end()) row = rows_.insert(rows_.end(), Row{distortion, {}});
-  const double errors[] = {raw_mm, redundancy_mm, model_mm, fused_mm};
-  for (int i = 0; i < kEstimates; ++i) row->errors[i].Add(errors[i]);
+  const bool fused = std::isfinite(e.fused_mm);
+  const double errors[] = {e.raw_mm,   e.redundancy_mm, e.model_mm,
+                           e.fused_mm, e.shown_mm,      fused ? e.raw_mm : e.fused_mm};
+  for (int i = 0; i < kEstimates; ++i)
+    if (std::isfinite(errors[i])) row->errors[i].Add(errors[i]);
 }
 
 EstimatorTable::Row EstimatorTable::Overall() const {
@@ -37,6 +41,7 @@ nlohmann::json EstimatorTable::ToJson() const {
   for (const Row& row : rows) {
     nlohmann::json& entry = json[row.distortion];
     entry["Samples"] = row.errors[kRaw].count;
+    entry["FusedSamples"] = row.errors[kFused].count;
     for (int i = 0; i < kEstimates; ++i) entry[NameOf(Estimate(i))] = row.errors[i].rms();
   }
   return json;
@@ -44,13 +49,13 @@ nlohmann::json EstimatorTable::ToJson() const {
 
 void EstimatorTable::WriteCsv(const std::string& path) const {
   std::ofstream csv(path);
-  csv << "Distortion,Samples";
+  csv << "Distortion,Samples,FusedSamples";
   for (int i = 0; i < kEstimates; ++i) csv << ',' << NameOf(Estimate(i)) << "_RMS_mm";
   csv << '\n';
   std::vector<Row> rows = rows_;
   rows.push_back(Overall());
   for (const Row& row : rows) {
-    csv << row.distortion << ',' << row.errors[kRaw].count;
+    csv << row.distortion << ',' << row.errors[kRaw].count << ',' << row.errors[kFused].count;
     for (int i = 0; i < kEstimates; ++i) csv << ',' << row.errors[i].rms();
     csv << '\n';
   }

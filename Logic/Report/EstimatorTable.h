@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -9,30 +10,41 @@
 
 namespace emtrust {
 
-// The tip's position error of every estimate per EM sample (issue 14) — raw, redundancy-
-// corrected, the bending model's nearest reachable pose and the fused tip — by Distortion, in
-// order of first appearance, for detect, evaluate and report alike.
+// The tip's position error of every estimate per EM sample (issues 14 and 21) — raw,
+// redundancy-corrected, the bending model's nearest reachable pose, the fused tip where some
+// estimate fits the model, and the tip shown (the fused one where CORRECTED by it, else the raw
+// one) — by Distortion, in order of first appearance, for detect, evaluate and report alike.
+// Each estimate counts the samples it has; the raw tip's error over the samples with a fused tip
+// is kept too, so that the two are compared on the same samples.
+struct TipErrors {
+  double raw_mm = 0.0;
+  double redundancy_mm = 0.0;
+  double model_mm = std::numeric_limits<double>::quiet_NaN();
+  double fused_mm = std::numeric_limits<double>::quiet_NaN();  // NaN: no fused tip
+  double shown_mm = std::numeric_limits<double>::quiet_NaN();
+};
+
 class EstimatorTable {
  public:
-  enum Estimate { kRaw, kRedundancy, kModel, kFused, kEstimates };
+  enum Estimate { kRaw, kRedundancy, kModel, kFused, kShown, kRawWhereFused, kEstimates };
   struct Row {
     std::string distortion;
     std::array<ErrorStatistics, kEstimates> errors;
   };
 
-  void Add(const std::string& distortion, double raw_mm, double redundancy_mm, double model_mm,
-           double fused_mm);
+  void Add(const std::string& distortion, const TipErrors& errors);
   bool empty() const { return rows_.empty(); }
   const std::vector<Row>& rows() const { return rows_; }
   Row Overall() const;  // all rows pooled, named "overall"
 
   // {"none": {"Samples": n, "TipToTracker": rms, "TipRedundToTracker": rms,
-  //  "TipModelToTracker": rms, "TipFusedToTracker": rms}, ..., "overall": {...}} (mm).
+  //  "TipModelToTracker": rms, "TipFusedToTracker": rms, "TipShown": rms,
+  //  "TipToTrackerWhereFused": rms, "FusedSamples": n}, ..., "overall": {...}} (mm).
   nlohmann::json ToJson() const;
-  // The same as CSV (Distortion, Samples, then each RMS), the overall row last.
+  // The same as CSV (Distortion, Samples, FusedSamples, then each RMS), the overall row last.
   void WriteCsv(const std::string& path) const;
 
-  static const char* NameOf(Estimate estimate);  // "TipToTracker", ...
+  static const char* NameOf(Estimate estimate);  // "TipToTracker", ..., "TipShown", ...
 
  private:
   std::vector<Row> rows_;

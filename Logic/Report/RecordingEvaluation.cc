@@ -1,5 +1,8 @@
 #include "Report/RecordingEvaluation.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace emtrust {
 
 bool ParseGroundTruth(const std::string& text, GroundTruth* truth) {
@@ -59,13 +62,27 @@ double ScoreOf(const EvaluatedSample& sample, DistrustScore score) {
 EvaluationPool::EvaluationPool(GroundTruth truth, std::optional<Rigid3> tipToTipBody)
     : truth_(truth), tipToTipBody_(std::move(tipToTipBody)) {}
 
+void EvaluationPool::StartRecording(const Sequence& recording, const DistrustSettings& distrust) {
+  previous_.reset();
+  maxPoseGap_s_ = distrust.maxPoseGap_s;
+  tipBodies_.emplace(recording.frameCount() + 1, distrust.opticalTimeOffset_s);
+  double previous_s = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < recording.frameCount(); ++i) {
+    const SequenceFrame& frame = recording.frame(i);
+    const SequenceTransform* body = FindTransform(frame, names::kTipBodyToTracker);
+    if (body == nullptr || !(frame.timestamp_s > previous_s)) continue;  // as the detector skips
+    previous_s = frame.timestamp_s;
+    Rigid3 pose = Rigid3::Identity();
+    const bool rigid = TryMakeRigid(body->matrix, RigidTolerance(), &pose, nullptr);
+    tipBodies_->Add(frame.timestamp_s, pose, rigid ? body->status : TransformStatus::kInvalid);
+  }
+}
+
 bool EvaluationPool::TruthOf(const FrameDetection& detection, Eigen::Vector3d* tip_mm) {
-  if (truth_ != GroundTruth::kSimulator && tipToTipBody_) {
-    const SequenceTransform* body = FindTransform(*detection.frame, names::kTipBodyToTracker);
-    Rigid3 tipBodyToTracker;
-    if (body != nullptr && IsValid(body->status) &&
-        TryMakeRigid(body->matrix, RigidTolerance(), &tipBodyToTracker, nullptr)) {
-      *tip_mm = (tipBodyToTracker * *tipToTipBody_).translation();
+  if (truth_ != GroundTruth::kSimulator && tipToTipBody_ && tipBodies_) {
+    const AlignedPose body = tipBodies_->At(detection.sample.time_s, maxPoseGap_s_);
+    if (body.ok()) {
+      *tip_mm = (body.pose * *tipToTipBody_).translation();
       ++fromTipBody_;
       return true;
     }
@@ -95,14 +112,23 @@ void EvaluationPool::Add(const FrameDetection& detection) {
                             (sample.tipRedundToTracker.translation() - truth_mm).norm()};
   if (sample.hasModel) {
     ++withModel_;
-    evaluated.tipDistrust_mm = sample.tipDistrust_mm;
+    evaluated.withModel = true;
+    evaluated.state = sample.state;
+    evaluated.tipFitsModel = sample.tipFitsModel;
     evaluated.tipModelError_mm = (sample.tipModelToTracker.translation() - truth_mm).norm();
-    evaluated.tipFusedError_mm = (sample.tipFusedToTracker.translation() - truth_mm).norm();
+    evaluated.tipShownError_mm = evaluated.tipError_mm;
+    evaluated.tipDistrust_mm = sample.tipDistrust_mm;
+    if (sample.hasFused) {
+      evaluated.tipFusedError_mm = (sample.tipFusedToTracker.translation() - truth_mm).norm();
+      evaluated.tipFusedSigma_mm = sample.tipFusedSigma_mm;
+      if (sample.state == TrustState::kCorrected)
+        evaluated.tipShownError_mm = evaluated.tipFusedError_mm;
+    }
   }
   samples_.push_back(evaluated);
   // Errors, not positions: their change between samples is the estimate's jitter.
   const Previous current{truth_mm, sample.tipToTracker.translation() - truth_mm,
-                         sample.tipFusedToTracker.translation() - truth_mm, sample.hasModel};
+                         sample.tipFusedToTracker.translation() - truth_mm, sample.hasFused};
   if (previous_ && (truth_mm - previous_->truth_mm).norm() < kHeldMotion_mm) {
     jitter_.raw.Add((current.raw_mm - previous_->raw_mm).norm());
     if (current.hasModel && previous_->hasModel) {
@@ -117,9 +143,27 @@ DetectionTable TipDetectionAt(const std::vector<EvaluatedSample>& samples, doubl
   DetectionTable table(errorLimit_mm);
   for (const EvaluatedSample& s : samples) {
     if (!s.hasModel()) continue;
-    table.Add(s.distortion, s.tipDistrust_mm > threshold_mm, s.tipError_mm, s.tipFusedError_mm);
+    table.Add(s.distortion, s.TipFlagged(threshold_mm), s.tipError_mm,
+              s.hasFused() ? s.tipFusedError_mm : s.tipError_mm);
   }
   return table;
+}
+
+ShownTipStatistics ShownTipOf(const std::vector<EvaluatedSample>& samples) {
+  ShownTipStatistics shown;
+  for (const EvaluatedSample& s : samples) {
+    if (!s.hasModel()) continue;
+    ++shown.samples;
+    const double excess_mm = s.tipShownError_mm - s.tipError_mm;
+    shown.worseBy3mm += excess_mm > 3.0;
+    shown.worseBy10mm += excess_mm > 10.0;
+    shown.worstExcess_mm =
+        shown.samples == 1 ? excess_mm : std::max(shown.worstExcess_mm, excess_mm);
+    if (s.state != TrustState::kCorrected) continue;
+    ++shown.corrected;
+    shown.correctedWithin3Sigma += s.tipFusedError_mm <= 3.0 * s.tipFusedSigma_mm;
+  }
+  return shown;
 }
 
 DetectionTable DetectionAt(const std::vector<EvaluatedSample>& samples, double threshold,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "Core/Tracking/DetectionStatistics.h"
+#include "Core/Tracking/PoseTrack.h"
 #include "Core/Tracking/Roc.h"
 #include "Pipeline/RecordingDetector.h"
 
@@ -21,12 +22,38 @@ struct EvaluatedSample {
   Distrust distrust;               // δ and its two parts
   double tipError_mm = 0.0;        // raw TipToTracker against the truth
   double tipRedundError_mm = 0.0;  // redundancy-corrected
-  // With a bending calibration (TipEstimator); NaN without one.
+  // With a bending calibration (TipEstimator): the sample's state, whether the raw tip fits the
+  // model, the tip's distrust, the fused tip's error and 1-σ (NaN where no estimate fits the
+  // model), and the error of the tip shown (the fused one where CORRECTED by it, else the raw).
+  bool withModel = false;
+  TrustState state = TrustState::kUnknown;
+  bool tipFitsModel = false;
   double tipDistrust_mm = std::numeric_limits<double>::quiet_NaN();
   double tipModelError_mm = std::numeric_limits<double>::quiet_NaN();
   double tipFusedError_mm = std::numeric_limits<double>::quiet_NaN();
-  bool hasModel() const { return std::isfinite(tipDistrust_mm); }
+  double tipFusedSigma_mm = std::numeric_limits<double>::quiet_NaN();
+  double tipShownError_mm = std::numeric_limits<double>::quiet_NaN();
+  bool hasModel() const { return withModel; }
+  bool hasFused() const { return std::isfinite(tipFusedError_mm); }
+  // Flagged by the tip's distrust at `threshold_mm`: beyond it, or a raw tip the model cannot
+  // reach whatever the threshold.
+  bool TipFlagged(double threshold_mm) const {
+    return !tipFitsModel || tipDistrust_mm > threshold_mm;
+  }
 };
+
+// What a user is shown of the tip with a bending calibration (issue 21): the fused tip where a
+// sample is CORRECTED, else the raw one, against the raw one; and how often a CORRECTED sample's
+// fused tip is within three of its own σ of the truth.
+struct ShownTipStatistics {
+  long samples = 0;
+  long corrected = 0;
+  long worseBy3mm = 0;  // the tip shown is more than 3 mm further from the truth than raw
+  long worseBy10mm = 0;
+  double worstExcess_mm = 0.0;  // the most the tip shown is further than raw (≤ 0: never)
+  long correctedWithin3Sigma = 0;
+};
+ShownTipStatistics ShownTipOf(const std::vector<EvaluatedSample>& samples);
 
 // Frame-to-frame jitter of a tip estimate while the transducer is held (the true tip moved less
 // than kHeldMotion_mm since the previous sample, 10 mm/s at 40 Hz): the RMS of the change of its
@@ -69,8 +96,12 @@ class EvaluationPool {
                           std::optional<Rigid3> tipToTipBody = std::nullopt);
 
   void Add(const FrameDetection& detection);
-  // The next samples are of another recording: no jitter across the gap.
-  void StartRecording() { previous_.reset(); }
+  // The next samples are of `recording`: no jitter across the gap, and its tip body's poses for
+  // the truth, looked up at each EM sample's time with the optical tracker's time offset and
+  // pose gap, as the distrust monitor looks the shaft body up. (A frame's own optical poses are
+  // the tracker's at the frame's timestamp, another instant than its EM sample's once the
+  // devices' latencies differ; taken as they are, they put the truth of a moving tip off.)
+  void StartRecording(const Sequence& recording, const DistrustSettings& distrust);
   const std::vector<EvaluatedSample>& samples() const { return samples_; }
   std::size_t unknown() const { return unknown_; }
   std::size_t withoutTruth() const { return withoutTruth_; }
@@ -85,6 +116,8 @@ class EvaluationPool {
 
   GroundTruth truth_;
   std::optional<Rigid3> tipToTipBody_;
+  std::optional<PoseTrack> tipBodies_;  // the current recording's
+  double maxPoseGap_s_ = 0.1;
   std::vector<EvaluatedSample> samples_;
   std::size_t unknown_ = 0;
   std::size_t withoutTruth_ = 0;
@@ -99,7 +132,8 @@ class EvaluationPool {
   JitterStatistics jitter_;
 };
 
-// Table 1 for the tip's distrust at its own threshold: flagged when TipDistrust_mm exceeds it.
+// Table 1 for the tip's distrust at its own threshold: flagged when TipDistrust_mm exceeds it
+// or the raw tip does not fit the model; the corrected error is the fused tip's where it has one.
 DetectionTable TipDetectionAt(const std::vector<EvaluatedSample>& samples, double threshold_mm,
                               double errorLimit_mm);
 

@@ -62,7 +62,9 @@ void ResultLog::OnStatus(const TrustStatus& status) {
       row.shownTip_mm = row.tip_mm;
       break;
     case TrustState::kDistorted:
-      row.shownTip_mm = At(redundant_, t);
+      // With a bending calibration (TipModelToTracker in the update) the raw tip, else the
+      // redundancy-corrected one (OnlinePipeline's Shown).
+      row.shownTip_mm = row.modelTip_mm ? row.tip_mm : At(redundant_, t);
       break;
     case TrustState::kCorrected:
       row.shownTip_mm = row.correctedByFusion ? row.fusedTip_mm : At(vision_, t);

@@ -17,9 +17,9 @@ namespace emtrust {
 struct ResultRow {
   TrustStatus status;
   std::optional<Eigen::Vector3d> tip_mm;  // TipToTracker: the tip as the EM tracker has it
-  // The tip the overlay shows: TipToTracker when OK, TipRedundToTracker when DISTORTED,
-  // TipVisionToTracker when CORRECTED by a frame, TipFusedToTracker when an EM sample is
-  // CORRECTED by the bending model; none when UNKNOWN.
+  // The tip the overlay shows: TipToTracker when OK, when DISTORTED TipRedundToTracker (with a
+  // bending calibration TipToTracker), TipVisionToTracker when CORRECTED by a frame,
+  // TipFusedToTracker when an EM sample is CORRECTED by the bending model; none when UNKNOWN.
   std::optional<Eigen::Vector3d> shownTip_mm;
   // An EM sample's status (with TipDistrust_mm) CORRECTED by the fused tip, not a frame's.
   bool correctedByFusion = false;

@@ -50,11 +50,13 @@ RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* 
                          point.shownError_mm);
     if (std::isfinite(status.distrust))
       evaluation.scored.push_back({status.distrust, point.tipError_mm});
-    if (row.modelTip_mm && row.fusedTip_mm && std::isfinite(status.tipDistrust_mm)) {
+    if (row.modelTip_mm) {
       evaluation.estimators.Add(
-          sample->distortion, point.tipError_mm, ErrorOf(row.redundTip_mm, true_mm),
-          ErrorOf(row.modelTip_mm, true_mm), ErrorOf(row.fusedTip_mm, true_mm));
-      evaluation.scoredByTip.push_back({status.tipDistrust_mm, point.tipError_mm});
+          sample->distortion,
+          {point.tipError_mm, ErrorOf(row.redundTip_mm, true_mm), ErrorOf(row.modelTip_mm, true_mm),
+           ErrorOf(row.fusedTip_mm, true_mm), point.shownError_mm});
+      if (std::isfinite(status.tipDistrust_mm))
+        evaluation.scoredByTip.push_back({status.tipDistrust_mm, point.tipError_mm});
     }
   }
   return evaluation;

@@ -65,9 +65,10 @@ std::optional<TrustStatus> ParseTrustStatus(std::string_view text, std::string* 
     *error = "EMTrustStatus field State: expected OK, DISTORTED, CORRECTED or UNKNOWN";
     return std::nullopt;
   }
-  if (object.contains("TipDistrust_mm") &&
-      !ReadNumber(object, "TipDistrust_mm", &status.tipDistrust_mm, error)) {
-    return std::nullopt;
+  // Fields an older bridge did not send.
+  for (const auto& [name, value] : {std::pair{"TipDistrust_mm", &status.tipDistrust_mm},
+                                    std::pair{"TipFusedSigma_mm", &status.tipFusedSigma_mm}}) {
+    if (object.contains(name) && !ReadNumber(object, name, value, error)) return std::nullopt;
   }
   const auto reason = object.find("Reason");
   if (reason != object.end() && reason->is_string()) status.reason = reason->get<std::string>();

@@ -19,6 +19,7 @@ struct TrustStatus {
   double translation_mm = 0.0;
   double rotation_deg = 0.0;
   double tipDistrust_mm = std::numeric_limits<double>::quiet_NaN();  // absent: not known
+  double tipFusedSigma_mm = std::numeric_limits<double>::quiet_NaN();
   std::string reason;
 };
 

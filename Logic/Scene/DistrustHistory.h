@@ -17,6 +17,7 @@ struct DistrustSample {
   double translation_mm = std::numeric_limits<double>::quiet_NaN();
   double rotation_deg = std::numeric_limits<double>::quiet_NaN();
   double tipDistrust_mm = std::numeric_limits<double>::quiet_NaN();
+  double tipFusedSigma_mm = std::numeric_limits<double>::quiet_NaN();
   double tipError_mm = std::numeric_limits<double>::quiet_NaN();
 };
 

@@ -67,6 +67,7 @@ class SceneModel::Writer : public SceneSink {
     if (name == outputs::kDistrustTranslation) pending_.translation_mm = value;
     if (name == outputs::kDistrustRotation) pending_.rotation_deg = value;
     if (name == outputs::kTipDistrust) pending_.tipDistrust_mm = value;
+    if (name == outputs::kTipFusedSigma) pending_.tipFusedSigma_mm = value;
     if (name == scene::kTipError) pending_.tipError_mm = value;
     bool wake = false;
     {
@@ -271,8 +272,10 @@ SceneNode SceneModel::Snapshot(const Entry& entry) const {
   SceneNode node = entry.node;
   if (node.kind == NodeKind::kStatus) {
     const DistrustSample& s = entry.status;
-    node.text = TrustStatusJson(s.time_s, s.state, s.distrust, s.translation_mm, s.rotation_deg,
-                                node.reason, s.tipDistrust_mm);
+    node.text = TrustStatusJson(
+        s.time_s, s.state,
+        {s.distrust, s.translation_mm, s.rotation_deg, s.tipDistrust_mm, s.tipFusedSigma_mm},
+        node.reason);
   }
   return node;
 }

@@ -57,7 +57,7 @@ VisionCorrector::VisionCorrector(const CameraModel& camera, const Eigen::Vector3
 // HoughLinesP as long stairs whose end points tilt the segments by ~0.4° (measured on rendered
 // frames), at ten degrees they do not. Its pixels may be coarser than the image's
 // (maxRegionFocal_px). Empty when the axis is not in view.
-PixelStrip VisionCorrector::RegionOfInterest(const CameraTipAxis& axis) const {
+PixelStrip VisionCorrector::RegionOfInterest(const CameraTipAxis& axis, double margin_mm) const {
   const CameraModel& camera = segmenter_.camera();
   const double radius_mm = 0.5 * options_.selection.tipDiameter_mm;
   const double focal_px = std::max(camera.fx_px(), camera.fy_px());
@@ -84,7 +84,7 @@ PixelStrip VisionCorrector::RegionOfInterest(const CameraTipAxis& axis) const {
       (last - first).norm() > 1.0 ? (last - first).normalized() : Eigen::Vector2d::UnitX();
   const Eigen::Vector2d across(-along.y(), along.x());
   const double reachAlong_px = focal_px * radius_mm / nearest_mm;
-  const double reachAcross_px = focal_px * (radius_mm + options_.roiMargin_mm) / nearest_mm;
+  const double reachAcross_px = focal_px * (radius_mm + margin_mm) / nearest_mm;
   constexpr double kEdgeSlope = 0.18;  // tan 10°
   const double pitch_px = std::max(1.0, focal_px / options_.maxRegionFocal_px);
   const double length_px = (last - first).norm() + 2.0 * reachAlong_px;
@@ -103,13 +103,14 @@ PixelStrip VisionCorrector::RegionOfInterest(const CameraTipAxis& axis) const {
 
 const VisionCorrectionResult& VisionCorrector::Correct(const Rgb8View& frame,
                                                        const Rigid3& cameraToTracker,
-                                                       const Rigid3& tipToTracker) {
+                                                       const Rigid3& tipToTracker,
+                                                       double roiMargin_mm) {
   // Eq. 7: the EM tip pose in Camera coordinates; eq. 6: b and d there.
   const Rigid3 tipToCamera = cameraToTracker.inverse() * tipToTracker;
   result_ = VisionCorrectionResult{};
   result_.measuredAxis.base_mm = tipToCamera * tipAxisBase_mm_;
   result_.measuredAxis.direction = tipToCamera.linear() * tipAxisDirection_;
-  result_.roi = RegionOfInterest(result_.measuredAxis);
+  result_.roi = RegionOfInterest(result_.measuredAxis, roiMargin_mm);
   selection_.Clear();
   segments_.clear();
   const CameraModel& camera = segmenter_.camera();

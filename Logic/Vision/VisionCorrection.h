@@ -61,7 +61,14 @@ class VisionCorrector {
   // `cameraToTracker` = LapBodyToTracker · CameraToLapBody (telescope angle included);
   // `tipToTracker` is the raw EM chain EmBodyToTracker · EmTrackerToEmBody · TipToEmTracker.
   const VisionCorrectionResult& Correct(const Rgb8View& frame, const Rigid3& cameraToTracker,
-                                        const Rigid3& tipToTracker);
+                                        const Rigid3& tipToTracker) {
+    return Correct(frame, cameraToTracker, tipToTracker, options_.roiMargin_mm);
+  }
+  // The same around a predicted tip known better than the raw EM one (the fused tip of a
+  // bending calibration): a region of interest `roiMargin_mm` beyond the tip's radius, so that
+  // the edges of metal near the tip stay out of it.
+  const VisionCorrectionResult& Correct(const Rgb8View& frame, const Rigid3& cameraToTracker,
+                                        const Rigid3& tipToTracker, double roiMargin_mm);
 
   // The segments and the selection of the last frame (for figures and tests).
   const std::vector<ImageSegment>& segments() const { return segments_; }
@@ -69,7 +76,7 @@ class VisionCorrector {
   const VisionCorrectionOptions& options() const { return options_; }
 
  private:
-  PixelStrip RegionOfInterest(const CameraTipAxis& axis) const;
+  PixelStrip RegionOfInterest(const CameraTipAxis& axis, double margin_mm) const;
 
   TipSegmenter segmenter_;
   Eigen::Vector3d tipAxisBase_mm_;

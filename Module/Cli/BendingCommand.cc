@@ -1,5 +1,6 @@
 // emtrust calibrate bending RECORDING --calibration CALIB.xml [--json]
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 
 #include "Commands.h"
@@ -20,6 +21,7 @@ struct BendingArguments {
   std::string calibration;
   bool json = false;
   double falseAlarmRate = 0.01;
+  double emNoise_mm = 1.4;
 };
 
 // TipToShaft = ShaftToEmTracker⁻¹ · TipToEmTracker of every frame where both are valid, rigid.
@@ -47,11 +49,11 @@ std::vector<Rigid3> TipToShaftPoses(const Sequence& recording, const std::string
 void PrintSummary(const BendingCalibrationResult& result, int skipped, const std::string& output) {
   std::fprintf(stderr,
                "emtrust calibrate: %d samples used (%d frames skipped); bending section %.2f mm "
-               "long; residual RMS %.3f mm, %.3f deg\n"
+               "long; residual RMS %.3f mm, %.3f deg; the model's own error %.2f mm\n"
                "emtrust calibrate: range covered a %.1f..%.1f deg, b %.1f..%.1f deg\n"
                "emtrust calibrate: wrote the bending model to %s\n",
                result.samples, skipped, result.model.length_mm, result.residualRms_mm,
-               result.residualRms_deg, DegFromRad(result.minimum.a_rad),
+               result.residualRms_deg, result.modelError_mm, DegFromRad(result.minimum.a_rad),
                DegFromRad(result.maximum.a_rad), DegFromRad(result.minimum.b_rad),
                DegFromRad(result.maximum.b_rad), output.c_str());
 }
@@ -102,6 +104,7 @@ std::string SummaryJson(const BendingCalibrationResult& result,
       .Number("Length_mm", result.model.length_mm)
       .Number("ResidualRms_mm", result.residualRms_mm)
       .Number("ResidualRms_deg", result.residualRms_deg)
+      .Number("ModelError_mm", result.modelError_mm)
       .Number("MinA_deg", DegFromRad(result.minimum.a_rad))
       .Number("MaxA_deg", DegFromRad(result.maximum.a_rad))
       .Number("MinB_deg", DegFromRad(result.minimum.b_rad))
@@ -126,7 +129,9 @@ void RunBending(const BendingArguments& arguments) {
   const std::vector<Rigid3> poses = TipToShaftPoses(recording, arguments.recording, &skipped);
   BendingCalibrationResult result;
   try {
-    result = CalibrateBending(poses);
+    BendingCalibrationOptions options;
+    options.positionNoise_mm = std::sqrt(2.0) * arguments.emNoise_mm;  // two sensors' poses
+    result = CalibrateBending(poses, options);
   } catch (const InputError& error) {
     throw InputError(arguments.recording + ": " + error.what());
   }
@@ -136,6 +141,7 @@ void RunBending(const BendingArguments& arguments) {
   record.maximum = result.maximum;
   record.residualRms_mm = result.residualRms_mm;
   record.residualRms_deg = result.residualRms_deg;
+  record.modelError_mm = result.modelError_mm;
   CheckTipDistrust(arguments, calibration, recording, &record);
   calibration.bending = record;
   WriteCalibration(calibration, &configuration);
@@ -163,6 +169,12 @@ void AddBendingCommand(CLI::App& calibrate) {
       ->required()
       ->check(CLI::ExistingFile);
   command->add_flag("--json", arguments->json, "Print a JSON summary on standard output");
+  command
+      ->add_option("--em-noise", arguments->emNoise_mm,
+                   "The EM tracker's stated position noise per sensor, RMS in mm: what of the "
+                   "sweep's residual it does not explain is the model's own error")
+      ->check(CLI::Range(0.01, 20.0))
+      ->capture_default_str();
   command
       ->add_option("--false-alarm-rate", arguments->falseAlarmRate,
                    "Share of this clean sweep's samples above the tip distrust's threshold")

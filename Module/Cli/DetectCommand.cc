@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "Commands.h"
@@ -14,9 +15,11 @@
 #include "IO/Config/CalibrationFile.h"
 #include "JsonWriter.h"
 #include "Pipeline/RecordingDetector.h"
+#include "Pipeline/TipSearch.h"
 #include "Progress.h"
 #include "RecordingInput.h"
 #include "Report/EstimatorTable.h"
+#include "Vision/VisionCorrection.h"
 
 namespace emtrust::cli {
 namespace {
@@ -67,10 +70,13 @@ void DetectSummary::Add(const FrameDetection& detection) {
             (sample.tipToTracker.translation() - truth).norm(),
             (sample.tipRedundToTracker.translation() - truth).norm());
   if (!sample.hasModel) return;
-  estimators.Add(distortion, (sample.tipToTracker.translation() - truth).norm(),
-                 (sample.tipRedundToTracker.translation() - truth).norm(),
-                 (sample.tipModelToTracker.translation() - truth).norm(),
-                 (sample.tipFusedToTracker.translation() - truth).norm());
+  auto error = [&](const Rigid3& tip) { return (tip.translation() - truth).norm(); };
+  const double fused_mm =
+      sample.hasFused ? error(sample.tipFusedToTracker) : std::numeric_limits<double>::quiet_NaN();
+  estimators.Add(distortion,
+                 {error(sample.tipToTracker), error(sample.tipRedundToTracker),
+                  error(sample.tipModelToTracker), fused_mm,
+                  sample.state == TrustState::kCorrected ? fused_mm : error(sample.tipToTracker)});
 }
 
 void PrintRow(const DetectionRow& row) {
@@ -155,7 +161,6 @@ void RunDetect(const DetectArguments& arguments) {
       DetectVision::ChooseVideo(arguments.recording, arguments.video, arguments.noVideo);
   const Sequence recording = ReadRecording(arguments.recording, "detect");
   RequireTransforms(recording, arguments.recording, {names::kShaftToEmTracker});
-  const DetectVision vision(videoPath, calibration, recording);
   std::optional<TipEstimatorSettings> tipSettings = MakeTipEstimatorSettings(calibration);
   if (!arguments.distrustSource.empty()) {
     DistrustSource source;
@@ -170,6 +175,14 @@ void RunDetect(const DetectArguments& arguments) {
     }
     if (tipSettings) tipSettings->source = source;
   }
+  // With a bending calibration the video is searched around each sample's fused tip, from a
+  // pass without it; the vision tips then join the fusion.
+  std::vector<TipSearch> searches;
+  if (tipSettings && !videoPath.empty()) {
+    searches = RecordingTipSearches(recording, settings, *tipSettings,
+                                    VisionCorrectionOptions().roiMargin_mm, arguments.recording);
+  }
+  const DetectVision vision(videoPath, calibration, recording, std::move(searches));
   std::unique_ptr<DetectionOutput> output =
       OpenDetectionOutput(arguments.output, recording, tipSettings.has_value());
 

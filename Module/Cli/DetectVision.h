@@ -10,6 +10,7 @@
 #include "IO/Config/CalibrationFile.h"
 #include "IO/Sequence/Sequence.h"
 #include "JsonWriter.h"
+#include "Pipeline/TipSearch.h"
 
 namespace emtrust::cli {
 
@@ -33,10 +34,11 @@ class DetectVision {
   static std::string ChooseVideo(const std::string& recording, const std::string& video,
                                  bool noVideo);
 
-  // Runs the correction on `videoPath` (empty: none). A calibration without what it needs is
+  // Runs the correction on `videoPath` (empty: none), around each EM sample's tip as `searches`
+  // says (RecordingTipSearches; empty: the raw tips). A calibration without what it needs is
   // warned about once, and the cells stay empty.
   DetectVision(const std::string& videoPath, const EMTrustCalibration& calibration,
-               const Sequence& recording);
+               const Sequence& recording, std::vector<TipSearch> searches = {});
 
   // The cell of the recording's frame `frameIndex`, or null when no video frame is its.
   const VisionCell* CellOf(std::size_t frameIndex) const;

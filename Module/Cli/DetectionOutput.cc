@@ -27,6 +27,7 @@ std::vector<std::string> CsvHeader() {
   for (const char* matrix : {"TipModelToTracker", "TipFusedToTracker"}) {
     for (std::string& column : CsvWriter::MatrixColumns(matrix)) header.push_back(column);
   }
+  header.push_back("TipFusedSigma_mm");
   return header;
 }
 
@@ -60,14 +61,19 @@ class CsvOutput : public DetectionOutput {
     } else {
       csv_.Empty();
     }
-    if (sample.hasModel) {
+    if (!sample.hasModel) {
+      csv_.Empty(36);
+    } else {
+      // The fused tip and its σ only where some estimate fits the model.
       csv_.Number(sample.tipDistrust_mm)
           .Number(sample.modelResidual_mm)
           .Number(sample.modelResidual_deg)
-          .Matrix(sample.tipModelToTracker.matrix())
-          .Matrix(sample.tipFusedToTracker.matrix());
-    } else {
-      csv_.Empty(35);
+          .Matrix(sample.tipModelToTracker.matrix());
+      if (sample.hasFused) {
+        csv_.Matrix(sample.tipFusedToTracker.matrix()).Number(sample.tipFusedSigma_mm);
+      } else {
+        csv_.Empty(17);
+      }
     }
     csv_.EndRow();
   }
@@ -143,8 +149,10 @@ class SequenceOutput : public DetectionOutput {
     if (!withModel_) return;
     SetField(frame, "TipDistrust_mm",
              sample.hasModel ? FormatNumber(sample.tipDistrust_mm) : std::string("nan"));
+    SetField(frame, "TipFusedSigma_mm",
+             sample.hasFused ? FormatNumber(sample.tipFusedSigma_mm) : std::string("nan"));
     SetTransform(frame, "TipModelToTracker", sample.tipModelToTracker, sample.hasModel);
-    SetTransform(frame, "TipFusedToTracker", sample.tipFusedToTracker, sample.hasModel);
+    SetTransform(frame, "TipFusedToTracker", sample.tipFusedToTracker, sample.hasFused);
   }
 
   void Close() override { WriteSequence(path_, annotated_); }

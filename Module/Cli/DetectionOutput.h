@@ -22,7 +22,8 @@ class DetectionOutput {
 // (Distrust, DistrustTranslation_mm, DistrustRotation_deg, State, Reason, and VisionReason where
 // a video frame is the sample's) and transforms (ShaftToTracker, TipToTracker,
 // TipRedundToTracker, TipVisionToTracker: INVALID where not corrected; with a bending model
-// `withModel`, TipDistrust_mm, TipModelToTracker and TipFusedToTracker too), written in the
+// `withModel`, TipDistrust_mm, TipFusedSigma_mm, TipModelToTracker and TipFusedToTracker too:
+// the fused tip's INVALID and its numbers nan where no estimate fits the model), written in the
 // format the name says. The CSV has every column always, empty where not known.
 std::unique_ptr<DetectionOutput> OpenDetectionOutput(const std::string& path,
                                                      const Sequence& recording, bool withModel);

@@ -17,6 +17,7 @@
 #include "CsvWriter.h"
 #include "EvaluateOverlay.h"
 #include "IO/Config/CalibrationFile.h"
+#include "Pipeline/TipSearch.h"
 #include "Progress.h"
 #include "RecordingInput.h"
 #include "Report/DetectionJson.h"
@@ -25,6 +26,7 @@
 #include "Report/RecordingEvaluation.h"
 #include "Report/RocJson.h"
 #include "Report/RocPlot.h"
+#include "Vision/VisionCorrection.h"
 
 namespace emtrust::cli {
 namespace {
@@ -77,14 +79,21 @@ EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettin
     Progress progress("emtrust evaluate", recording.frameCount());
     int warnings = 0;
     RecordingDetector detector(settings, path);
+    // With a bending calibration the video is searched around each sample's fused tip, from a
+    // pass without it; the vision tips then join the fusion.
+    std::vector<TipSearch> searches;
     std::vector<std::optional<Rigid3>> visionTips;
-    if (tipSettings && !arguments.noVideo) visionTips = overlay->VisionTips(path, recording);
+    if (tipSettings && !arguments.noVideo) {
+      searches = RecordingTipSearches(recording, settings, *tipSettings,
+                                      VisionCorrectionOptions().roiMargin_mm, path);
+      visionTips = overlay->VisionTips(path, recording, searches);
+    }
     if (tipSettings) {
       detector.SetTipEstimator(*tipSettings, [&visionTips](std::size_t frame) -> const Rigid3* {
         return frame < visionTips.size() && visionTips[frame] ? &*visionTips[frame] : nullptr;
       });
     }
-    pool.StartRecording();
+    pool.StartRecording(recording, settings);
     EvaluateOverlay::FrameCorrections corrections(recording.frameCount());
     detector.Run(
         recording,
@@ -95,16 +104,16 @@ EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettin
           if (sample.hasTip && sample.state != TrustState::kUnknown) {
             corrections.redundancy[detection.frameIndex] = sample.tipRedundToTracker * rawInverse;
           }
-          if (sample.hasModel) {
+          if (sample.hasModel)
             corrections.model[detection.frameIndex] = sample.tipModelToTracker * rawInverse;
+          if (sample.hasFused)
             corrections.fused[detection.frameIndex] = sample.tipFusedToTracker * rawInverse;
-          }
         },
         [&](const std::string& message) {
           if (++warnings <= 5) Warn("evaluate", message);
         },
         [&](std::size_t done) { progress.Update(done); });
-    if (!arguments.noVideo) overlay->Add(path, recording, corrections);
+    if (!arguments.noVideo) overlay->Add(path, recording, corrections, searches);
   }
   return pool;
 }
@@ -258,8 +267,8 @@ nlohmann::json WriteEstimators(const EvaluationPool& pool, const std::filesystem
   EstimatorTable table;
   for (const EvaluatedSample& s : pool.samples()) {
     if (s.hasModel()) {
-      table.Add(s.distortion, s.tipError_mm, s.tipRedundError_mm, s.tipModelError_mm,
-                s.tipFusedError_mm);
+      table.Add(s.distortion, {s.tipError_mm, s.tipRedundError_mm, s.tipModelError_mm,
+                               s.tipFusedError_mm, s.tipShownError_mm});
     }
   }
   table.WriteCsv((folder / "estimators.csv").string());
@@ -279,16 +288,46 @@ nlohmann::json TipDetectionJson(const EvaluationPool& pool, const TipEstimatorSe
       {"Table", DetectionJson(TipDetectionAt(pool.samples(), tip.threshold_mm, errorLimit_mm))}};
 }
 
+// What the user was shown of the tip against the raw tip, and the fused tip's σ on the samples
+// CORRECTED by it (summary.json "ShownTip").
+nlohmann::json ShownTipJson(const EvaluationPool& pool) {
+  const ShownTipStatistics shown = ShownTipOf(pool.samples());
+  const double samples = std::max<double>(1.0, double(shown.samples));
+  return {{"Samples", shown.samples},
+          {"Corrected", shown.corrected},
+          {"WorseThanRawBy3mm", shown.worseBy3mm},
+          {"WorseThanRawBy3mmShare", double(shown.worseBy3mm) / samples},
+          {"WorseThanRawBy10mm", shown.worseBy10mm},
+          {"WorstExcessOverRaw_mm", shown.worstExcess_mm},
+          {"CorrectedWithin3Sigma", shown.correctedWithin3Sigma},
+          {"CorrectedWithin3SigmaShare",
+           double(shown.correctedWithin3Sigma) / std::max<double>(1.0, double(shown.corrected))}};
+}
+
+void PrintShownTip(const nlohmann::json& shown) {
+  std::fprintf(stderr,
+               "emtrust evaluate: the tip shown (fused where CORRECTED, else raw) against raw: "
+               "worse by > 3 mm on %.0f of %.0f samples (%.2f %%), by > 10 mm on %.0f, at most "
+               "by %.2f mm; %.0f CORRECTED, %.1f %% of them within 3 σ of the truth\n",
+               shown["WorseThanRawBy3mm"].get<double>(), shown["Samples"].get<double>(),
+               100.0 * shown["WorseThanRawBy3mmShare"].get<double>(),
+               shown["WorseThanRawBy10mm"].get<double>(),
+               shown["WorstExcessOverRaw_mm"].get<double>(), shown["Corrected"].get<double>(),
+               100.0 * shown["CorrectedWithin3SigmaShare"].get<double>());
+}
+
 void PrintEstimators(const nlohmann::json& summary) {
   std::fprintf(stderr,
                "emtrust evaluate: tip position error by estimator, RMS in mm\n"
-               "  %-10s %7s %9s %9s %9s %9s\n",
-               "distortion", "samples", "raw", "redundancy", "model", "fused");
+               "  %-10s %7s %9s %9s %9s %7s %9s %11s %9s\n",
+               "distortion", "samples", "raw", "redundancy", "model", "fused", "(of n)",
+               "raw there", "shown");
   for (const auto& [distortion, e] : summary["Estimators"]["ErrorRms_mm"].items()) {
-    std::fprintf(stderr, "  %-10s %7.0f %9.2f %9.2f %9.2f %9.2f\n", distortion.c_str(),
-                 e["Samples"].get<double>(), e["TipToTracker"].get<double>(),
+    std::fprintf(stderr, "  %-10s %7.0f %9.2f %9.2f %9.2f %7.2f %9.0f %11.2f %9.2f\n",
+                 distortion.c_str(), e["Samples"].get<double>(), e["TipToTracker"].get<double>(),
                  e["TipRedundToTracker"].get<double>(), e["TipModelToTracker"].get<double>(),
-                 e["TipFusedToTracker"].get<double>());
+                 e["TipFusedToTracker"].get<double>(), e["FusedSamples"].get<double>(),
+                 e["TipToTrackerWhereFused"].get<double>(), e["TipShown"].get<double>());
   }
   const nlohmann::json& jitter = summary["Estimators"]["JitterHeld_mm"];
   std::fprintf(stderr, "  jitter while held, RMS: raw %.2f mm, fused %.2f mm (%.0f pairs)\n",
@@ -325,6 +364,7 @@ void RunEvaluate(const EvaluateArguments& arguments) {
   if (tipSettings && pool.withModel() > 0) {
     summary["Estimators"] = WriteEstimators(pool, folder);
     summary["TipDetection"] = TipDetectionJson(pool, *tipSettings, arguments.errorLimit_mm);
+    summary["ShownTip"] = ShownTipJson(pool);
   }
   summary["GroundTruth"] = {{"TipBody", pool.fromTipBody()},
                             {"Simulator", pool.fromSimulator()},
@@ -337,6 +377,7 @@ void RunEvaluate(const EvaluateArguments& arguments) {
   const std::string page = WritePage(summary, overlayAbsent, folder);
   PrintRoc(rocs);
   if (summary.contains("Estimators")) PrintEstimators(summary);
+  if (summary.contains("ShownTip")) PrintShownTip(summary["ShownTip"]);
   Warn("evaluate", std::to_string(pool.samples().size()) + " samples of " +
                        std::to_string(arguments.recordings.size()) +
                        " recording(s) (truth: " + std::to_string(pool.fromTipBody()) +

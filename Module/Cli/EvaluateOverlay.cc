@@ -41,7 +41,8 @@ EvaluateOverlay::EvaluateOverlay(const EMTrustCalibration& calibration) {
 }
 
 void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& recording,
-                          const FrameCorrections& corrections) {
+                          const FrameCorrections& corrections,
+                          const std::vector<TipSearch>& searches) {
   if (!vision_) return;
   const std::string videoPath = CompanionPath(recordingPath, "Laparoscope");
   if (!std::filesystem::is_regular_file(videoPath)) return;
@@ -76,20 +77,20 @@ void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& reco
   }
   Progress progress("emtrust evaluate: " + videoPath, video.frameCount(), 300);
   int warnings = 0;
-  RecordingVision(*vision_, videoPath)
-      .Run(
-          recording, video,
-          [&](const RecordedVisionFrame& frame) {
-            AddFrame(frame, recording, corrections, tipBodies);
-          },
-          [&](const std::string& message) {
-            if (++warnings <= 5) Warn("evaluate", message);
-          },
-          [&](std::size_t done) { progress.Update(done); });
+  RecordingVision pass(*vision_, videoPath);
+  pass.SetTipSearches(searches);
+  pass.Run(
+      recording, video,
+      [&](const RecordedVisionFrame& frame) { AddFrame(frame, recording, corrections, tipBodies); },
+      [&](const std::string& message) {
+        if (++warnings <= 5) Warn("evaluate", message);
+      },
+      [&](std::size_t done) { progress.Update(done); });
 }
 
-std::vector<std::optional<Rigid3>> EvaluateOverlay::VisionTips(const std::string& recordingPath,
-                                                               const Sequence& recording) const {
+std::vector<std::optional<Rigid3>> EvaluateOverlay::VisionTips(
+    const std::string& recordingPath, const Sequence& recording,
+    const std::vector<TipSearch>& searches) const {
   std::vector<std::optional<Rigid3>> tips(recording.frameCount());
   const std::string videoPath = CompanionPath(recordingPath, "Laparoscope");
   if (!vision_ || !std::filesystem::is_regular_file(videoPath)) return tips;
@@ -98,19 +99,19 @@ std::vector<std::optional<Rigid3>> EvaluateOverlay::VisionTips(const std::string
   std::vector<double> gaps_s(recording.frameCount(), std::numeric_limits<double>::infinity());
   Progress progress("emtrust evaluate: vision for the fused tip, " + videoPath, video.frameCount(),
                     300);
-  RecordingVision(*vision_, videoPath)
-      .Run(
-          recording, video,
-          [&](const RecordedVisionFrame& frame) {
-            if (!frame.emFrameIndex || frame.emGap_s >= gaps_s[*frame.emFrameIndex]) return;
-            gaps_s[*frame.emFrameIndex] = frame.emGap_s;  // the nearest frame has the sample
-            const bool corrected = frame.correction != nullptr && frame.correction->corrected();
-            tips[*frame.emFrameIndex] =
-                corrected ? std::optional<Rigid3>(frame.correction->tipVisionToTracker)
-                          : std::nullopt;
-          },
-          [](const std::string&) {},  // the pass for Table 3 warns
-          [&](std::size_t done) { progress.Update(done); });
+  RecordingVision pass(*vision_, videoPath);
+  pass.SetTipSearches(searches);
+  pass.Run(
+      recording, video,
+      [&](const RecordedVisionFrame& frame) {
+        if (!frame.emFrameIndex || frame.emGap_s >= gaps_s[*frame.emFrameIndex]) return;
+        gaps_s[*frame.emFrameIndex] = frame.emGap_s;  // the nearest frame has the sample
+        const bool corrected = frame.correction != nullptr && frame.correction->corrected();
+        tips[*frame.emFrameIndex] =
+            corrected ? std::optional<Rigid3>(frame.correction->tipVisionToTracker) : std::nullopt;
+      },
+      [](const std::string&) {},  // the pass for Table 3 warns
+      [&](std::size_t done) { progress.Update(done); });
   return tips;
 }
 
@@ -145,10 +146,12 @@ void EvaluateOverlay::AddFrame(const RecordedVisionFrame& frame, const Sequence&
   const std::size_t em = *frame.emFrameIndex;
   input.tipRedundToTracker = *corrections.redundancy[em] * frame.tipToTracker;
   Rigid3 model, fused;
-  if (corrections.model[em] && corrections.fused[em]) {
+  if (corrections.model[em]) {
     model = *corrections.model[em] * frame.tipToTracker;
-    fused = *corrections.fused[em] * frame.tipToTracker;
     input.tipModelToTracker = &model;
+  }
+  if (corrections.fused[em]) {
+    fused = *corrections.fused[em] * frame.tipToTracker;
     input.tipFusedToTracker = &fused;
   }
   if (frame.correction != nullptr && frame.correction->corrected()) {

@@ -36,13 +36,16 @@ class EvaluateOverlay {
     Corrections model;  // with a bending calibration
     Corrections fused;
   };
+  // `searches`: where each EM sample's video frame looks for the tip (RecordingTipSearches;
+  // empty: around the raw tips), as for VisionTips.
   void Add(const std::string& recordingPath, const Sequence& recording,
-           const FrameCorrections& corrections);
+           const FrameCorrections& corrections, const std::vector<TipSearch>& searches = {});
   // The vision-corrected tip of each of the recording's frames (that of the video frame nearest
   // its EM sample, where the correction was applied), for the fused tip as `detect` has it: a
   // pass of its own over the video before the detector runs; empty where Table 3 is left out.
   std::vector<std::optional<Rigid3>> VisionTips(const std::string& recordingPath,
-                                                const Sequence& recording) const;
+                                                const Sequence& recording,
+                                                const std::vector<TipSearch>& searches) const;
 
   bool ran() const { return evaluation_ != nullptr; }
   const std::string& absentReason() const { return reason_; }

@@ -1,6 +1,7 @@
 // emtrust simulate --scenario NAME [--seed N] [--duration S] [--config FILE]
 //                  --output REC.igs.mha [--truth-calibration TRUE.xml]
 //                  [--no-images] [--video-size WxH]
+//                  [--tip-shape arc|hinge|two-sections] [--tip-slack DEG]
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -29,7 +30,16 @@ struct SimulateArguments {
   double falseAlarmRate = 0.01;
   bool noImages = false;
   std::string videoSize;
+  std::string tipShape;
+  std::optional<double> tipSlack_deg;
 };
+
+// The device set's transducer with the command line's tip shape and slack, where given.
+void OverrideTip(const SimulateArguments& arguments, world::TransducerGeometry* transducer) {
+  if (!arguments.tipShape.empty() && !world::ParseTipShape(arguments.tipShape, &transducer->shape))
+    throw InputError("--tip-shape", "", "arc, hinge or two-sections", arguments.tipShape);
+  if (arguments.tipSlack_deg) transducer->slack_deg = *arguments.tipSlack_deg;
+}
 
 // "WxH" with both at least 16 pixels; nullopt when not given.
 std::optional<world::VideoSize> ParseVideoSize(const std::string& text) {
@@ -67,7 +77,8 @@ void WriteImages(const SimulateArguments& arguments, const world::World& simulat
 
 void RunSimulate(const SimulateArguments& arguments) {
   using namespace world;
-  const WorldConfig config = ReadWorldConfig(PlusConfiguration::Load(arguments.config));
+  WorldConfig config = ReadWorldConfig(PlusConfiguration::Load(arguments.config));
+  OverrideTip(arguments, &config.transducer);
   const World simulated(
       config, MakeScenario(arguments.scenario, config, arguments.seed, arguments.duration_s));
   const TrackingRecord record = SimulateTracking(simulated, arguments.seed);
@@ -104,7 +115,8 @@ void AddSimulateCommand(CLI::App& app) {
           "--scenario", arguments->scenario,
           "handeye-calibration, tipaxis-calibration, bending-calibration, ultrasound-calibration, "
           "paper-protocol (the paper's error population), mild-protocol (the same with the "
-          "metal farther away) or freehand")
+          "metal farther away), freehand or random-poses (every 0.1 s an unrelated pose, bending "
+          "and metal)")
       ->required();
   simulate->add_option("--seed", arguments->seed, "Seed of the noise and the motion")
       ->capture_default_str();
@@ -130,6 +142,15 @@ void AddSimulateCommand(CLI::App& app) {
   simulate->add_option("--video-size", arguments->videoSize,
                        "Laparoscope frame size WIDTHxHEIGHT (default: the config's camera, "
                        "720x576); the same lens, resampled");
+  simulate->add_option("--tip-shape", arguments->tipShape,
+                       "How the flexible tip bends, overriding the config's Transducer Shape: arc "
+                       "(one constant-curvature arc, the bending model's own), hinge (a point "
+                       "joint) or two-sections (two arcs of different curvature)");
+  simulate
+      ->add_option("--tip-slack", arguments->tipSlack_deg,
+                   "Cable slack in degrees: the tip lags the steering wheels by up to this, "
+                   "behind their direction of travel (overrides the config's SlackDeg)")
+      ->check(CLI::Range(0.0, 20.0));
   simulate->callback([arguments] { RunSimulate(*arguments); });
 }
 

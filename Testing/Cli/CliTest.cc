@@ -125,7 +125,7 @@ TEST_F(CliTest, DetectWritesTheContractCsv) {
   // bending model's, empty without one (TipEstimatorCliTest fills them).
   EXPECT_NE(header.find(",TipRedundToTracker_m33,TipVisionToTracker_m00,"), std::string::npos);
   EXPECT_NE(header.find(",TipVisionToTracker_m33,VisionReason,TipDistrust_mm,"), std::string::npos);
-  const std::string last = "TipFusedToTracker_m32,TipFusedToTracker_m33";
+  const std::string last = "TipFusedToTracker_m32,TipFusedToTracker_m33,TipFusedSigma_mm";
   EXPECT_EQ(header.substr(header.size() - last.size()), last);
   int rows = 0, distorted = 0, unknown = 0;
   for (std::string line; std::getline(csv, line);) {

@@ -78,7 +78,7 @@ constexpr std::size_t kReasonColumn = kVisionColumn + 16;
 // Then the bending model's (issue 14), empty without a bending calibration.
 constexpr std::size_t kTipDistrustColumn = kReasonColumn + 1;
 constexpr std::size_t kModelColumn = kTipDistrustColumn + 3;
-constexpr std::size_t kColumns = kModelColumn + 32;
+constexpr std::size_t kColumns = kModelColumn + 32 + 1;  // and TipFusedSigma_mm (issue 21)
 
 class DetectVisionCli : public ::testing::Test {
  protected:
@@ -134,7 +134,8 @@ TEST_F(DetectVisionCli, TheVisionColumnsFollowTheExistingOnes) {
   EXPECT_EQ(header[kTipDistrustColumn], "TipDistrust_mm");
   EXPECT_EQ(header[kModelColumn], "TipModelToTracker_m00");
   EXPECT_EQ(header[kModelColumn + 16], "TipFusedToTracker_m00");
-  EXPECT_EQ(header[kColumns - 1], "TipFusedToTracker_m33");
+  EXPECT_EQ(header[kColumns - 2], "TipFusedToTracker_m33");
+  EXPECT_EQ(header[kColumns - 1], "TipFusedSigma_mm");
 }
 
 TEST_F(DetectVisionCli, CorrectedRowsAreRigidAndNearTheTruthInWhatTheImageSees) {

@@ -134,7 +134,8 @@ TEST_F(TipEstimatorCli, EvaluateWithTheVideoHasTheModelAndFusedRowsInTableThree)
   const nlohmann::json& distorted = summary["Overlay"]["Distorted"];
   std::printf("%s\n", distorted.dump(1).c_str());
   ASSERT_GT(distorted["Fused"]["Samples"].get<double>(), 50.0);
-  EXPECT_EQ(distorted["Fused"]["Samples"], distorted["ModelBased"]["Samples"]);
+  // The fused tip where some estimate fits the model, the model-based one wherever it ran.
+  EXPECT_LE(distorted["Fused"]["Samples"], distorted["ModelBased"]["Samples"]);
   EXPECT_LT(distorted["Fused"]["RMS"].get<double>(),
             distorted["ProjectedEMT"]["RMS"].get<double>());
   for (const char* suffix : {"", "_Laparoscope", "_Ultrasound"}) {

@@ -6,13 +6,16 @@ emtrust_add_test(emtrust_geometry_test
 
 emtrust_add_test(emtrust_tracking_test
   SOURCES
+    ChiSquareTest.cc
     DetectionStatisticsTest.cc
     DistrustMonitorTest.cc
     DistrustTest.cc
     PoseTrackTest.cc
     RedundancyCorrectionTest.cc
     RocTest.cc
+    TipEstimatorTest.cc
     TipModelFitTest.cc
+    TipModelSearchTest.cc
   DEPENDS emtrust_tracking emtrust_synthetic)
 
 add_subdirectory(Calibration)

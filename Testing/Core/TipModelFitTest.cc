@@ -1,37 +1,23 @@
-// The nearest reachable tip pose (TipModelFit) and the tip estimator built on it: noise-free
-// the search returns the true bending to 1e-9 for a continuum section and for a hinge, from a
-// cold and from a warm start; poses off the model keep their bending and show their error as
-// the residual; and the estimator tells a distorted tip from a distorted shaft.
+// The nearest reachable tip pose's local search (FitTipModel): noise-free it returns the true
+// bending to 1e-9 for a continuum section and for a hinge, from a start by the rotation and from
+// a warm start; poses off the model keep their bending and show their error as the residual;
+// the search stays inside the calibrated range.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "Core/Tracking/TipEstimator.h"
+#include "Core/Tracking/TipModelFit.h"
 #include "Support/PoseMatchers.h"
-#include "Support/RandomPoses.h"
+#include "Support/TipModels.h"
 
 namespace emtrust {
 namespace {
 
 using testing::PosesNear;
 
-TipModelFitSettings Settings(double length_mm) {
-  testing::Random random(5);
-  TipModelFitSettings settings;
-  settings.model.bendBaseToShaft.linear() = testing::RandomRotationUpTo(random, RadFromDeg(20.0));
-  settings.model.bendBaseToShaft.translation() = Eigen::Vector3d(5.85, 0.4, 10.0);
-  settings.model.tipToBendEnd.linear() = testing::RandomRotationUpTo(random, RadFromDeg(30.0));
-  settings.model.tipToBendEnd.translation() = Eigen::Vector3d(-5.85, 0.3, 8.0);
-  settings.model.length_mm = length_mm;
-  settings.minimum = {RadFromDeg(-70.0), RadFromDeg(-70.0)};
-  settings.maximum = {RadFromDeg(70.0), RadFromDeg(70.0)};
-  return settings;
-}
+TipModelFitSettings Settings(double length_mm) { return testing::SampleTipModel(length_mm); }
 
-Bending RandomBending(testing::Random& random) {
-  std::uniform_real_distribution<double> uniform(RadFromDeg(-68.0), RadFromDeg(68.0));
-  return {uniform(random), uniform(random)};
-}
+Bending RandomBending(testing::Random& random) { return testing::RandomBending(random); }
 
 class TipModelFitTest : public ::testing::TestWithParam<double> {};
 
@@ -90,86 +76,6 @@ TEST(TipModelFitTest, StaysInsideTheCalibratedRange) {
   FitTipModel(settings, shaft, tip, {}, &fit);
   EXPECT_NEAR(fit.bending.a_rad, RadFromDeg(25.0), 1e-12);  // the range and its 5° margin
   EXPECT_GT(fit.residual_mm, 10.0);
-}
-
-// A sample whose optical chain and redundancy were computed, as DistrustMonitor leaves it.
-SampleResult Sample(const Rigid3& shaftOptical, const Rigid3& shaftEm, const Rigid3& tipEm,
-                    double time_s) {
-  SampleResult sample;
-  sample.time_s = time_s;
-  sample.state = TrustState::kOk;
-  sample.hasTip = true;
-  sample.shaftCalibratedToTracker = shaftOptical;
-  sample.shaftToTracker = shaftEm;
-  sample.tipToTracker = tipEm;
-  sample.tipRedundToTracker =
-      CorrectTipByRedundancy(shaftOptical, shaftEm, tipEm, RedundancyMethod::kRigid);
-  return sample;
-}
-
-TEST(TipEstimatorTest, TellsADistortedTipFromADistortedShaft) {
-  TipEstimatorSettings settings;
-  settings.fit = Settings(30.0);
-  settings.threshold_mm = 3.0;
-  TipEstimator estimator(settings);
-  testing::Random random(14);
-  const Bending bending{RadFromDeg(-30.0), RadFromDeg(15.0)};
-  const Rigid3 shaft = testing::RandomPose(random, 300.0);
-  const Rigid3 tip = shaft * TipToShaftOf(settings.fit.model, bending);
-
-  SampleResult clean = Sample(shaft, shaft, tip, 0.0);
-  estimator.Update(&clean);
-  EXPECT_EQ(clean.state, TrustState::kOk);
-  EXPECT_LT(clean.tipDistrust_mm, 1e-9);
-  EXPECT_TRUE(PosesNear(clean.tipFusedToTracker, tip, 1e-9, 1e-9));
-
-  // Metal at the shaft only: δ would say DISTORTED; the tip is right and is kept.
-  Rigid3 shaftWrong = shaft;
-  shaftWrong.translation() += Eigen::Vector3d(8.0, -4.0, 3.0);
-  SampleResult shaftDistorted = Sample(shaft, shaftWrong, tip, 0.02);
-  estimator.Update(&shaftDistorted);
-  EXPECT_EQ(shaftDistorted.state, TrustState::kOk);
-  EXPECT_LT(shaftDistorted.tipDistrust_mm, 0.5);
-  EXPECT_TRUE(PosesNear(shaftDistorted.tipFusedToTracker, tip, 0.5, RadFromDeg(0.5)));
-
-  // Metal at the tip only: the tip's distrust sees it, and the fused tip is on the model.
-  Rigid3 tipWrong = tip;
-  tipWrong.translation() += Eigen::Vector3d(0.0, 7.0, -5.0);
-  tipWrong.linear() =
-      tipWrong.linear() * Eigen::AngleAxisd(RadFromDeg(4.0), Eigen::Vector3d::UnitX()).matrix();
-  SampleResult tipDistorted = Sample(shaft, shaft, tipWrong, 0.04);
-  estimator.Update(&tipDistorted);
-  EXPECT_EQ(tipDistorted.state, TrustState::kCorrected);
-  EXPECT_GT(tipDistorted.tipDistrust_mm, settings.threshold_mm);
-  const double rawError_mm = (tipWrong.translation() - tip.translation()).norm();
-  const double fusedError_mm =
-      (tipDistorted.tipFusedToTracker.translation() - tip.translation()).norm();
-  EXPECT_LT(fusedError_mm, 0.5 * rawError_mm);
-
-  // The vision-corrected tip, where a frame gives it, pulls the fused tip to the truth.
-  SampleResult withVision = Sample(shaft, shaft, tipWrong, 0.06);
-  estimator.Update(&withVision, &tip);
-  EXPECT_LT((withVision.tipFusedToTracker.translation() - tip.translation()).norm(), fusedError_mm);
-}
-
-TEST(TipEstimatorTest, LeavesUnknownSamplesAlone) {
-  TipEstimatorSettings settings;
-  settings.fit = Settings(30.0);
-  TipEstimator estimator(settings);
-  SampleResult sample;
-  sample.hasTip = true;
-  sample.state = TrustState::kUnknown;
-  estimator.Update(&sample);
-  EXPECT_FALSE(sample.hasModel);
-  EXPECT_EQ(sample.state, TrustState::kUnknown);
-}
-
-TEST(TipEstimatorTest, ParsesDistrustSources) {
-  DistrustSource source = DistrustSource::kShaft;
-  EXPECT_TRUE(ParseDistrustSource("Tip", &source));
-  EXPECT_EQ(source, DistrustSource::kTip);
-  EXPECT_STREQ(ToString(source), "Tip");
-  EXPECT_FALSE(ParseDistrustSource("tip", &source));
 }
 
 }  // namespace

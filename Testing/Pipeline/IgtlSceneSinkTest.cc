@@ -38,12 +38,13 @@ TEST(IgtlSceneSink, AnUpdateIsItsTransformsThenOneStatusString) {
   EXPECT_EQ(sent.Decoded<StringMessage>(1).text,
             "{\"Timestamp\": 12.500000, \"State\": \"DISTORTED\", \"Distrust\": 6.25, "
             "\"DistrustTranslation_mm\": 2.5, \"DistrustRotation_deg\": 0.75, "
-            "\"TipDistrust_mm\": null, \"Reason\": \"\"}");
+            "\"TipDistrust_mm\": null, \"TipFusedSigma_mm\": null, \"Reason\": \"\"}");
   // The scalars belong to one update: the next status without them has none.
   EXPECT_EQ(sent.Decoded<StringMessage>(2).text,
             "{\"Timestamp\": 12.600000, \"State\": \"UNKNOWN\", \"Distrust\": null, "
             "\"DistrustTranslation_mm\": null, \"DistrustRotation_deg\": null, "
-            "\"TipDistrust_mm\": null, \"Reason\": \"ShaftBodyToTracker \\\"hidden\\\"\"}");
+            "\"TipDistrust_mm\": null, \"TipFusedSigma_mm\": null, "
+            "\"Reason\": \"ShaftBodyToTracker \\\"hidden\\\"\"}");
   // With a bending calibration the update carries the tip's distrust too.
   sent.sink.SetScalar(outputs::kTipDistrust, 3.5, 12.7);
   sent.sink.SetState(TrustState::kCorrected, "", 12.7);

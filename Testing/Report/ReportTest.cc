@@ -20,7 +20,7 @@ namespace {
 TEST(TrustStatus, WhatTheBridgeWritesReadsBack) {
   std::string error;
   const std::optional<TrustStatus> status = ParseTrustStatus(
-      TrustStatusJson(1797299534.25, TrustState::kDistorted, 6.5, 2.25, 0.5, "a \"quoted\"\n"),
+      TrustStatusJson(1797299534.25, TrustState::kDistorted, {6.5, 2.25, 0.5}, "a \"quoted\"\n"),
       &error);
   ASSERT_TRUE(status) << error;
   EXPECT_NEAR(status->time_s, 1797299534.25, 1e-6);
@@ -30,14 +30,15 @@ TEST(TrustStatus, WhatTheBridgeWritesReadsBack) {
   EXPECT_EQ(status->rotation_deg, 0.5);
   EXPECT_EQ(status->reason, "a \"quoted\"\n");
   const std::optional<TrustStatus> unknown =
-      ParseTrustStatus(TrustStatusJson(2.0, TrustState::kUnknown, NAN, NAN, NAN, "silent"), &error);
+      ParseTrustStatus(TrustStatusJson(2.0, TrustState::kUnknown, {}, "silent"), &error);
   ASSERT_TRUE(unknown) << error;
   EXPECT_TRUE(std::isnan(unknown->distrust));
   EXPECT_TRUE(std::isnan(unknown->tipDistrust_mm)) << "null without a bending calibration";
   const std::optional<TrustStatus> withTip = ParseTrustStatus(
-      TrustStatusJson(3.0, TrustState::kCorrected, 6.5, 2.25, 0.5, "", 3.5), &error);
+      TrustStatusJson(3.0, TrustState::kCorrected, {6.5, 2.25, 0.5, 3.5, 0.75}, ""), &error);
   ASSERT_TRUE(withTip) << error;
   EXPECT_EQ(withTip->tipDistrust_mm, 3.5);
+  EXPECT_EQ(withTip->tipFusedSigma_mm, 0.75);
   // A status of an older bridge, without the field, reads as not known.
   const std::optional<TrustStatus> older = ParseTrustStatus(
       R"({"Timestamp": 1, "State": "OK", "Distrust": 1, "DistrustTranslation_mm": 1,)"
@@ -79,7 +80,7 @@ struct Bridge {
   // `tipDistrust_mm`: an EM sample's with a bending calibration; NaN otherwise (a frame's).
   void Status(double time_s, TrustState state, double tipDistrust_mm = NAN) {
     Add(StringMessage{kStatusDeviceName, time_s,
-                      TrustStatusJson(time_s, state, 1.0, 1.0, 0.0, "", tipDistrust_mm)});
+                      TrustStatusJson(time_s, state, {1.0, 1.0, 0.0, tipDistrust_mm}, "")});
   }
   void Overlay(double time_s, std::uint8_t value) {
     ImageMessage image;

@@ -224,7 +224,7 @@ TEST(SceneModel, TheStatusTextIsTheEMTrustStatusThatRunSends) {
   writer->SetState(TrustState::kDistorted, "", 3.0);
   const SceneNode status = *model.Node("EMTrustStatus");
   EXPECT_EQ(status.state, TrustState::kDistorted);
-  EXPECT_EQ(status.text, TrustStatusJson(3.0, TrustState::kDistorted, 7.5, 4.5, 1.0, ""));
+  EXPECT_EQ(status.text, TrustStatusJson(3.0, TrustState::kDistorted, {7.5, 4.5, 1.0}, ""));
   writer->SetState(TrustState::kUnknown, "ShaftToEmTracker not received yet", 4.0);
   const SceneNode unknown = *model.Node("EMTrustStatus");
   EXPECT_EQ(unknown.reason, "ShaftToEmTracker not received yet");

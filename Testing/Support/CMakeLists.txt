@@ -16,6 +16,7 @@ emtrust_add_library(emtrust_synthetic
     SyntheticRecording.cc
     SyntheticSetup.cc
     SyntheticSingleWall.cc
+    TipModels.cc
   DEPENDS emtrust_geometry emtrust_tracking emtrust_calibration)
 target_include_directories(emtrust_synthetic PUBLIC "${PROJECT_SOURCE_DIR}/Testing")
 

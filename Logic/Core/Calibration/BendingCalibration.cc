@@ -259,6 +259,9 @@ BendingCalibrationResult CalibrateBending(const std::vector<Rigid3>& tipToShaft,
   }
   best.samples = n;
   Summarize(tipToShaft, &best);
+  const double noise2_mm2 = options.positionNoise_mm * options.positionNoise_mm;
+  best.modelError_mm =
+      std::sqrt(std::max(0.0, best.residualRms_mm * best.residualRms_mm - noise2_mm2));
   RequireSweep(best, options);
   const double limit_mm = options.maximumResidualFactor * options.positionNoise_mm;
   const double limit_deg = options.maximumResidualFactor * options.rotationNoise_deg;

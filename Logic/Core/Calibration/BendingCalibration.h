@@ -24,6 +24,11 @@ struct BendingCalibrationResult {
   std::vector<Bending> fitted;  // per sample
   double residualRms_mm = 0.0;
   double residualRms_deg = 0.0;
+  // What of the position residual the stated noise does not explain (RMS, mm): the model's own
+  // error, since a transducer is never exactly one arc. Noise alone leaves residual² ≈ σ²: the
+  // bending is fixed by the rotation, and takes almost nothing of the position's noise
+  // (measured on the simulator's arc, where the model is exact: 1.95 mm of 1.98 mm).
+  double modelError_mm = 0.0;
   Bending minimum;  // the range of bending the sweep covered
   Bending maximum;
   int samples = 0;

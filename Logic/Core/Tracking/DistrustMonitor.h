@@ -22,9 +22,9 @@ struct DistrustSettings {
 struct SampleResult {
   double time_s = 0.0;
   TrustState state = TrustState::kUnknown;
-  char reason[128] = "";                                 // why UNKNOWN (or empty)
-  Distrust distrust;                                     // valid unless UNKNOWN
-  Rigid3 shaftToTracker = Rigid3::Identity();            // EM chain
+  char reason[160] = "";                       // why UNKNOWN, or why not CORRECTED (or empty)
+  Distrust distrust;                           // valid unless UNKNOWN
+  Rigid3 shaftToTracker = Rigid3::Identity();  // EM chain
   Rigid3 shaftCalibratedToTracker = Rigid3::Identity();  // optical chain (ShaftBody · X)
   // The tip sensor's sample was valid and the transmitter body known; also when UNKNOWN for
   // want of the shaft body, with the redundancy-corrected tip then equal to the raw one.
@@ -32,14 +32,19 @@ struct SampleResult {
   Rigid3 tipToTracker = Rigid3::Identity();        // EM chain, raw
   Rigid3 tipRedundToTracker = Rigid3::Identity();  // redundancy-corrected
   // With a bending model (TipEstimator), when the tip and the shaft's optical pose are known:
-  // the reachable tip nearest to the raw one and what it leaves unexplained, the tip's own
-  // distrust, and the fused tip.
+  // the reachable tip nearest to the raw one and what it leaves unexplained.
   bool hasModel = false;
   Rigid3 tipModelToTracker = Rigid3::Identity();
   double modelResidual_mm = 0.0;
   double modelResidual_deg = 0.0;
-  double tipDistrust_mm = 0.0;
+  bool tipFitsModel = false;  // the stated noise explains that residual (else DISTORTED)
+  // Where some estimate of the tip fits the model: the fused tip and its 1-σ position
+  // uncertainty (NaN otherwise). The tip's own distrust: the raw tip's distance from the fused
+  // tip, or where there is none from its own nearest reachable pose.
+  bool hasFused = false;
   Rigid3 tipFusedToTracker = Rigid3::Identity();
+  double tipFusedSigma_mm = 0.0;
+  double tipDistrust_mm = 0.0;
 };
 
 // Online error detection (Feuerstein et al. 2008, "Online Error Detection"): keeps the recent

@@ -1,13 +1,18 @@
 #include "Core/Tracking/TipEstimator.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <limits>
+
+#include "Core/Tracking/ChiSquare.h"
 
 namespace emtrust {
 namespace {
 
-// A warm-started fit this far above noise (χ² of 4 degrees of freedom: p ≈ 1e-20) is tried again
-// from a cold start.
-constexpr double kColdRestartChiSquare = 100.0;
+enum InputIndex { kRaw, kRedundancy, kVision, kInputCount };
+static_assert(kInputCount == 3);
 
 // A fit's say in the fused bending: its information, discounted by how far its χ² (4 degrees of
 // freedom: six residuals, two fitted) is above what noise alone gives.
@@ -15,11 +20,7 @@ Eigen::Matrix2d Weight(const TipModelFit& fit) {
   return fit.information / (1.0 + fit.chiSquare / 4.0);
 }
 
-TipModelFitSettings WithNoise(TipModelFitSettings fit, double noise_mm, double noise_deg) {
-  fit.noise_mm = noise_mm;
-  fit.noise_deg = noise_deg;
-  return fit;
-}
+Eigen::Vector2d AsVector(const Bending& bending) { return {bending.a_rad, bending.b_rad}; }
 
 }  // namespace
 
@@ -40,57 +41,147 @@ const char* ToString(DistrustSource source) {
 
 TipEstimator::TipEstimator(const TipEstimatorSettings& settings)
     : settings_(settings),
-      redundancyFit_(WithNoise(settings.fit, settings.fit.noise_mm * settings.redundancyNoiseFactor,
-                               settings.fit.noise_deg * settings.redundancyNoiseFactor)),
-      visionFit_(WithNoise(settings.fit, settings.visionNoise_mm, settings.visionNoise_deg)) {}
+      search_(settings.fit),
+      fitLimit_(ChiSquareQuantile(4, 1.0 - settings.fitRejectionRate)),
+      rotationLimit_(ChiSquareQuantile(3, 1.0 - settings.fitRejectionRate)) {
+  for (std::size_t k = 1; k < consistencyLimit_.size(); ++k)
+    consistencyLimit_[k] = ChiSquareQuantile(2 * int(k), 1.0 - settings.fitRejectionRate);
+}
+
+void TipEstimator::FitInput(const Rigid3& shaft, const Rigid3& tip, const Bending* warm,
+                            const FitNoise& noise, Input* input) const {
+  search_.Fit(shaft, tip, warm, noise, &input->fit);
+  input->fits = input->fit.chiSquare <= fitLimit_ && input->fit.rotationChiSquare <= rotationLimit_;
+  input->used = input->fits;
+  // Bent further than the sweep went: the nearest pose is on the range's edge, and the measured
+  // rotation is a bending (no turn about the section's axis beyond the test's) out of the range.
+  input->beyondRange = !input->fits && input->fit.onRangeEdge &&
+                       BendingBeyondRange(settings_.fit, shaft, tip, noise, rotationLimit_);
+}
+
+FitNoise TipEstimator::RedundancyNoise(const SampleResult& sample) const {
+  const Rigid3 correction = sample.tipRedundToTracker * sample.tipToTracker.inverse();
+  const double moved_mm =
+      (sample.tipRedundToTracker.translation() - sample.tipToTracker.translation()).norm();
+  const double turned_deg = RotationAngle(correction) * 180.0 / M_PI;
+  const double k = settings_.redundancyCorrectionShare;
+  const double f = settings_.redundancyNoiseFactor;
+  return {std::hypot(f * settings_.fit.noise_mm, k * moved_mm),
+          std::hypot(f * settings_.fit.noise_deg, k * turned_deg)};
+}
+
+bool TipEstimator::Fuse(Input* inputs, int count, Eigen::Vector2d* bending,
+                        Eigen::Matrix2d* covariance) const {
+  for (;;) {
+    Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d weighted = Eigen::Vector2d::Zero();
+    int used = 0;
+    for (int k = 0; k < count; ++k) {
+      if (!inputs[k].used) continue;
+      information += Weight(inputs[k].fit);
+      weighted += Weight(inputs[k].fit) * AsVector(inputs[k].fit.bending);
+      ++used;
+    }
+    if (used == 0) return false;
+    *bending = information.ldlt().solve(weighted);
+    *covariance = information.inverse();
+    // The estimates' spread about their fusion, against what their noise allows: χ² of
+    // 2 (used − 1) degrees of freedom. Beyond it the estimate that disagrees most is dropped.
+    double spread = 0.0, worst = -1.0;
+    int worstInput = 0;
+    for (int k = 0; k < count; ++k) {
+      if (!inputs[k].used) continue;
+      const Eigen::Vector2d off = AsVector(inputs[k].fit.bending) - *bending;
+      const double disagreement = off.dot(Weight(inputs[k].fit) * off);
+      spread += disagreement;
+      if (disagreement > worst) worst = disagreement, worstInput = k;
+    }
+    if (used == 1 || spread <= consistencyLimit_[std::size_t(used - 1)]) return true;
+    inputs[worstInput].used = false;
+  }
+}
 
 void TipEstimator::Update(SampleResult* sample, const Rigid3* tipVisionToTracker) {
   sample->hasModel = false;
+  sample->hasFused = false;
+  sample->tipDistrust_mm = std::numeric_limits<double>::quiet_NaN();
+  sample->tipFusedSigma_mm = std::numeric_limits<double>::quiet_NaN();
   if (!sample->hasTip || sample->state == TrustState::kUnknown) return;
   const Rigid3& shaft = sample->shaftCalibratedToTracker;
   const bool warm = warm_ && sample->time_s - previousTime_s_ <= settings_.maxWarmStartGap_s;
-  const Bending start =
-      warm ? previous_ : BendingFromRotation(settings_.fit, shaft, sample->tipToTracker);
 
-  TipModelFit raw;
-  FitTipModel(settings_.fit, shaft, sample->tipToTracker, start, &raw);
-  if (warm && raw.chiSquare > kColdRestartChiSquare) {
-    // The tip may have moved far since the previous sample (a gap, a fast turn of a wheel):
-    // the start from its rotation alone, kept when it fits better.
-    TipModelFit cold;
-    FitTipModel(settings_.fit, shaft, sample->tipToTracker,
-                BendingFromRotation(settings_.fit, shaft, sample->tipToTracker), &cold);
-    if (cold.chiSquare < raw.chiSquare) raw = cold;
-  }
-  TipModelFit redundancy;
-  FitTipModel(redundancyFit_, shaft, sample->tipRedundToTracker, raw.bending, &redundancy);
-  Eigen::Matrix2d information = Weight(raw) + Weight(redundancy);
-  Eigen::Vector2d weighted =
-      Weight(raw) * Eigen::Vector2d(raw.bending.a_rad, raw.bending.b_rad) +
-      Weight(redundancy) * Eigen::Vector2d(redundancy.bending.a_rad, redundancy.bending.b_rad);
+  Input inputs[kInputCount];
+  FitInput(shaft, sample->tipToTracker, warm ? &previous_ : nullptr, NoiseOf(settings_.fit),
+           &inputs[kRaw]);
+  const Bending& near = inputs[kRaw].fit.bending;
+  FitInput(shaft, sample->tipRedundToTracker, &near, RedundancyNoise(*sample),
+           &inputs[kRedundancy]);
+  const int count = tipVisionToTracker != nullptr ? kInputCount : kVision;
   if (tipVisionToTracker != nullptr) {
-    TipModelFit vision;
-    FitTipModel(visionFit_, shaft, *tipVisionToTracker, raw.bending, &vision);
-    information += Weight(vision);
-    weighted += Weight(vision) * Eigen::Vector2d(vision.bending.a_rad, vision.bending.b_rad);
+    FitInput(shaft, *tipVisionToTracker, &near,
+             {settings_.visionNoise_mm, settings_.visionNoise_deg}, &inputs[kVision]);
   }
-  const Eigen::Vector2d fused = information.ldlt().solve(weighted);
 
+  const TipModelFit& raw = inputs[kRaw].fit;
   sample->hasModel = true;
   sample->tipModelToTracker = raw.tipModelToTracker;
   sample->modelResidual_mm = raw.residual_mm;
   sample->modelResidual_deg = raw.residual_deg;
-  sample->tipFusedToTracker = shaft * TipToShaftOf(settings_.fit.model, {fused[0], fused[1]});
-  sample->tipDistrust_mm =
-      (sample->tipFusedToTracker.translation() - sample->tipToTracker.translation()).norm();
-  if (settings_.source == DistrustSource::kTip) {
-    sample->state =
-        sample->tipDistrust_mm > settings_.threshold_mm ? TrustState::kDistorted : TrustState::kOk;
+  sample->tipFitsModel = inputs[kRaw].fits;
+  // Where no estimate fits the model, the raw tip's own nearest reachable pose is what says how
+  // far off it is.
+  sample->tipDistrust_mm = raw.residual_mm;
+  Eigen::Vector2d fused;
+  Eigen::Matrix2d covariance;
+  if (Fuse(inputs, count, &fused, &covariance)) {
+    const Bending bending{fused[0], fused[1]};
+    sample->hasFused = true;
+    sample->tipFusedToTracker = shaft * TipToShaftOf(settings_.fit.model, bending);
+    const Eigen::Matrix<double, 3, 2> jacobian = TipPositionJacobian(settings_.fit, shaft, bending);
+    // The information's part, and what no information removes: the model's own error and the
+    // shaft's optical pose the model stands on.
+    const double floor_mm = std::hypot(settings_.modelError_mm, settings_.shaftNoise_mm);
+    sample->tipFusedSigma_mm =
+        std::sqrt((jacobian * covariance * jacobian.transpose()).trace() + floor_mm * floor_mm);
+    sample->tipDistrust_mm =
+        (sample->tipFusedToTracker.translation() - sample->tipToTracker.translation()).norm();
   }
-  if (sample->state == TrustState::kDistorted) sample->state = TrustState::kCorrected;
+  SetState(inputs[kRaw], sample);
   warm_ = true;
   previousTime_s_ = sample->time_s;
   previous_ = raw.bending;
+}
+
+void TipEstimator::SetState(const Input& raw, SampleResult* sample) const {
+  constexpr std::size_t kSize = sizeof(SampleResult::reason);
+  if (settings_.source == DistrustSource::kTip && !raw.fits && raw.beyondRange) {
+    // The nearest pose is on the edge of the range: the tip is bent further than the sweep
+    // went, where the model cannot say.
+    sample->state = TrustState::kUnknown;
+    std::snprintf(sample->reason, kSize,
+                  "the tip is bent beyond the calibrated range: the model's nearest pose is "
+                  "%.0f° and %.1f mm from the measured tip",
+                  raw.fit.residual_deg, raw.fit.residual_mm);
+    return;
+  }
+  if (settings_.source == DistrustSource::kTip) {
+    // A raw tip where no bending can put it is in error, whatever its distance from the fusion.
+    const bool flagged =
+        !raw.fits || (sample->hasFused && sample->tipDistrust_mm > settings_.threshold_mm);
+    sample->state = flagged ? TrustState::kDistorted : TrustState::kOk;
+  }
+  if (sample->state != TrustState::kDistorted) return;
+  if (sample->hasFused && sample->tipFusedSigma_mm <= settings_.maxFusedSigma_mm) {
+    sample->state = TrustState::kCorrected;
+  } else if (sample->hasFused) {
+    std::snprintf(sample->reason, kSize, "the fused tip is uncertain: σ %.1f mm (limit %.1f mm)",
+                  sample->tipFusedSigma_mm, settings_.maxFusedSigma_mm);
+  } else if (!raw.fits) {
+    std::snprintf(sample->reason, kSize,
+                  "the bending model does not fit this sample: %.0f° and %.1f mm from the "
+                  "measured tip",
+                  raw.fit.residual_deg, raw.fit.residual_mm);
+  }
 }
 
 }  // namespace emtrust

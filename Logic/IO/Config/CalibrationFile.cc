@@ -80,6 +80,7 @@ std::optional<BendingCalibrationRecord> ReadBending(const PlusConfiguration& con
   }
   record.residualRms_mm = configuration.NumberAttribute(kBending, "ResidualRmsMm").value_or(0.0);
   record.residualRms_deg = configuration.NumberAttribute(kBending, "ResidualRmsDeg").value_or(0.0);
+  record.modelError_mm = PositiveOr(configuration, "ModelErrorMm", 0.0, true, kBending);
   record.tipNoise_mm = PositiveOr(configuration, "TipNoiseMm", record.tipNoise_mm, false, kBending);
   record.tipNoise_deg =
       PositiveOr(configuration, "TipNoiseDeg", record.tipNoise_deg, false, kBending);
@@ -89,6 +90,14 @@ std::optional<BendingCalibrationRecord> ReadBending(const PlusConfiguration& con
   }
   record.falseAlarmRate =
       PositiveOr(configuration, "FalseAlarmRate", record.falseAlarmRate, false, kBending);
+  record.fitRejectionRate =
+      PositiveOr(configuration, "FitRejectionRate", record.fitRejectionRate, false, kBending);
+  if (record.fitRejectionRate >= 0.5) {
+    throw InputError(configuration.sourceName(), "<EMTrustBending FitRejectionRate>",
+                     "a rate between 0 and 0.5", std::to_string(record.fitRejectionRate));
+  }
+  record.maxFusedSigma_mm =
+      PositiveOr(configuration, "MaxFusedSigmaMm", record.maxFusedSigma_mm, false, kBending);
   const std::string source = configuration.Attribute(kBending, "DistrustSource").value_or("Tip");
   if (!ParseDistrustSource(source.c_str(), &record.distrustSource)) {
     throw InputError(configuration.sourceName(), "<EMTrustBending DistrustSource>", "Shaft or Tip",
@@ -107,6 +116,7 @@ void WriteBending(const BendingCalibrationRecord& record, PlusConfiguration* con
   configuration->SetNumberAttribute(kBending, "MaxBDeg", DegFromRad(record.maximum.b_rad));
   configuration->SetNumberAttribute(kBending, "ResidualRmsMm", record.residualRms_mm);
   configuration->SetNumberAttribute(kBending, "ResidualRmsDeg", record.residualRms_deg);
+  configuration->SetNumberAttribute(kBending, "ModelErrorMm", record.modelError_mm);
   configuration->SetNumberAttribute(kBending, "TipNoiseMm", record.tipNoise_mm);
   configuration->SetNumberAttribute(kBending, "TipNoiseDeg", record.tipNoise_deg);
   if (record.tipDistrustThreshold_mm) {
@@ -115,6 +125,8 @@ void WriteBending(const BendingCalibrationRecord& record, PlusConfiguration* con
   }
   configuration->SetNumberAttribute(kBending, "FalseAlarmRate", record.falseAlarmRate);
   configuration->SetAttribute(kBending, "DistrustSource", ToString(record.distrustSource));
+  configuration->SetNumberAttribute(kBending, "FitRejectionRate", record.fitRejectionRate);
+  configuration->SetNumberAttribute(kBending, "MaxFusedSigmaMm", record.maxFusedSigma_mm);
 }
 
 }  // namespace
@@ -199,6 +211,9 @@ std::optional<TipEstimatorSettings> MakeTipEstimatorSettings(
   settings.source =
       bending.tipDistrustThreshold_mm ? bending.distrustSource : DistrustSource::kShaft;
   settings.threshold_mm = bending.tipDistrustThreshold_mm.value_or(settings.threshold_mm);
+  settings.fitRejectionRate = bending.fitRejectionRate;
+  settings.maxFusedSigma_mm = bending.maxFusedSigma_mm;
+  settings.modelError_mm = bending.modelError_mm;
   return settings;
 }
 

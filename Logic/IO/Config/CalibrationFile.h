@@ -25,9 +25,10 @@ namespace emtrust {
 //     <Transform From="Tip" To="TipBody" Matrix="…" Error="…"/>  (the evaluation's tip body)
 //     <Transform From="BendBase" To="Shaft" Matrix="…"/>, <Transform From="Tip" To="BendEnd" …/>
 //   <EMTrustBending LengthMm="…" MinADeg="…" MaxADeg="…" MinBDeg="…" MaxBDeg="…"
-//                   ResidualRmsMm="…" ResidualRmsDeg="…"                 (the bending model)
+//                   ResidualRmsMm="…" ResidualRmsDeg="…" ModelErrorMm="…" (the bending model)
 //                   TipNoiseMm="…" TipNoiseDeg="…" TipDistrustThresholdMm="…"
-//                   FalseAlarmRate="…" DistrustSource="Tip"/>   (the tip's distrust, on clean data)
+//                   FalseAlarmRate="…" DistrustSource="Tip"    (the tip's distrust, on clean data)
+//                   FitRejectionRate="0.001" MaxFusedSigmaMm="2"/>  (when a correction is shown)
 //   <EMTrust … TipAxisBaseMm="x y z" TipAxisDirection="x y z"/>   (b and d, Tip coordinates)
 //   <EMTrustCamera Width="720" Height="576" FocalLengthPx="fx fy" PrincipalPointPx="cx cy"
 //                  Distortion="k1 k2 p1 p2 k3"/>                   (OpenCV's model)
@@ -48,6 +49,7 @@ struct BendingCalibrationRecord {
   Bending maximum;
   double residualRms_mm = 0.0;
   double residualRms_deg = 0.0;
+  double modelError_mm = 0.0;  // BendingCalibrationResult's: part of every fused tip's σ
   // The raw tip against the model from the shaft's optical pose, on the clean sweep: the noise
   // the per-sample fit weights by, and TipDistrust_mm's threshold at the stated false-alarm rate.
   double tipNoise_mm = 2.0;
@@ -55,6 +57,10 @@ struct BendingCalibrationRecord {
   std::optional<double> tipDistrustThreshold_mm;
   double falseAlarmRate = 0.01;
   DistrustSource distrustSource = DistrustSource::kTip;
+  // An estimate of the tip fits the model when its χ² tests pass at this false-rejection rate;
+  // CORRECTED only when the fused tip's 1-σ is at most maxFusedSigma_mm (TipEstimatorSettings).
+  double fitRejectionRate = 1e-3;
+  double maxFusedSigma_mm = 2.0;
 };
 
 struct EMTrustCalibration {

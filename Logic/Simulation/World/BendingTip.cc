@@ -12,9 +12,51 @@ Rigid3 BendEndToBendBase(const Steering& steering, double length_mm) {
   return emtrust::BendEndToBendBase(Bending{steering.a_rad, steering.b_rad}, length_mm);
 }
 
+Rigid3 BendingSectionEnd(const TransducerGeometry& transducer, const Steering& steering) {
+  const double length_mm = transducer.bendLength_mm;
+  switch (transducer.shape) {
+    case TipShape::kHinge: {
+      Rigid3 half = Rigid3::Identity();
+      half.translation().z() = 0.5 * length_mm;
+      return half * BendEndToBendBase(steering, 0.0) * half;
+    }
+    case TipShape::kTwoSections: {
+      const double share = transducer.proximalBendShare;
+      const double fraction = transducer.proximalLengthFraction;
+      const Steering proximal{share * steering.a_rad, share * steering.b_rad};
+      const Steering distal{(1.0 - share) * steering.a_rad, (1.0 - share) * steering.b_rad};
+      return BendEndToBendBase(proximal, fraction * length_mm) *
+             BendEndToBendBase(distal, (1.0 - fraction) * length_mm);
+    }
+    case TipShape::kArc:
+      break;
+  }
+  return BendEndToBendBase(steering, length_mm);
+}
+
 Rigid3 TipToShaft(const TransducerGeometry& transducer, const Steering& steering) {
-  return transducer.shaftToBendBase.inverse() *
-         BendEndToBendBase(steering, transducer.bendLength_mm) * transducer.tipToBendEnd;
+  return transducer.shaftToBendBase.inverse() * BendingSectionEnd(transducer, steering) *
+         transducer.tipToBendEnd;
+}
+
+SteeringTravel TravelAt(double aRate_rad_s, double bRate_rad_s) {
+  const double full_rad_s = RadFromDeg(5.0);
+  return {std::tanh(aRate_rad_s / full_rad_s), std::tanh(bRate_rad_s / full_rad_s)};
+}
+
+SteeringTravel TravelOfMove(const Steering& from, const Steering& to,
+                            const SteeringTravel& before) {
+  auto sense = [](double delta, double kept) {
+    return delta > 0.0 ? 1.0 : delta < 0.0 ? -1.0 : kept;
+  };
+  return {sense(to.a_rad - from.a_rad, before.a), sense(to.b_rad - from.b_rad, before.b)};
+}
+
+Steering TipSteering(const TransducerGeometry& transducer, const Steering& wheels,
+                     const SteeringTravel& travel) {
+  const double slack_rad = RadFromDeg(transducer.slack_deg);
+  return Clamped(transducer, Steering{wheels.a_rad - slack_rad * std::clamp(travel.a, -1.0, 1.0),
+                                      wheels.b_rad - slack_rad * std::clamp(travel.b, -1.0, 1.0)});
 }
 
 TipAxis TrueTipAxis(const TransducerGeometry& transducer) {

@@ -8,6 +8,7 @@ emtrust_add_library(emtrust_world
     DeviceClock.cc
     FreehandScenario.cc
     Laparoscope.cc
+    RandomPosesScenario.cc
     Scenario.cc
     ScenarioGeometry.cc
     SceneState.cc

@@ -76,6 +76,9 @@ class BendingSweepScenario : public Scenario {
     const double phase = 2.0 * kPi * time_s / (scale_ * kNatural_s);
     scene.steering =
         Steering{kSweep_rad * std::sin(3.0 * phase), kSweep_rad * std::sin(4.0 * phase + 0.5)};
+    const double phaseRate = 2.0 * kPi / (scale_ * kNatural_s);
+    scene.travel = TravelAt(kSweep_rad * 3.0 * phaseRate * std::cos(3.0 * phase),
+                            kSweep_rad * 4.0 * phaseRate * std::cos(4.0 * phase + 0.5));
     return scene;
   }
   double duration_s() const override { return kNatural_s * scale_; }

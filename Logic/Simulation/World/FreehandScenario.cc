@@ -39,6 +39,8 @@ class FreehandScenario : public Scenario {
     scene.shaftToEmTracker = Sweep(t);
     scene.steering = Steering{RadFromDeg(60.0) * std::sin(0.41 * t + phase_[5]),
                               RadFromDeg(40.0) * std::sin(0.27 * t + phase_[6])};
+    scene.travel = TravelAt(RadFromDeg(60.0) * 0.41 * std::cos(0.41 * t + phase_[5]),
+                            RadFromDeg(40.0) * 0.27 * std::cos(0.27 * t + phase_[6]));
     scene.telescope_rad = 0.6 * std::sin(0.15 * t + phase_[7]);
     const Eigen::Vector3d view(0.4 * std::sin(0.13 * t + phase_[8]),
                                0.4 * std::cos(0.11 * t + phase_[8]), 1.0);

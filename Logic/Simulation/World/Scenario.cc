@@ -3,16 +3,17 @@
 #include "Core/Geometry/InputError.h"
 #include "Simulation/World/CalibrationScenarios.h"
 #include "Simulation/World/FreehandScenario.h"
+#include "Simulation/World/RandomPosesScenario.h"
 #include "Simulation/World/UltrasoundCalibrationScenario.h"
 #include "Simulation/World/WorldRandom.h"
 
 namespace emtrust::world {
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names{"handeye-calibration",   "tipaxis-calibration",
-                                              "bending-calibration",   "paper-protocol",
-                                              "mild-protocol",         "freehand",
-                                              "ultrasound-calibration"};
+  static const std::vector<std::string> names{"handeye-calibration", "tipaxis-calibration",
+                                              "bending-calibration", "paper-protocol",
+                                              "mild-protocol",       "freehand",
+                                              "random-poses",        "ultrasound-calibration"};
   return names;
 }
 
@@ -33,6 +34,7 @@ std::unique_ptr<Scenario> MakeScenario(const std::string& name, const WorldConfi
     return MakePaperProtocolScenario(config, motion, duration_s, MildMetal());
   }
   if (name == "freehand") return MakeFreehandScenario(config, motion, duration_s);
+  if (name == "random-poses") return MakeRandomPosesScenario(config, motion, duration_s);
   if (name == "ultrasound-calibration") {
     return MakeUltrasoundCalibrationScenario(config, motion, duration_s);
   }

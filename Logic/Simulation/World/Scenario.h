@@ -25,7 +25,7 @@ class Scenario {
 };
 
 // "handeye-calibration", "tipaxis-calibration", "bending-calibration", "paper-protocol",
-// "mild-protocol", "freehand", "ultrasound-calibration".
+// "mild-protocol", "freehand", "random-poses", "ultrasound-calibration".
 const std::vector<std::string>& ScenarioNames();
 
 // The scenario called `name`; `duration_s` stretches or shrinks a scripted one to that length

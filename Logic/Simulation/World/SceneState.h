@@ -19,7 +19,8 @@ std::string_view ToString(OpticalBody body);
 // What is where at one instant of true time: the scenario's output, before any tracker sees it.
 struct SceneState {
   Rigid3 shaftToEmTracker = Rigid3::Identity();  // the transducer, held in the EM volume
-  Steering steering;
+  Steering steering;                             // where the steering wheels are
+  SteeringTravel travel;  // which way they last turned (the tip lags by its cable slack)
   Rigid3 lapBodyToTracker = Rigid3::Identity();
   double telescope_rad = 0.0;
   bool plate = false;          // the configured plate lies under the working volume

@@ -13,6 +13,7 @@ SceneState Between(const SceneState& from, const SceneState& to, double fraction
   scene.lapBodyToTracker = Interpolate(from.lapBodyToTracker, to.lapBodyToTracker, s);
   scene.steering.a_rad = from.steering.a_rad + s * (to.steering.a_rad - from.steering.a_rad);
   scene.steering.b_rad = from.steering.b_rad + s * (to.steering.b_rad - from.steering.b_rad);
+  scene.travel = to.travel;  // the move's own (StationScenario sets it on `to`)
   scene.telescope_rad = from.telescope_rad + s * (to.telescope_rad - from.telescope_rad);
   return scene;
 }
@@ -23,6 +24,12 @@ StationScenario::StationScenario(std::vector<Station> stations, double move_s, b
                                  std::optional<double> duration_s)
     : stations_(std::move(stations)), recordMoves_(recordMoves) {
   if (stations_.empty()) throw std::invalid_argument("StationScenario: no stations");
+  // Each station is held with the wheels as the move to it left them.
+  for (std::size_t i = 1; i < stations_.size(); ++i) {
+    SceneState& to = stations_[i].scene;
+    const SceneState& from = stations_[i - 1].scene;
+    to.travel = TravelOfMove(from.steering, to.steering, from.travel);
+  }
   double natural_s = move_s * double(stations_.size() - 1);
   for (const Station& station : stations_) natural_s += station.hold_s;
   hold_scale_ = duration_s ? *duration_s / natural_s : 1.0;

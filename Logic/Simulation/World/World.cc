@@ -14,9 +14,9 @@ WorldTruth World::TruthOf(const SceneState& scene, double time_s) const {
   const Rigid3 emTrackerToTracker = config_.EmTrackerToTracker();
   WorldTruth truth;
   truth.time_s = time_s;
-  truth.steering = scene.steering;
+  truth.steering = TipSteering(config_.transducer, scene.steering, scene.travel);
   truth.shaftToEmTracker = scene.shaftToEmTracker;
-  truth.tipToEmTracker = scene.shaftToEmTracker * TipToShaft(config_.transducer, scene.steering);
+  truth.tipToEmTracker = scene.shaftToEmTracker * TipToShaft(config_.transducer, truth.steering);
   truth.shaftToTracker = emTrackerToTracker * truth.shaftToEmTracker;
   truth.tipToTracker = emTrackerToTracker * truth.tipToEmTracker;
   truth.shaftBodyToTracker = truth.shaftToTracker * config_.shaftToShaftBody.inverse();

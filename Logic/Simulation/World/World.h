@@ -26,7 +26,7 @@ struct WorldTruth {
   // LapBodyToTracker · CameraToLapBody(telescope angle): the laparoscope camera, OpenCV axes.
   Rigid3 cameraToTracker = Rigid3::Identity();
   double telescope_rad = 0.0;
-  Steering steering;
+  Steering steering;  // the tip's own (the wheels' less the cable slack)
   Eigen::Matrix4d imageToTip = Eigen::Matrix4d::Identity();  // pixel spacing included
   Eigen::Vector2d pixelSpacing_mm = Eigen::Vector2d::Ones();
   Eigen::Matrix4d imageToTracker = Eigen::Matrix4d::Identity();

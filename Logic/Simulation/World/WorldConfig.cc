@@ -1,5 +1,7 @@
 #include "Simulation/World/WorldConfig.h"
 
+#include <utility>
+
 namespace emtrust::world {
 namespace {
 
@@ -17,7 +19,26 @@ Eigen::Matrix3d Rows(double a, double b, double c, double d, double e, double f,
   return m;
 }
 
+constexpr std::pair<TipShape, const char*> kTipShapeNames[] = {
+    {TipShape::kArc, "arc"}, {TipShape::kHinge, "hinge"}, {TipShape::kTwoSections, "two-sections"}};
+
 }  // namespace
+
+const char* ToString(TipShape shape) {
+  for (const auto& [value, name] : kTipShapeNames)
+    if (value == shape) return name;
+  return "arc";
+}
+
+bool ParseTipShape(const std::string& text, TipShape* shape) {
+  for (const auto& [value, name] : kTipShapeNames) {
+    if (text == name) {
+      *shape = value;
+      return true;
+    }
+  }
+  return false;
+}
 
 Eigen::Matrix4d UltrasoundGeometry::ImageToTip() const {
   Eigen::Matrix4d scale = Eigen::Matrix4d::Identity();

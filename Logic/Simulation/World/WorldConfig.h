@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 
 #include "Core/Geometry/RigidTransform.h"
 #include "Simulation/EmField/EmFieldScene.h"
@@ -35,10 +36,28 @@ struct WorkingVolume {
 // shaft), `BendBase` (on the shaft axis where the bending section starts, z along the axis
 // towards the tip), `BendEnd` (where the bending section ends, z along the rigid tip's axis),
 // `Tip` (the EM sensor on the tip), `TipBody` (the evaluation-only optical body on the tip).
+// How the bending section really bends. EMTrust's bending model is one constant-curvature arc
+// (Core/Geometry/BendingModel); a real transducer's section is not quite one, so the simulator
+// can also bend it at a point, or as two arcs of different curvature.
+enum class TipShape {
+  kArc,          // one constant-curvature arc of bendLength_mm
+  kHinge,        // a point joint halfway along bendLength_mm, straight on either side
+  kTwoSections,  // two arcs: proximalLengthFraction of the length takes proximalBendShare
+};
+// "arc", "hinge", "two-sections"; Parse returns false for anything else.
+const char* ToString(TipShape shape);
+bool ParseTipShape(const std::string& text, TipShape* shape);
+
 struct TransducerGeometry {
   double diameter_mm = 10.0;
-  double bendLength_mm = 30.0;  // arc length of the constant-curvature bending section
+  double bendLength_mm = 30.0;  // length of the bending section
   double maxBend_deg = 90.0;    // per steering angle
+  TipShape shape = TipShape::kArc;
+  double proximalLengthFraction = 0.5;  // kTwoSections
+  double proximalBendShare = 0.75;      // kTwoSections: 3 times the distal arc's curvature
+  // Cable slack: the tip lags the steering wheels by up to this much per angle, behind the
+  // direction the wheel last turned (SceneState::travel).
+  double slack_deg = 0.0;
   Rigid3 shaftToBendBase = Rigid3::Identity();
   Rigid3 tipToBendEnd = Rigid3::Identity();
   Rigid3 tipToTipBody = Rigid3::Identity();

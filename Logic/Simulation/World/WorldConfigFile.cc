@@ -56,6 +56,18 @@ class ElementReader {
     if (!ParseMatrix16(text, &matrix)) Fail(attribute, "16 numbers (a 4x4 matrix, row-major)");
     *value = MakeRigid(matrix, Where(attribute));
   }
+  [[noreturn]] void Fail(const char* attribute, const std::string& expected) const {
+    throw InputError(Where(attribute), "", expected, Text(attribute) ? Text(attribute) : "");
+  }
+  void Shape(const char* attribute, TipShape* shape) const {
+    const char* text = Text(attribute);
+    if (text != nullptr && !ParseTipShape(text, shape))
+      Fail(attribute, "arc, hinge or two-sections");
+  }
+  void Fraction(const char* attribute, double* value) const {
+    Number(attribute, value);
+    if (!(*value > 0.0 && *value < 1.0)) Fail(attribute, "a number between 0 and 1");
+  }
   void Clock(StreamClock* clock) const {
     Number("RateHz", &clock->rate_Hz, true);
     Number("LatencySec", &clock->latency_s);
@@ -92,9 +104,6 @@ class ElementReader {
   std::string Where(const char* attribute) const {
     return configuration_.sourceName() + ": line " + std::to_string(element_->GetLineNum()) +
            ": <" + name_ + " " + attribute + ">";
-  }
-  [[noreturn]] void Fail(const char* attribute, const std::string& expected) const {
-    throw InputError(Where(attribute), "", expected, Text(attribute) ? Text(attribute) : "");
   }
 
   const PlusConfiguration& configuration_;
@@ -147,6 +156,11 @@ WorldConfig ReadWorldConfig(const PlusConfiguration& configuration) {
   tip.Number("DiameterMm", &transducer.diameter_mm, true);
   tip.Number("BendLengthMm", &transducer.bendLength_mm, true);
   tip.Number("MaxBendDeg", &transducer.maxBend_deg, true);
+  tip.Shape("Shape", &transducer.shape);
+  tip.Fraction("ProximalLengthFraction", &transducer.proximalLengthFraction);
+  tip.Fraction("ProximalBendShare", &transducer.proximalBendShare);
+  tip.Number("SlackDeg", &transducer.slack_deg);
+  if (transducer.slack_deg < 0.0) tip.Fail("SlackDeg", "a number ≥ 0");
   tip.Pose("ShaftToBendBase", &transducer.shaftToBendBase);
   tip.Pose("TipToBendEnd", &transducer.tipToBendEnd);
   tip.Pose("TipToTipBody", &transducer.tipToTipBody);

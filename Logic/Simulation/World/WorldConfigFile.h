@@ -17,7 +17,8 @@ namespace emtrust::world {
 //   <EmTracker RateHz= LatencySec= JitterSec= NoisePositionMm= NoiseRotationDeg=
 //              MaxFitResidual= />
 //   <Transducer DiameterMm= BendLengthMm= MaxBendDeg= ShaftToBendBase= TipToBendEnd=
-//               TipToTipBody= />
+//               TipToTipBody= Shape="arc|hinge|two-sections" ProximalLengthFraction=
+//               ProximalBendShare= SlackDeg= />
 //   <Plate PointMm="x y z" Normal="x y z" Reflection= />
 //   <Rod DiameterMm= LengthMm= PolarizabilityMm3= />
 //   <Laparoscope TelescopeAxisPointMm= TelescopeAxis= CameraToLapBody= TelescopeToLapBody=
