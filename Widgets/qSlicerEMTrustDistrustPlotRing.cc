@@ -18,13 +18,14 @@ QColor StateColour(emtrust::TrustState state) {
 }  // namespace
 
 const QColor qSlicerEMTrustDistrustPlotRing::kDistrustColour(0, 90, 200);
+const QColor qSlicerEMTrustDistrustPlotRing::kSecondColour(150, 150, 160);
 const QColor qSlicerEMTrustDistrustPlotRing::kTipErrorColour(235, 120, 0);
 
 bool qSlicerEMTrustDistrustPlotRing::Scale::operator==(const Scale& other) const {
   return width_px == other.width_px && plotHeight_px == other.plotHeight_px &&
          bandGap_px == other.bandGap_px && bandHeight_px == other.bandHeight_px &&
          window_s == other.window_s && distrustTop == other.distrustTop &&
-         tipErrorTop_mm == other.tipErrorTop_mm;
+         tipErrorTop_mm == other.tipErrorTop_mm && tipDistrustTop_mm == other.tipDistrustTop_mm;
 }
 
 void qSlicerEMTrustDistrustPlotRing::reset(const Scale& scale) {
@@ -56,7 +57,7 @@ void qSlicerEMTrustDistrustPlotRing::drawOne(QPainter& painter,
     origin_s_ = sample.time_s;
     head_ = 0;
     newest_s_ = sample.time_s;
-    distrust_ = tipError_ = End{};
+    distrust_ = tipDistrust_ = tipError_ = End{};
     fillColumns(painter, 0, 0, bandTop, scale_.bandHeight_px, state);
   } else if (sample.time_s < newest_s_) {  // another writer's older update: its state only
     const long long column = columnOf(sample.time_s);
@@ -73,7 +74,13 @@ void qSlicerEMTrustDistrustPlotRing::drawOne(QPainter& painter,
                 bandTop, scale_.bandHeight_px, state);
     newest_s_ = sample.time_s;
   }
-  extend(painter, distrust_, sample, sample.distrust, scale_.distrustTop, kDistrustColour);
+  const bool tipLeads = scale_.tipDistrustTop_mm > 0.0;
+  extend(painter, distrust_, sample, sample.distrust, scale_.distrustTop,
+         tipLeads ? kSecondColour : kDistrustColour);
+  if (tipLeads) {
+    extend(painter, tipDistrust_, sample, sample.tipDistrust_mm, scale_.tipDistrustTop_mm,
+           kDistrustColour);
+  }
   extend(painter, tipError_, sample, sample.tipError_mm, scale_.tipErrorTop_mm, kTipErrorColour);
 }
 

@@ -25,12 +25,16 @@ class qSlicerEMTrustDistrustPlotRing {
     double window_s = 30.0;
     double distrustTop = 1.0;     // the value on the plot's top row
     double tipErrorTop_mm = 6.0;  // the same for the tip error
+    // With a bending calibration whose tip distrust sets the state, the same for it: it is then
+    // the lead series, and δ is drawn under it in grey. 0: δ leads, the tip's is not drawn.
+    double tipDistrustTop_mm = 0.0;
     bool operator==(const Scale& other) const;
     bool operator!=(const Scale& other) const { return !(*this == other); }
   };
   // Further apart than this, two samples are not joined (a pause of the source).
   static constexpr double kMaxGap_s = 0.5;
-  static const QColor kDistrustColour;
+  static const QColor kDistrustColour;  // the lead series: the distrust that sets the state
+  static const QColor kSecondColour;    // δ, when the tip's distrust leads
   static const QColor kTipErrorColour;
 
   // Empty, at this scale.
@@ -68,5 +72,6 @@ class qSlicerEMTrustDistrustPlotRing {
   bool started_ = false;
   double newest_s_ = 0.0;  // time of the newest sample
   End distrust_;
+  End tipDistrust_;
   End tipError_;
 };

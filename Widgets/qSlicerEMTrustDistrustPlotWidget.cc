@@ -76,6 +76,10 @@ class qSlicerEMTrustDistrustPlotWidgetPrivate {
   int observer = 0;
   double window_s = 30.0;
   double threshold = std::numeric_limits<double>::quiet_NaN();
+  double tipThreshold_mm = std::numeric_limits<double>::quiet_NaN();
+  bool tipLeads() const { return tipThreshold_mm > 0.0; }
+  // The lead series' threshold and axis top: the tip distrust's when it leads, else δ's.
+  double leadThreshold() const { return tipLeads() ? tipThreshold_mm : threshold; }
   double tipErrorLimit_mm = emtrust::DetectionTable().errorLimit_mm();
   std::deque<emtrust::DistrustSample> samples;  // arrival order
   double newest_s = -std::numeric_limits<double>::infinity();
@@ -95,6 +99,11 @@ Ring::Scale qSlicerEMTrustDistrustPlotWidgetPrivate::wantedScale() const {
   scale.window_s = window_s;
   scale.distrustTop = threshold > 0.0 ? AxisTop(threshold) : 1.0;
   scale.tipErrorTop_mm = AxisTop(tipErrorLimit_mm);
+  if (tipLeads()) {
+    scale.tipDistrustTop_mm = AxisTop(tipThreshold_mm);
+    // δ's threshold on the tip's threshold line.
+    if (threshold > 0.0) scale.distrustTop = scale.tipDistrustTop_mm * threshold / tipThreshold_mm;
+  }
   return scale;
 }
 
@@ -173,9 +182,10 @@ void qSlicerEMTrustDistrustPlotWidgetPrivate::paintGrid(QPainter& painter) const
 // limit is dashed over the threshold, so both show.
 void qSlicerEMTrustDistrustPlotWidgetPrivate::paintLimits(QPainter& painter) const {
   const QRect area = plotArea();
-  if (threshold > 0.0) {
+  if (leadThreshold() > 0.0) {
     painter.setPen(QPen(kThresholdColour, 1));
-    const int y = rowOf(threshold, ring.scale().distrustTop);
+    const int y = tipLeads() ? rowOf(tipThreshold_mm, ring.scale().tipDistrustTop_mm)
+                             : rowOf(threshold, ring.scale().distrustTop);
     painter.drawLine(area.left(), y, area.right(), y);
   }
   if (tipErrors > 0) {
@@ -198,8 +208,9 @@ void qSlicerEMTrustDistrustPlotWidgetPrivate::paintLabels(QPainter& painter) con
     const int y = rowOf(fraction, 1.0);
     const QRect left(0, y - textHeight / 2, kLeft_px - 6, textHeight);
     painter.setPen(Ring::kDistrustColour);
-    painter.drawText(left, Qt::AlignRight | Qt::AlignVCenter,
-                     Tick(fraction * ring.scale().distrustTop));
+    painter.drawText(
+        left, Qt::AlignRight | Qt::AlignVCenter,
+        Tick(fraction * (tipLeads() ? ring.scale().tipDistrustTop_mm : ring.scale().distrustTop)));
     if (tipErrors > 0) {
       const QRect right(area.right() + 6, y - textHeight / 2, kRightWithAxis_px - 6, textHeight);
       painter.setPen(Ring::kTipErrorColour);
@@ -216,14 +227,32 @@ void qSlicerEMTrustDistrustPlotWidgetPrivate::paintLabels(QPainter& painter) con
     painter.drawText(label, Qt::AlignHCenter | Qt::AlignTop, text);
   }
   const QRect legend(area.left(), 0, area.width(), kTop_px - 2);
-  painter.setPen(Ring::kDistrustColour);
-  painter.drawText(legend, Qt::AlignLeft | Qt::AlignVCenter,
-                   qSlicerEMTrustDistrustPlotWidget::tr("distrust"));
-  if (threshold > 0.0) {
+  if (tipLeads()) {
+    // "tip distrust (mm)" in the lead colour, then "δ, same line at its threshold" in grey.
+    const QString lead = qSlicerEMTrustDistrustPlotWidget::tr("tip distrust (mm)");
+    painter.setPen(Ring::kDistrustColour);
+    painter.drawText(legend, Qt::AlignLeft | Qt::AlignVCenter, lead);
+    QRect second = legend;
+    second.setLeft(legend.left() + painter.fontMetrics().horizontalAdvance(lead) + 12);
+    painter.setPen(Ring::kSecondColour);
+    painter.drawText(second, Qt::AlignLeft | Qt::AlignVCenter,
+                     threshold > 0.0
+                         ? qSlicerEMTrustDistrustPlotWidget::tr("δ (its threshold %1 on the line)")
+                               .arg(threshold, 0, 'f', 2)
+                         : qSlicerEMTrustDistrustPlotWidget::tr("δ"));
+  } else {
+    painter.setPen(Ring::kDistrustColour);
+    painter.drawText(legend, Qt::AlignLeft | Qt::AlignVCenter,
+                     qSlicerEMTrustDistrustPlotWidget::tr("distrust"));
+  }
+  if (leadThreshold() > 0.0) {
     painter.setPen(kThresholdColour);
     painter.drawText(
         legend, Qt::AlignHCenter | Qt::AlignVCenter,
-        qSlicerEMTrustDistrustPlotWidget::tr("threshold %1").arg(threshold, 0, 'f', 2));
+        tipLeads()
+            ? qSlicerEMTrustDistrustPlotWidget::tr("threshold %1 mm")
+                  .arg(tipThreshold_mm, 0, 'f', 2)
+            : qSlicerEMTrustDistrustPlotWidget::tr("threshold %1").arg(threshold, 0, 'f', 2));
   }
   if (tipErrors > 0) {
     painter.setPen(Ring::kTipErrorColour);
@@ -307,6 +336,19 @@ void qSlicerEMTrustDistrustPlotWidget::setTimeWindow_s(double window_s) {
   if (!(window_s > 0.0)) return;
   d->window_s = window_s;
   d->prune();
+  d->rescale();
+  update();
+}
+
+double qSlicerEMTrustDistrustPlotWidget::tipThreshold() const {
+  Q_D(const qSlicerEMTrustDistrustPlotWidget);
+  return d->tipThreshold_mm;
+}
+
+void qSlicerEMTrustDistrustPlotWidget::setTipThreshold(double threshold_mm) {
+  Q_D(qSlicerEMTrustDistrustPlotWidget);
+  d->tipThreshold_mm = threshold_mm;
+  d->backgroundDrawn = false;
   d->rescale();
   update();
 }

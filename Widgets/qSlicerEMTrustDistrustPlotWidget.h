@@ -14,12 +14,14 @@ class qSlicerEMTrustDistrustPlotWidgetPrivate;
 // The last seconds of distrust (default 30) against the threshold line, the state of each update
 // as a colour band under the plot (the overlay's colours, OutlineStyleOf), and the true tip error
 // on a right-hand mm axis with its limit line while the samples carry it (the simulator's
-// truth). Time runs in seconds relative to the newest sample; unknown values leave gaps.
-// Every update the scene model's history delivers is drawn: each new sample's segment is drawn
-// once into an off-screen ring of columns tied to time, and a repaint only composes that ring
-// with the axes (an image of their own, drawn again only when they change), so that the cost per
-// sample does not grow with the window. The whole window is drawn again only when its scale
-// changes (size, window, threshold, the tip-error axis).
+// truth). With a bending calibration whose tip distrust sets the state, that distrust leads (mm,
+// its threshold the line) and δ is drawn in grey on a scale that puts its threshold on the same
+// line, so that above the line is flagged for either. Time runs in seconds relative to the newest
+// sample; unknown values leave gaps. Every update the scene model's history delivers is drawn: each
+// new sample's segment is drawn once into an off-screen ring of columns tied to time, and a repaint
+// only composes that ring with the axes (an image of their own, drawn again only when they change),
+// so that the cost per sample does not grow with the window. The whole window is drawn again only
+// when its scale changes (size, window, threshold, the tip-error axis).
 class qSlicerEMTrustDistrustPlotWidget : public QWidget {
   Q_OBJECT
  public:
@@ -39,7 +41,8 @@ class qSlicerEMTrustDistrustPlotWidget : public QWidget {
   double timeWindow_s() const;
   void setTimeWindow_s(double window_s);
   double threshold() const;         // NaN until set: no threshold line
-  double distrustRange() const;     // the top of the distrust axis: 3 × threshold, else 1
+  double tipThreshold() const;      // NaN: δ leads
+  double distrustRange() const;     // the top of δ's axis: 3 × threshold, else 1
   double tipErrorRange_mm() const;  // the top of the tip-error axis: 3 × its limit
   double tipErrorLimit_mm() const;  // DetectionTable's error limit (2 mm)
   bool showsTipError() const;       // some sample in the window carries the true tip error
@@ -54,6 +57,8 @@ class qSlicerEMTrustDistrustPlotWidget : public QWidget {
 
  public slots:
   void setThreshold(double threshold);
+  // The tip distrust's threshold when it sets the state (NaN: δ leads).
+  void setTipThreshold(double threshold_mm);
 
  protected:
   void paintEvent(QPaintEvent* event) override;

@@ -23,12 +23,22 @@ void qSlicerEMTrustSettingsWidgetPrivate::show(const emtrust::PipelineTuning& tu
   const QSignalBlocker blockMethod(redundancyMethodComboBox);
   const QSignalBlocker blockStale(staleLimitSpinBox);
   const QSignalBlocker blockVision(visionCorrectionCheckBox);
+  const QSignalBlocker blockTip(tipThresholdSpinBox);
+  const QSignalBlocker blockSigma(maxFusedSigmaSpinBox);
   thresholdSpinBox->setValue(tuning.threshold);
   rotationWeightSpinBox->setValue(tuning.rotationWeight_mmPerDeg);
   redundancyMethodComboBox->setCurrentIndex(
       redundancyMethodComboBox->findData(static_cast<int>(tuning.redundancyMethod)));
   staleLimitSpinBox->setValue(tuning.staleLimit_s);
   visionCorrectionCheckBox->setChecked(tuning.visionCorrection);
+  // The tip's settings only with a bending calibration.
+  for (QWidget* widget :
+       {static_cast<QWidget*>(tipThresholdCaption), static_cast<QWidget*>(tipThresholdSpinBox),
+        static_cast<QWidget*>(maxFusedSigmaCaption), static_cast<QWidget*>(maxFusedSigmaSpinBox)}) {
+    widget->setEnabled(tuning.hasTip());
+  }
+  if (tuning.hasTip()) tipThresholdSpinBox->setValue(tuning.tipThreshold_mm);
+  maxFusedSigmaSpinBox->setValue(tuning.maxFusedSigma_mm);
 }
 
 void qSlicerEMTrustSettingsWidgetPrivate::apply(
@@ -72,6 +82,10 @@ qSlicerEMTrustSettingsWidget::qSlicerEMTrustSettingsWidget(QWidget* parent)
           [d](double value) { d->apply([value](Tuning& t) { t.staleLimit_s = value; }); });
   connect(d->visionCorrectionCheckBox, &QCheckBox::toggled, this,
           [d](bool on) { d->apply([on](Tuning& t) { t.visionCorrection = on; }); });
+  connect(d->tipThresholdSpinBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+          [d](double value) { d->apply([value](Tuning& t) { t.tipThreshold_mm = value; }); });
+  connect(d->maxFusedSigmaSpinBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+          [d](double value) { d->apply([value](Tuning& t) { t.maxFusedSigma_mm = value; }); });
   setSession(nullptr);
 }
 

@@ -28,7 +28,9 @@ class qSlicerEMTrustStateWidgetPrivate : public Ui_qSlicerEMTrustStateWidget {
   void observe(emtrust::SceneModel* newModel);
   void read(const emtrust::SceneNode& node);
   void show();
+  void placeRows();
   QString sentence() const;
+  bool tipSetsState() const { return std::isfinite(tipThreshold_mm) && tipDistrustSetsState; }
 
   qSlicerEMTrustStateWidget& q;
   emtrust::SceneModel* model = nullptr;
@@ -39,7 +41,11 @@ class qSlicerEMTrustStateWidgetPrivate : public Ui_qSlicerEMTrustStateWidget {
   double translation_mm = kNaN;
   double rotation_deg = kNaN;
   double tipDistrust_mm = kNaN;  // with a bending calibration
+  double fusedSigma_mm = kNaN;
   double threshold = kNaN;
+  double tipThreshold_mm = kNaN;
+  bool tipDistrustSetsState = false;
+  double maxFusedSigma_mm = kNaN;
 };
 
 void qSlicerEMTrustStateWidgetPrivate::observe(emtrust::SceneModel* newModel) {
@@ -50,11 +56,12 @@ void qSlicerEMTrustStateWidgetPrivate::observe(emtrust::SceneModel* newModel) {
   model = newModel;
   state = emtrust::TrustState::kUnknown;
   reason.clear();
-  distrust = translation_mm = rotation_deg = tipDistrust_mm = kNaN;
+  distrust = translation_mm = rotation_deg = tipDistrust_mm = fusedSigma_mm = kNaN;
   if (model) {
-    for (const char* name : {emtrust::scene::kStatus, emtrust::outputs::kDistrust,
-                             emtrust::outputs::kDistrustTranslation,
-                             emtrust::outputs::kDistrustRotation, emtrust::outputs::kTipDistrust}) {
+    for (const char* name :
+         {emtrust::scene::kStatus, emtrust::outputs::kDistrust,
+          emtrust::outputs::kDistrustTranslation, emtrust::outputs::kDistrustRotation,
+          emtrust::outputs::kTipDistrust, emtrust::outputs::kTipFusedSigma}) {
       if (const auto node = model->Node(name)) read(*node);
       observers.push_back(model->Observe(name, [this](const emtrust::SceneNode& node) {
         read(node);
@@ -77,7 +84,42 @@ void qSlicerEMTrustStateWidgetPrivate::read(const emtrust::SceneNode& node) {
     rotation_deg = node.value;
   } else if (node.name == emtrust::outputs::kTipDistrust) {
     tipDistrust_mm = node.value;
+  } else if (node.name == emtrust::outputs::kTipFusedSigma) {
+    fusedSigma_mm = node.value;
   }
+}
+
+// The distrust that sets the state first, in large type, the other under it: with a bending
+// calibration whose tip distrust sets the state, the tip's rows (its distrust and threshold,
+// the fused tip's σ and its limit), then δ's; otherwise δ's, and the tip's after it.
+void qSlicerEMTrustStateWidgetPrivate::placeRows() {
+  QLabel* const tipRow[] = {tipDistrustCaption, tipDistrustLabel, tipThresholdCaption,
+                            tipThresholdLabel};
+  QLabel* const sigmaRow[] = {fusedSigmaCaption, fusedSigmaLabel, sigmaLimitCaption,
+                              sigmaLimitLabel};
+  QLabel* const deltaRow[] = {distrustCaption, distrustLabel, thresholdCaption, thresholdLabel};
+  QLabel* const partsRow[] = {translationCaption, translationLabel, rotationCaption, rotationLabel};
+  const bool tipFirst = tipSetsState();
+  QLabel* const* const order[] = {tipFirst ? tipRow : deltaRow, tipFirst ? sigmaRow : partsRow,
+                                  tipFirst ? deltaRow : tipRow, tipFirst ? partsRow : sigmaRow};
+  for (int row = 0; row < 4; ++row) {
+    for (int column = 0; column < 4; ++column) {
+      valuesLayout->removeWidget(order[row][column]);
+      valuesLayout->addWidget(order[row][column], row, column);
+    }
+  }
+  auto setSize = [](QLabel* label, int points, bool bold) {
+    QFont font = label->font();
+    font.setPointSize(points);
+    font.setBold(bold);
+    label->setFont(font);
+  };
+  setSize(tipDistrustLabel, tipFirst ? 16 : 12, tipFirst);
+  setSize(tipThresholdLabel, tipFirst ? 16 : 12, false);
+  setSize(distrustLabel, tipFirst ? 12 : 16, !tipFirst);
+  setSize(thresholdLabel, tipFirst ? 12 : 16, false);
+  distrustCaption->setText(tipFirst ? qSlicerEMTrustStateWidget::tr("Shaft δ")
+                                    : qSlicerEMTrustStateWidget::tr("Distrust"));
 }
 
 QString qSlicerEMTrustStateWidgetPrivate::sentence() const {
@@ -86,14 +128,20 @@ QString qSlicerEMTrustStateWidgetPrivate::sentence() const {
       return qSlicerEMTrustStateWidget::tr(
           "The EM sensors agree with the optical tracker: the tip is trusted.");
     case emtrust::TrustState::kDistorted:
+      // With a bending calibration the raw tip is shown: nothing could vouch for a correction.
+      if (std::isfinite(tipThreshold_mm)) {
+        return qSlicerEMTrustStateWidget::tr(
+            "The tip's pose is in error and no correction can be trusted: the tip shown is the "
+            "measured one.");
+      }
       return qSlicerEMTrustStateWidget::tr(
           "The EM field is distorted: the tip shown is corrected by the shaft sensor.");
     case emtrust::TrustState::kCorrected:
       // With a bending calibration every flagged sample is corrected by the fused tip.
-      if (std::isfinite(tipDistrust_mm)) {
+      if (std::isfinite(fusedSigma_mm)) {
         return qSlicerEMTrustStateWidget::tr(
             "The tip's pose is off the poses it can reach: the tip shown is fused from the "
-            "shaft's optical pose through the bending model.");
+            "shaft's optical pose through the bending model, to within its σ.");
       }
       return qSlicerEMTrustStateWidget::tr(
           "The EM field is distorted: the tip shown is corrected from the laparoscope image.");
@@ -118,11 +166,17 @@ void qSlicerEMTrustStateWidgetPrivate::show() {
   distrustLabel->setText(Number(current ? distrust : kNaN));
   translationLabel->setText(Number(current ? translation_mm : kNaN, " mm"));
   rotationLabel->setText(Number(current ? rotation_deg : kNaN, "°"));
-  // The tip's row only where a bending calibration gives its distrust.
-  const bool tip = std::isfinite(tipDistrust_mm);
-  tipDistrustCaption->setVisible(tip);
-  tipDistrustLabel->setVisible(tip);
+  // The tip's rows only where a bending calibration gives its distrust.
+  const bool tip = std::isfinite(tipDistrust_mm) || std::isfinite(tipThreshold_mm);
+  for (QLabel* label :
+       {tipDistrustCaption, tipDistrustLabel, tipThresholdCaption, tipThresholdLabel,
+        fusedSigmaCaption, fusedSigmaLabel, sigmaLimitCaption, sigmaLimitLabel}) {
+    label->setVisible(tip);
+  }
   tipDistrustLabel->setText(Number(current ? tipDistrust_mm : kNaN, " mm"));
+  tipThresholdLabel->setText(Number(tipThreshold_mm, " mm"));
+  fusedSigmaLabel->setText(Number(current ? fusedSigma_mm : kNaN, " mm"));
+  sigmaLimitLabel->setText(Number(maxFusedSigma_mm, " mm"));
   thresholdLabel->setText(Number(threshold));
 }
 
@@ -153,5 +207,15 @@ double qSlicerEMTrustStateWidget::threshold() const {
 void qSlicerEMTrustStateWidget::setThreshold(double threshold) {
   Q_D(qSlicerEMTrustStateWidget);
   d->threshold = threshold;
+  d->show();
+}
+
+void qSlicerEMTrustStateWidget::setTipThresholds(double threshold_mm, bool setsState,
+                                                 double maxFusedSigma_mm) {
+  Q_D(qSlicerEMTrustStateWidget);
+  d->tipThreshold_mm = threshold_mm;
+  d->tipDistrustSetsState = setsState;
+  d->maxFusedSigma_mm = maxFusedSigma_mm;
+  d->placeRows();
   d->show();
 }

@@ -76,6 +76,11 @@ PipelineTuning TuningOf(const OnlineSettings& settings) {
   tuning.rotationWeight_mmPerDeg = settings.distrust.rotationWeight_mmPerDeg;
   tuning.redundancyMethod = settings.distrust.redundancyMethod;
   tuning.staleLimit_s = settings.staleLimit_s;
+  if (settings.tip) {
+    tuning.tipThreshold_mm = settings.tip->threshold_mm;
+    tuning.tipDistrustSetsState = settings.tip->source == DistrustSource::kTip;
+    tuning.maxFusedSigma_mm = settings.tip->maxFusedSigma_mm;
+  }
   return tuning;
 }
 
@@ -84,6 +89,10 @@ OnlineSettings Tuned(OnlineSettings settings, const PipelineTuning& tuning) {
   settings.distrust.rotationWeight_mmPerDeg = tuning.rotationWeight_mmPerDeg;
   settings.distrust.redundancyMethod = tuning.redundancyMethod;
   settings.staleLimit_s = tuning.staleLimit_s;
+  if (settings.tip && tuning.hasTip()) {
+    settings.tip->threshold_mm = tuning.tipThreshold_mm;
+    settings.tip->maxFusedSigma_mm = tuning.maxFusedSigma_mm;
+  }
   return settings;
 }
 
@@ -280,6 +289,7 @@ class OnlineSession::Impl {
           if (!enabled->load() || !frame.latest->hasTip) return tip;
           // With a bending calibration, around the fused tip (TipSearch).
           const TipSearch search = TipSearchOf(*frame.latest, corrector->options().roiMargin_mm);
+          if (!search.search) return tip;
           const VisionCorrectionResult& result =
               corrector->Correct(*frame.frame, frame.cameraToTracker,
                                  search.tipFromRaw * frame.latest->tipToTracker, search.margin_mm);
@@ -420,6 +430,7 @@ class OnlineSession::Impl {
     }
     pipeline_->Retune(tuning.threshold, tuning.rotationWeight_mmPerDeg, tuning.redundancyMethod,
                       tuning.staleLimit_s);
+    if (tuning.hasTip()) pipeline_->RetuneTip(tuning.tipThreshold_mm, tuning.maxFusedSigma_mm);
   }
 
   const SessionOptions options_;

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,6 +48,12 @@ struct PipelineTuning {
   RedundancyMethod redundancyMethod = RedundancyMethod::kPaper;
   double staleLimit_s = 0.25;
   bool visionCorrection = true;  // used only when the calibration has the tip axis and camera
+  // With a bending calibration (NaN threshold without one): the threshold on TipDistrust_mm,
+  // whether it sets the state (DistrustSource Tip) and the fused tip's σ limit.
+  double tipThreshold_mm = std::numeric_limits<double>::quiet_NaN();
+  bool tipDistrustSetsState = false;
+  double maxFusedSigma_mm = 2.0;
+  bool hasTip() const { return std::isfinite(tipThreshold_mm); }
 };
 
 // How a session reads its upstream, as `emtrust run`'s options set it.

@@ -95,6 +95,11 @@ class OnlinePipeline {
   // offsets are kept), and the stale limit applies from now on.
   void Retune(double threshold, double rotationWeight_mmPerDeg, RedundancyMethod method,
               double staleLimit_s);
+  // With a bending calibration, the same for the tip estimator: the threshold on
+  // TipDistrust_mm and the fused tip's σ limit (TipEstimator::Retune); else nothing.
+  void RetuneTip(double threshold_mm, double maxFusedSigma_mm) {
+    if (tipEstimator_) tipEstimator_->Retune(threshold_mm, maxFusedSigma_mm);
+  }
 
   // Any thread.
   std::uint64_t evaluatedSamples() const { return evaluatedSamples_.load(); }

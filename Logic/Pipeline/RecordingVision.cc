@@ -211,13 +211,17 @@ void RecordingVision::Run(const Sequence& tracking, const Sequence& video,
       out.tipToTracker = emBody * calibration_.emTrackerToEmBody * tip;
       out.searchedTipToTracker = out.tipToTracker;
       out.searchMargin_mm = corrector.options().roiMargin_mm;
-      if (out.emFrameIndex && *out.emFrameIndex < searches_.size()) {
-        const TipSearch& search = searches_[*out.emFrameIndex];
-        out.searchedTipToTracker = search.tipFromRaw * out.tipToTracker;
-        out.searchMargin_mm = search.margin_mm;
+      bool search = true;
+      if (!searches_.empty() && out.emFrameIndex) {
+        const TipSearch& chosen = searches_.at(*out.emFrameIndex);
+        search = chosen.search;
+        out.searchedTipToTracker = chosen.tipFromRaw * out.tipToTracker;
+        out.searchMargin_mm = chosen.margin_mm;
       }
       if (frame.imageStatus == ImageStatus::kInvalid) {
         out.reason = "image INVALID";
+      } else if (!search) {
+        out.reason = "the tip's position too uncertain to search for";
       } else {
         out.correction = &corrector.Correct(image, out.cameraToTracker, out.searchedTipToTracker,
                                             out.searchMargin_mm);

@@ -9,10 +9,12 @@ namespace emtrust {
 TipSearch TipSearchOf(const SampleResult& sample, double rawMargin_mm) {
   TipSearch search;
   search.margin_mm = rawMargin_mm;
-  if (!sample.hasFused) return search;
-  search.tipFromRaw = sample.tipFusedToTracker * sample.tipToTracker.inverse();
+  if (!sample.hasModel) return search;
+  search.tipFromRaw = sample.tipSearchToTracker * sample.tipToTracker.inverse();
+  const double wanted_mm = 4.0 * sample.tipSearchSigma_mm;
+  search.search = wanted_mm <= kMaxTipSearchMargin_mm;
   search.margin_mm =
-      std::clamp(4.0 * sample.tipFusedSigma_mm, kMinTipSearchMargin_mm, rawMargin_mm);
+      std::clamp(wanted_mm, kMinTipSearchMargin_mm, std::min(rawMargin_mm, kMaxTipSearchMargin_mm));
   return search;
 }
 
@@ -20,8 +22,9 @@ std::vector<TipSearch> RecordingTipSearches(const Sequence& recording,
                                             const DistrustSettings& distrust,
                                             const TipEstimatorSettings& tip, double rawMargin_mm,
                                             const std::string& sourceName) {
+  // A frame the detector does not evaluate (no shaft sample) has no tip to search around.
   std::vector<TipSearch> searches(recording.frameCount(),
-                                  TipSearch{Rigid3::Identity(), rawMargin_mm});
+                                  TipSearch{false, Rigid3::Identity(), rawMargin_mm});
   RecordingDetector detector(distrust, sourceName);
   detector.SetTipEstimator(tip);
   detector.Run(

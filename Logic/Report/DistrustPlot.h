@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "Report/RunEvaluation.h"
@@ -9,6 +10,8 @@ namespace emtrust {
 struct DistrustPlotLimits {
   double threshold = 0.0;      // the calibration's DistrustThreshold
   double errorLimit_mm = 2.0;  // the error limit of the evaluation
+  // With a bending calibration whose tip distrust sets the state: its threshold (else NaN).
+  double tipThreshold_mm = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Writes a PNG of distrust over time (left axis) with the threshold, the true tip error (right

@@ -106,18 +106,24 @@ std::string Header(const HtmlReportInput& input, const SummaryView& s) {
   }
   std::string thresholds = "δ = " + Fixed(s.calibratedThreshold) + " (calibrated)";
   if (s.detection.size() > 1) thresholds += ", δ = " + Fixed(s.detection[1].threshold) + " (given)";
-  fact("Distrust threshold", thresholds);
+  if (s.TipLeads()) {
+    fact("State set by", "the tip's own distrust, threshold " +
+                             Fixed(s.estimators.front().tipThreshold_mm) +
+                             " mm (bending calibration)");
+  }
+  fact(s.TipLeads() ? "Shaft distrust threshold" : "Distrust threshold", thresholds);
   if (std::isfinite(s.errorLimit_mm)) fact("Error limit", Fixed(s.errorLimit_mm) + " mm (Table 1)");
   fact("Written", Escape(input.date));
   return html + "</table>\n";
 }
 
-std::string DetectionAdvice(const DetectionView& table, double errorLimit_mm, const char* which) {
+std::string DetectionAdvice(const DetectionView& table, double errorLimit_mm, const char* which,
+                            bool tipDistrust = false) {
   if (table.rows.empty() || table.rows.back().distortion != "overall") return "";
   const DetectionRowView& all = table.rows.back();
-  const std::string sentence =
-      ThresholdSentence(table.threshold, all.truePositive / (all.truePositive + all.falseNegative),
-                        all.falsePositive / (all.falsePositive + all.trueNegative), errorLimit_mm);
+  const std::string sentence = ThresholdSentence(
+      table.threshold, all.truePositive / (all.truePositive + all.falseNegative),
+      all.falsePositive / (all.falsePositive + all.trueNegative), errorLimit_mm, tipDistrust);
   if (sentence.empty()) return "";
   const PaperDetectionRow& paper = kPaperTable1.back();  // its average
   return "<li>" + Escape(sentence) + " That is the " + which + " threshold; it classifies " +
@@ -126,9 +132,9 @@ std::string DetectionAdvice(const DetectionView& table, double errorLimit_mm, co
          " at δ = " + Fixed(kPaperDetectionThreshold, 0) + ").</li>\n";
 }
 
-std::string RocAdvice(const RocRowView& r) {
-  const std::string sentence =
-      ThresholdSentence(r.threshold, r.truePositiveRate, 1.0 - r.specificity, r.criterion_mm);
+std::string RocAdvice(const RocRowView& r, bool tipDistrust = false) {
+  const std::string sentence = ThresholdSentence(r.threshold, r.truePositiveRate,
+                                                 1.0 - r.specificity, r.criterion_mm, tipDistrust);
   if (sentence.empty()) {
     return "<li>For tip errors over " + Criterion(r.criterion_mm) +
            " mm there is nothing to choose: all samples are on one side (" + Integer(r.positives) +
@@ -145,8 +151,16 @@ std::string RocAdvice(const RocRowView& r) {
          "</li>\n";
 }
 
+// Where the tip's own distrust sets the state, its sentences come first, then δ's.
 std::string Advice(const SummaryView& s) {
   std::string items;
+  const std::vector<RocRowView>* tipRocs = s.TipRocs();
+  if (s.TipLeads()) {
+    items += DetectionAdvice(s.estimators.front().tipDetection, s.errorLimit_mm,
+                             "calibrated (it sets the state)", true);
+    if (tipRocs != nullptr)
+      for (const RocRowView& r : *tipRocs) items += RocAdvice(r, true);
+  }
   const char* which[] = {"calibrated", "given"};
   for (std::size_t k = 0; k < s.detection.size() && k < 2; ++k) {
     items += DetectionAdvice(s.detection[k], s.errorLimit_mm, which[k]);
@@ -156,7 +170,8 @@ std::string Advice(const SummaryView& s) {
   return "<h2>Choosing a threshold</h2>\n<div class=\"advice\"><ul>\n" + items +
          "</ul><p class=\"caption\">A lower threshold catches more errors and raises more false "
          "alarms; J<sub>max</sub> (Youden's index, TPR + SPC − 1, eq. 12) marks where the two are "
-         "best balanced. The threshold is the calibration file's DistrustThreshold.</p></div>\n";
+         "best balanced. The thresholds are the calibration file's: DistrustThreshold for δ, "
+         "EMTrustBending TipDistrustThresholdMm for the tip's own distrust.</p></div>\n";
 }
 
 std::string Section(const std::string& heading, const std::string& body,

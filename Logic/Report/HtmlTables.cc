@@ -76,16 +76,19 @@ const std::vector<std::string> kRocHead{
     "AUC", "J<sub>max</sub>",          "δ<sub>thresh</sub>",      "TPR",
     "SPC", "FP<sub>min</sub><br>(mm)", "FN<sub>max</sub><br>(mm)"};
 
-std::string OurRoc(const std::vector<RocRowView>& rocs) {
+// `title`: which distrust ranks the samples; the tip's threshold column is in mm.
+std::string OurRoc(const std::vector<RocRowView>& rocs,
+                   const std::string& title = "This evaluation", bool tipDistrust = false) {
   std::vector<std::string> head{"criterion", "above", "below"};
   head.insert(head.end(), kRocHead.begin(), kRocHead.end());
+  if (tipDistrust) head[5] = "threshold<br>(mm)";
   std::string rows;
   for (const RocRowView& r : rocs) {
     rows += "<tr><td class=\"label\">≥ " + Criterion(r.criterion_mm) + " mm</td><td>" +
             Integer(r.positives) + "</td><td>" + Integer(r.negatives) + "</td>" + RocCells(r) +
             "</tr>\n";
   }
-  return "<h3>This evaluation</h3>\n" + Table(HeaderRow(head), rows) +
+  return "<h3>" + title + "</h3>\n" + Table(HeaderRow(head), rows) +
          Caption(
              "Above, below: samples with a true tip error at or above the criterion, and "
              "under it. At J<sub>max</sub>: its threshold, sensitivity (TPR), specificity "
@@ -173,16 +176,32 @@ std::string PaperOverlay() {
 
 }  // namespace
 
+// Where the tip's own distrust sets the state, its table leads, beside the paper's, and δ's
+// follows it: the page says first what decides what a user is shown.
 std::string DetectionTables(const SummaryView& s) {
   if (s.detection.empty()) return "";
-  std::string html =
-      Pair(OurDetection(s.detection.front(), s.errorLimit_mm, "calibrated"), PaperDetection());
+  const std::string delta = OurDetection(s.detection.front(), s.errorLimit_mm, "calibrated");
+  std::string html;
+  if (s.TipLeads() && !s.estimators.front().tipDetection.rows.empty()) {
+    html = Pair(OurDetection(s.estimators.front().tipDetection, s.errorLimit_mm,
+                             "the tip's own distrust, which sets the state, at its",
+                             "TipDistrust_mm", "the fusion (where its fused tip is given)"),
+                PaperDetection()) +
+           delta;
+  } else {
+    html = Pair(delta, PaperDetection());
+  }
   if (s.detection.size() > 1) html += OurDetection(s.detection[1], s.errorLimit_mm, "given");
   return html;
 }
 
 std::string RocTables(const SummaryView& s) {
-  return s.rocs.empty() ? "" : Pair(OurRoc(s.rocs), PaperRoc());
+  if (s.rocs.empty()) return "";
+  const std::vector<RocRowView>* tip = s.TipRocs();
+  if (!s.TipLeads() || tip == nullptr || tip->empty()) return Pair(OurRoc(s.rocs), PaperRoc());
+  return Pair(OurRoc(*tip, "This evaluation, the tip's own distrust (it sets the state)", true),
+              PaperRoc()) +
+         OurRoc(s.rocs, "This evaluation, δ (the paper's distrust)");
 }
 
 std::string DistrustComparison(const SummaryView& s) {
@@ -236,23 +255,28 @@ std::string EstimatorTables(const SummaryView& s) {
   std::string rows;
   for (const EstimatorRowView& r : e.rows) {
     rows += Row({Escape(r.distortion), Integer(r.samples), Fixed(r.raw_mm), Fixed(r.redundancy_mm),
-                 Fixed(r.model_mm), Fixed(r.fused_mm)},
+                 Fixed(r.model_mm), Fixed(r.fused_mm), Integer(r.fusedSamples),
+                 Fixed(r.rawWhereFused_mm), Fixed(r.shown_mm)},
                 r.distortion == "overall" ? "total" : nullptr);
   }
   std::string html =
       "<h3>Tip position error of every estimate, RMS (mm)</h3>\n" +
-      Table(HeaderRow({"distortion", "samples", "raw EM", "redundancy", "bending model", "fused"}),
+      Table(HeaderRow({"distortion", "samples", "raw EM", "redundancy", "bending model", "fused",
+                       "fused<br>samples", "raw EM<br>there", "tip<br>shown"}),
             rows) +
       Caption(
           "Each EM sample's tip against the truth: raw, corrected by redundancy (eq. 3–4), "
           "the reachable pose nearest the raw one from the shaft's optical pose, and the "
-          "fused tip." +
+          "fused tip where it is given (some estimate fits the model and its σ is within the "
+          "limit), with the raw tip on those same samples, and the tip a user is shown (the "
+          "fused one where CORRECTED, else the raw one)." +
           (std::isfinite(e.jitterFused_mm)
                ? " Frame-to-frame jitter while held: raw " + Fixed(e.jitterRaw_mm) + " mm, fused " +
                      Fixed(e.jitterFused_mm) + " mm (" + Integer(e.jitterPairs) +
                      " pairs of samples)."
                : std::string()));
-  if (!e.tipDetection.rows.empty()) {
+  // Where it sets the state, Table 1 already leads with it.
+  if (!e.tipDetection.rows.empty() && !s.TipLeads()) {
     html += OurDetection(e.tipDetection, s.errorLimit_mm, "the tip's own distrust at its",
                          "TipDistrust_mm", "the fusion");
   }

@@ -217,9 +217,19 @@ nlohmann::json PageSummary(const RunEvaluation& evaluation, const DistrustPlotLi
   summary["DistrustThreshold"] = limits.threshold;
   if (evaluation.table.rows().empty()) return summary;
   summary["Samples"] = evaluation.table.Overall().counts.total();
-  summary["Detection"] = {{"ErrorLimit_mm", limits.errorLimit_mm},
-                          {"Unknown", evaluation.statusCounts[int(TrustState::kUnknown)]},
-                          {"Calibrated", DetectionJson(evaluation.table)}};
+  // Where the tip's own distrust sets the state, the states' table is its Table 1, and δ's is
+  // the same samples flagged by δ.
+  const bool tipLeads = std::isfinite(limits.tipThreshold_mm) && !evaluation.estimators.empty() &&
+                        !evaluation.deltaTable.rows().empty();
+  summary["Detection"] = {
+      {"ErrorLimit_mm", limits.errorLimit_mm},
+      {"Unknown", evaluation.statusCounts[int(TrustState::kUnknown)]},
+      {"Calibrated", DetectionJson(tipLeads ? evaluation.deltaTable : evaluation.table)}};
+  if (tipLeads) {
+    summary["TipDetection"] = {{"Threshold_mm", limits.tipThreshold_mm},
+                               {"SetsTheState", true},
+                               {"Table", DetectionJson(evaluation.table)}};
+  }
   summary["ROC"] = RocJson(rocs);
   if (!evaluation.estimators.empty()) {
     summary["Estimators"] = EstimatorsJson(evaluation);

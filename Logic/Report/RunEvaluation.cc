@@ -16,8 +16,9 @@ double ErrorOf(const std::optional<Eigen::Vector3d>& tip_mm,
 }  // namespace
 
 RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* truth,
-                          double errorLimit_mm) {
-  RunEvaluation evaluation{DetectionTable(errorLimit_mm), {}, 0, {}, {}, {}, {}, {}, {}};
+                          double errorLimit_mm, double deltaThreshold) {
+  RunEvaluation evaluation{
+      DetectionTable(errorLimit_mm), DetectionTable(errorLimit_mm), {}, 0, {}, {}, {}, {}, {}, {}};
   double lastSampleError_mm = kNaN;
   for (const ResultRow& row : rows) {
     const TrustStatus& status = row.status;
@@ -48,6 +49,10 @@ RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* 
     }
     evaluation.table.Add(sample->distortion, status.state != TrustState::kOk, point.tipError_mm,
                          point.shownError_mm);
+    if (std::isfinite(deltaThreshold) && std::isfinite(status.distrust)) {
+      evaluation.deltaTable.Add(sample->distortion, status.distrust > deltaThreshold,
+                                point.tipError_mm, point.shownError_mm);
+    }
     if (std::isfinite(status.distrust))
       evaluation.scored.push_back({status.distrust, point.tipError_mm});
     if (row.modelTip_mm) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "Core/Tracking/DetectionStatistics.h"
@@ -26,6 +27,9 @@ struct StatusPoint {
 // are in neither.
 struct RunEvaluation {
   DetectionTable table;
+  // The same samples flagged by δ above the calibration's threshold (where the tip's own
+  // distrust sets the state, `table` is its table, and this is δ's).
+  DetectionTable deltaTable;
   std::array<long, 4> statusCounts{};  // status messages by TrustState
   long samplesWithoutTruth = 0;        // OK or DISTORTED samples with a tip but no truth
   // Frames the vision-based correction corrected: the tip of the EM sample before, and the
@@ -43,6 +47,7 @@ struct RunEvaluation {
 
 // `truth` may be nullptr (a real setup): then only the counts and the distrust are known.
 RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* truth,
-                          double errorLimit_mm = 2.0);
+                          double errorLimit_mm = 2.0,
+                          double deltaThreshold = std::numeric_limits<double>::quiet_NaN());
 
 }  // namespace emtrust

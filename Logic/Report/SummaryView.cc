@@ -134,8 +134,9 @@ EstimatorView ReadEstimators(const json& summary, const json& estimators) {
       if (!e) continue;
       view.rows.push_back({name, Number(*e, "Samples", at), Number(*e, "TipToTracker", at),
                            Number(*e, "TipRedundToTracker", at),
-                           Number(*e, "TipModelToTracker", at),
-                           Number(*e, "TipFusedToTracker", at)});
+                           Number(*e, "TipModelToTracker", at), Number(*e, "TipFusedToTracker", at),
+                           Number(*e, "FusedSamples", at), Number(*e, "TipToTrackerWhereFused", at),
+                           Number(*e, "TipShown", at)});
     }
   }
   const json* jitter = Object(estimators, "JitterHeld_mm", "Estimators.JitterHeld_mm");
@@ -145,6 +146,12 @@ EstimatorView ReadEstimators(const json& summary, const json& estimators) {
   view.jitterPairs = jitter ? Number(*jitter, "Pairs", "Estimators.JitterHeld_mm") : kNaN;
   const json* tip = Object(summary, "TipDetection", "TipDetection");
   view.tipThreshold_mm = tip ? Number(*tip, "Threshold_mm", "TipDetection") : kNaN;
+  if (tip) {
+    const auto sets = tip->find("SetsTheState");
+    if (sets != tip->end() && !sets->is_boolean())
+      throw InputError(kSource, "TipDetection.SetsTheState", "true or false", sets->dump());
+    view.tipSetsTheState = sets != tip->end() && sets->get<bool>();
+  }
   const json* table = tip ? Object(*tip, "Table", "TipDetection.Table") : nullptr;
   if (table) view.tipDetection = ReadDetection(*table, view.tipThreshold_mm, "TipDetection.Table");
   return view;
@@ -163,6 +170,12 @@ std::vector<std::string> ReadRecordings(const json& summary) {
 }
 
 }  // namespace
+
+const std::vector<RocRowView>* SummaryView::TipRocs() const {
+  for (const auto& [name, rocs] : rocsByDistrust)
+    if (name == "TipDistrust_mm") return &rocs;
+  return nullptr;
+}
 
 SummaryView ReadSummaryView(const json& summary) {
   if (!summary.is_object()) throw InputError(kSource, "", "a JSON object", summary.dump());

@@ -34,12 +34,14 @@ struct OverlayGroupView {
 struct EstimatorRowView {
   std::string distortion;
   double samples, raw_mm, redundancy_mm, model_mm, fused_mm;
+  double fusedSamples, rawWhereFused_mm, shown_mm;  // issue 21; NaN from an older summary
 };
 struct EstimatorView {
   std::vector<EstimatorRowView> rows;  // none, static, dynamic, any other, overall last
   double jitterRaw_mm, jitterFused_mm, jitterPairs;
   double tipThreshold_mm;
-  DetectionView tipDetection;  // Table 1 for TipDistrust_mm at its threshold
+  bool tipSetsTheState = false;  // TipDistrust_mm sets the state (DistrustSource Tip)
+  DetectionView tipDetection;    // Table 1 for TipDistrust_mm at its threshold
 };
 struct SummaryView {
   std::vector<std::string> recordings;
@@ -50,6 +52,10 @@ struct SummaryView {
   std::vector<std::pair<std::string, std::vector<RocRowView>>> rocsByDistrust;
   std::vector<OverlayGroupView> overlay;  // empty without an "Overlay"
   std::vector<EstimatorView> estimators;  // empty, or one without a bending calibration
+
+  // Whether the tip's own distrust sets the state, and its ROC rows (empty without them).
+  bool TipLeads() const { return !estimators.empty() && estimators.front().tipSetsTheState; }
+  const std::vector<RocRowView>* TipRocs() const;
 };
 
 // Throws InputError naming the field (e.g. "Detection.Calibrated.none.TruePositive") that is

@@ -9,7 +9,9 @@ namespace emtrust {
 // samples." `catchRate` is the sensitivity (TPR) and `falseAlarmRate` the false positive rate
 // (1 − specificity) at `threshold` for errors over `errorLimit_mm`. Empty when a rate is not
 // finite (one class only: nothing to catch or nothing to spare).
+// `tipDistrust`: the tip's own distrust (TipDistrust_mm) in place of δ: "At a tip distrust of
+// 2.91 mm the tip's own distrust catches …".
 std::string ThresholdSentence(double threshold, double catchRate, double falseAlarmRate,
-                              double errorLimit_mm);
+                              double errorLimit_mm, bool tipDistrust = false);
 
 }  // namespace emtrust

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "Commands.h"
@@ -19,6 +20,13 @@
 
 namespace emtrust::cli {
 namespace {
+
+// The tip distrust's threshold where it sets the state, else NaN.
+double TipThresholdSettingTheState(const OnlineSettings& settings) {
+  return settings.tip && settings.tip->source == DistrustSource::kTip
+             ? settings.tip->threshold_mm
+             : std::numeric_limits<double>::quiet_NaN();
+}
 
 struct ReportArguments {
   std::string connect;
@@ -88,13 +96,15 @@ void Report(const ReportArguments& arguments) {
   if (!arguments.truth.empty()) {
     truth.emplace(ReadSequence(arguments.truth), settings.emTimeOffset_s, arguments.truth);
   }
-  const RunEvaluation evaluation =
-      EvaluateRun(log.rows(), truth ? &*truth : nullptr, arguments.errorLimit_mm);
+  const RunEvaluation evaluation = EvaluateRun(
+      log.rows(), truth ? &*truth : nullptr, arguments.errorLimit_mm, settings.distrust.threshold);
   const std::string source = "live run of `emtrust run` at " + arguments.connect +
                              (truth ? ", judged against " + arguments.truth : ", no ground truth");
-  const std::string summary = WriteReportFolder(
-      arguments.output, log, evaluation,
-      DistrustPlotLimits{settings.distrust.threshold, arguments.errorLimit_mm}, source);
+  const std::string summary =
+      WriteReportFolder(arguments.output, log, evaluation,
+                        DistrustPlotLimits{settings.distrust.threshold, arguments.errorLimit_mm,
+                                           TipThresholdSettingTheState(settings)},
+                        source);
   std::fputs(summary.c_str(), stdout);
   std::fprintf(stderr, "emtrust report: written to %s; its front page: %s\n",
                arguments.output.c_str(),

@@ -15,6 +15,7 @@
 #include <QWindow>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "Host/HostClock.h"
@@ -147,14 +148,17 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
   } else {
     d->calibration->loadCalibration(QString::fromStdString(arguments.calibration));
   }
-  const double threshold = d->session->tuning().threshold;
-  d->state->setThreshold(threshold);
-  d->plot->setThreshold(threshold);
-  connect(d->settings, &qSlicerEMTrustSettingsWidget::tuningApplied, this,
-          [d](const emtrust::PipelineTuning& tuning) {
-            d->state->setThreshold(tuning.threshold);
-            d->plot->setThreshold(tuning.threshold);
-          });
+  const auto showThresholds = [d](const emtrust::PipelineTuning& tuning) {
+    d->state->setThreshold(tuning.threshold);
+    d->state->setTipThresholds(tuning.tipThreshold_mm, tuning.tipDistrustSetsState,
+                               tuning.maxFusedSigma_mm);
+    d->plot->setThreshold(tuning.threshold);
+    d->plot->setTipThreshold(tuning.tipDistrustSetsState
+                                 ? tuning.tipThreshold_mm
+                                 : std::numeric_limits<double>::quiet_NaN());
+  };
+  showThresholds(d->session->tuning());
+  connect(d->settings, &qSlicerEMTrustSettingsWidget::tuningApplied, this, showThresholds);
 
   QDockWidget* state = Dock(this, "Trust", d->state, Qt::RightDockWidgetArea);
   QDockWidget* plot = Dock(this, "Distrust", d->plot, Qt::BottomDockWidgetArea);

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "Core/Tracking/Distrust.h"
@@ -68,52 +69,83 @@ void BM_DistrustAndCorrectionPerEmSample(benchmark::State& state) {
 }
 BENCHMARK(BM_DistrustAndCorrectionPerEmSample)->Arg(0)->Arg(1);
 
-// The same with the bending model (issue 14): the distrust monitor, then the tip estimator —
-// the nearest-bending fits of the raw and the redundancy-corrected tip, the fused tip and the
-// tip's distrust — on a tip steered slowly through ±60°, as warm starts meet it. Goal: ≤ 10 µs
-// per sample on one core, no allocation; the ratio against the benchmark above is what it adds.
-// Arg 0: the transducer held at one station, each sample near the model (the usual case);
-// arg 1: the optical poses interpolated between unrelated stations, so that every sample is far
-// from the model and restarts cold (the worst case).
-void BM_WithBendingModelPerEmSample(benchmark::State& state) {
+// The same with the bending model (issues 14 and 21): the distrust monitor, then the tip
+// estimator — the global search of the raw and the redundancy-corrected tip, the fused tip, its
+// σ and the tip's distrust. Goal: ≤ 10 µs per sample in the worst case on one core, no
+// allocation. Arg 0: the transducer held at one station, each sample near the model (the usual
+// case); arg 1: the optical poses interpolated between unrelated stations, so that every sample
+// is far from the model and no start near it (the worst case).
+struct BendingFixture {
   Fixture f;
-  DistrustMonitor monitor(f.Settings(), 512);
-  TipEstimatorSettings tipSettings;
-  tipSettings.fit.model.bendBaseToShaft.translation() = Eigen::Vector3d(5.85, 0.0, 10.0);
-  tipSettings.fit.model.tipToBendEnd.translation() = Eigen::Vector3d(-5.85, 0.0, 8.0);
-  tipSettings.fit.model.length_mm = 30.0;
-  tipSettings.fit.minimum = {RadFromDeg(-70.0), RadFromDeg(-70.0)};
-  tipSettings.fit.maximum = {RadFromDeg(70.0), RadFromDeg(70.0)};
-  TipEstimator estimator(tipSettings);
-  const TrackerNoise noise = f.setup.emNoise;
+  TipEstimatorSettings tip;
   std::vector<Rigid3> tipToShaft;
-  for (int k = 0; k < 256; ++k) {
-    const Bending bending{RadFromDeg(60.0) * std::sin(0.05 * k),
-                          RadFromDeg(60.0) * std::cos(0.03 * k)};
-    tipToShaft.push_back(
-        testing::Perturb(f.random, TipToShaftOf(tipSettings.fit.model, bending), noise));
+
+  BendingFixture() {
+    tip.fit.model.bendBaseToShaft.translation() = Eigen::Vector3d(5.85, 0.0, 10.0);
+    tip.fit.model.tipToBendEnd.translation() = Eigen::Vector3d(-5.85, 0.0, 8.0);
+    tip.fit.model.length_mm = 30.0;
+    tip.fit.minimum = {RadFromDeg(-70.0), RadFromDeg(-70.0)};
+    tip.fit.maximum = {RadFromDeg(70.0), RadFromDeg(70.0)};
+    for (int k = 0; k < 256; ++k) {
+      const Bending bending{RadFromDeg(60.0) * std::sin(0.05 * k),
+                            RadFromDeg(60.0) * std::cos(0.03 * k)};
+      tipToShaft.push_back(
+          testing::Perturb(f.random, TipToShaftOf(tip.fit.model, bending), f.setup.emNoise));
+    }
   }
+};
+
+// Runs the monitor on sample `k` and `estimate` on its result.
+template <typename Estimate>
+void RunBendingBenchmark(benchmark::State& state, Estimate estimate) {
+  BendingFixture b;
+  DistrustMonitor monitor(b.f.Settings(), 512);
   SampleResult result;
   std::size_t i = 0;
   double time_s = 0.0;
   const std::size_t allocationsBefore = testing::AllocationCount();
   for (auto _ : state) {
     const std::size_t k = i++ & 255;
-    const HandEyeStation& s = f.stations[state.range(0) == 0 ? 0 : k];
+    const HandEyeStation& s = b.f.stations[state.range(0) == 0 ? 0 : k];
     time_s += 1.0 / 60.0;
     monitor.AddShaftBodyToTracker(time_s, s.shaftBodyToTracker, TransformStatus::kOk);
     monitor.AddEmBodyToTracker(time_s, s.emBodyToTracker, TransformStatus::kOk);
-    const Rigid3 tip = s.shaftToEmTracker * tipToShaft[k];
+    const Rigid3 tip = s.shaftToEmTracker * b.tipToShaft[k];
     monitor.Evaluate(time_s - 0.008, s.shaftToEmTracker, TransformStatus::kOk, &tip,
                      TransformStatus::kOk, &result);
-    estimator.Update(&result);
+    estimate(b.tip, &result);
     benchmark::DoNotOptimize(result);
   }
   state.counters["allocations_per_sample"] = benchmark::Counter(
       double(testing::AllocationCount() - allocationsBefore) / double(state.iterations()));
-  state.SetLabel(state.range(0) == 0 ? "held, near the model" : "every sample far, cold");
+  state.SetLabel(state.range(0) == 0 ? "held, near the model" : "every sample far");
+}
+
+void BM_WithBendingModelPerEmSample(benchmark::State& state) {
+  std::optional<TipEstimator> estimator;
+  RunBendingBenchmark(state, [&](const TipEstimatorSettings& settings, SampleResult* result) {
+    if (!estimator) estimator.emplace(settings);
+    estimator->Update(result);
+  });
 }
 BENCHMARK(BM_WithBendingModelPerEmSample)->Arg(0)->Arg(1);
+
+// Baseline for the ratio: what the estimator cost before its global search (issue 14), the local
+// Gauss–Newton step of the raw tip from the previous sample's bending and of the redundancy
+// tip from the raw one's, held near the model.
+void BM_LocalBendingFitBaseline(benchmark::State& state) {
+  Bending previous;
+  RunBendingBenchmark(state, [&](const TipEstimatorSettings& settings, SampleResult* result) {
+    TipModelFit raw, redundancy;
+    FitTipModel(settings.fit, result->shaftCalibratedToTracker, result->tipToTracker, previous,
+                &raw);
+    FitTipModel(settings.fit, result->shaftCalibratedToTracker, result->tipRedundToTracker,
+                raw.bending, &redundancy);
+    previous = raw.bending;
+    benchmark::DoNotOptimize(redundancy);
+  });
+}
+BENCHMARK(BM_LocalBendingFitBaseline)->Arg(0);
 
 }  // namespace
 }  // namespace emtrust

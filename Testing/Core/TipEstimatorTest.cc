@@ -174,8 +174,8 @@ TEST(TipEstimatorTest, AnUncertainFusedTipIsNoCorrection) {
   error.translation() = Eigen::Vector3d(6.0, -5.0, 4.0);
   SampleResult sample = TipSample(shaft, error * shaft, error * tip, 0.0);
   estimator.Update(&sample);
-  ASSERT_TRUE(sample.hasFused);
-  EXPECT_GT(sample.tipFusedSigma_mm, settings.maxFusedSigma_mm);
+  EXPECT_FALSE(sample.hasFused) << "no estimate to show";
+  EXPECT_TRUE(std::isnan(sample.tipFusedSigma_mm));
   EXPECT_EQ(sample.state, TrustState::kDistorted);
   EXPECT_NE(std::string(sample.reason).find("uncertain"), std::string::npos) << sample.reason;
 }

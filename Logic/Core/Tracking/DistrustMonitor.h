@@ -38,13 +38,19 @@ struct SampleResult {
   double modelResidual_mm = 0.0;
   double modelResidual_deg = 0.0;
   bool tipFitsModel = false;  // the stated noise explains that residual (else DISTORTED)
-  // Where some estimate of the tip fits the model: the fused tip and its 1-σ position
-  // uncertainty (NaN otherwise). The tip's own distrust: the raw tip's distance from the fused
+  // Where some estimate of the tip fits the model and the fusion is certain enough
+  // (TipEstimatorSettings::maxFusedSigma_mm): the fused tip and its 1-σ position uncertainty
+  // (NaN otherwise). The tip's own distrust: the raw tip's distance from the fused
   // tip, or where there is none from its own nearest reachable pose.
   bool hasFused = false;
   Rigid3 tipFusedToTracker = Rigid3::Identity();
   double tipFusedSigma_mm = 0.0;
   double tipDistrust_mm = 0.0;
+  // Where the vision-based correction looks for the tip (TipSearch): the fused tip, or where
+  // there is none every estimate weighted down by its misfit, none left out — a guess with its
+  // σ, never shown.
+  Rigid3 tipSearchToTracker = Rigid3::Identity();
+  double tipSearchSigma_mm = 0.0;
 };
 
 // Online error detection (Feuerstein et al. 2008, "Online Error Detection"): keeps the recent

@@ -52,7 +52,6 @@ void TipEstimator::FitInput(const Rigid3& shaft, const Rigid3& tip, const Bendin
                             const FitNoise& noise, Input* input) const {
   search_.Fit(shaft, tip, warm, noise, &input->fit);
   input->fits = input->fit.chiSquare <= fitLimit_ && input->fit.rotationChiSquare <= rotationLimit_;
-  input->used = input->fits;
   // Bent further than the sweep went: the nearest pose is on the range's edge, and the measured
   // rotation is a bending (no turn about the section's axis beyond the test's) out of the range.
   input->beyondRange = !input->fits && input->fit.onRangeEdge &&
@@ -101,6 +100,59 @@ bool TipEstimator::Fuse(Input* inputs, int count, Eigen::Vector2d* bending,
   }
 }
 
+void TipEstimator::Guess(const Input* inputs, int count, Eigen::Vector2d* bending,
+                         Eigen::Matrix2d* covariance) const {
+  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d weighted = Eigen::Vector2d::Zero();
+  for (int k = 0; k < count; ++k) {
+    information += Weight(inputs[k].fit);
+    weighted += Weight(inputs[k].fit) * AsVector(inputs[k].fit.bending);
+  }
+  *bending = information.ldlt().solve(weighted);
+  *covariance = information.inverse();
+}
+
+double TipEstimator::SigmaOf(const Rigid3& shaft, const Bending& bending,
+                             const Eigen::Matrix2d& covariance) const {
+  const Eigen::Matrix<double, 3, 2> jacobian = TipPositionJacobian(settings_.fit, shaft, bending);
+  // The information's part, and what no information removes: the model's own error and the
+  // shaft's optical pose the model stands on.
+  const double floor_mm = std::hypot(settings_.modelError_mm, settings_.shaftNoise_mm);
+  return std::sqrt((jacobian * covariance * jacobian.transpose()).trace() + floor_mm * floor_mm);
+}
+
+bool TipEstimator::FusedTip(Input* inputs, int count, const Rigid3& shaft, Bending* bending,
+                            Eigen::Matrix2d* covariance, double* sigma_mm) const {
+  for (int k = 0; k < count; ++k) inputs[k].used = inputs[k].fits;
+  Eigen::Vector2d fused;
+  if (!Fuse(inputs, count, &fused, covariance)) return false;
+  *bending = {fused[0], fused[1]};
+  *sigma_mm = SigmaOf(shaft, *bending, *covariance);
+  return true;
+}
+
+TipEstimator::Search TipEstimator::SetSearch(Input* inputs, const Rigid3& shaft,
+                                             SampleResult* sample) const {
+  // The fused tip of the EM estimates where it is certain enough; else every estimate, each
+  // weighted down by its misfit but none left out: a guess to search around, never shown.
+  Search search;
+  Eigen::Matrix2d covariance;
+  search.fused = FusedTip(inputs, kVision, shaft, &search.bending, &covariance, &search.sigma_mm);
+  Bending around = search.bending;
+  double sigma_mm = search.sigma_mm;
+  Eigen::Matrix2d aroundCovariance = covariance;
+  if (!search.fused || search.sigma_mm > settings_.maxFusedSigma_mm) {
+    Eigen::Vector2d guess;
+    Guess(inputs, kVision, &guess, &aroundCovariance);
+    around = {guess[0], guess[1]};
+    sigma_mm = SigmaOf(shaft, around, aroundCovariance);
+  }
+  sample->tipSearchToTracker = shaft * TipToShaftOf(settings_.fit.model, around);
+  sample->tipSearchSigma_mm = sigma_mm;
+  search.noise = {sigma_mm, std::sqrt(aroundCovariance.trace()) * 180.0 / M_PI};
+  return search;
+}
+
 void TipEstimator::Update(SampleResult* sample, const Rigid3* tipVisionToTracker) {
   sample->hasModel = false;
   sample->hasFused = false;
@@ -116,10 +168,16 @@ void TipEstimator::Update(SampleResult* sample, const Rigid3* tipVisionToTracker
   const Bending& near = inputs[kRaw].fit.bending;
   FitInput(shaft, sample->tipRedundToTracker, &near, RedundancyNoise(*sample),
            &inputs[kRedundancy]);
+  const Search searched = SetSearch(inputs, shaft, sample);
   const int count = tipVisionToTracker != nullptr ? kInputCount : kVision;
   if (tipVisionToTracker != nullptr) {
+    // The vision correction measures the tip's axis in the image and keeps the rest of the pose
+    // it searched around (its position along the axis, its roll): that pose's uncertainty is
+    // the vision tip's too, or a wrong guess would confirm itself.
     FitInput(shaft, *tipVisionToTracker, &near,
-             {settings_.visionNoise_mm, settings_.visionNoise_deg}, &inputs[kVision]);
+             {std::hypot(settings_.visionNoise_mm, searched.noise.position_mm),
+              std::hypot(settings_.visionNoise_deg, searched.noise.rotation_deg)},
+             &inputs[kVision]);
   }
 
   const TipModelFit& raw = inputs[kRaw].fit;
@@ -131,28 +189,29 @@ void TipEstimator::Update(SampleResult* sample, const Rigid3* tipVisionToTracker
   // Where no estimate fits the model, the raw tip's own nearest reachable pose is what says how
   // far off it is.
   sample->tipDistrust_mm = raw.residual_mm;
-  Eigen::Vector2d fused;
+  Bending bending;
   Eigen::Matrix2d covariance;
-  if (Fuse(inputs, count, &fused, &covariance)) {
-    const Bending bending{fused[0], fused[1]};
+  double sigma_mm = std::numeric_limits<double>::quiet_NaN();
+  // A fused tip less certain than the limit is no estimate to show or to measure by. Without a
+  // vision tip the search's fusion is the sample's.
+  const bool fused = count == kVision
+                         ? searched.fused
+                         : FusedTip(inputs, count, shaft, &bending, &covariance, &sigma_mm);
+  if (count == kVision && fused) bending = searched.bending, sigma_mm = searched.sigma_mm;
+  if (fused && sigma_mm <= settings_.maxFusedSigma_mm) {
     sample->hasFused = true;
     sample->tipFusedToTracker = shaft * TipToShaftOf(settings_.fit.model, bending);
-    const Eigen::Matrix<double, 3, 2> jacobian = TipPositionJacobian(settings_.fit, shaft, bending);
-    // The information's part, and what no information removes: the model's own error and the
-    // shaft's optical pose the model stands on.
-    const double floor_mm = std::hypot(settings_.modelError_mm, settings_.shaftNoise_mm);
-    sample->tipFusedSigma_mm =
-        std::sqrt((jacobian * covariance * jacobian.transpose()).trace() + floor_mm * floor_mm);
+    sample->tipFusedSigma_mm = sigma_mm;
     sample->tipDistrust_mm =
         (sample->tipFusedToTracker.translation() - sample->tipToTracker.translation()).norm();
   }
-  SetState(inputs[kRaw], sample);
+  SetState(inputs[kRaw], sigma_mm, sample);
   warm_ = true;
   previousTime_s_ = sample->time_s;
   previous_ = raw.bending;
 }
 
-void TipEstimator::SetState(const Input& raw, SampleResult* sample) const {
+void TipEstimator::SetState(const Input& raw, double fusedSigma_mm, SampleResult* sample) const {
   constexpr std::size_t kSize = sizeof(SampleResult::reason);
   if (settings_.source == DistrustSource::kTip && !raw.fits && raw.beyondRange) {
     // The nearest pose is on the edge of the range: the tip is bent further than the sweep
@@ -166,16 +225,15 @@ void TipEstimator::SetState(const Input& raw, SampleResult* sample) const {
   }
   if (settings_.source == DistrustSource::kTip) {
     // A raw tip where no bending can put it is in error, whatever its distance from the fusion.
-    const bool flagged =
-        !raw.fits || (sample->hasFused && sample->tipDistrust_mm > settings_.threshold_mm);
+    const bool flagged = !raw.fits || sample->tipDistrust_mm > settings_.threshold_mm;
     sample->state = flagged ? TrustState::kDistorted : TrustState::kOk;
   }
   if (sample->state != TrustState::kDistorted) return;
-  if (sample->hasFused && sample->tipFusedSigma_mm <= settings_.maxFusedSigma_mm) {
+  if (sample->hasFused) {
     sample->state = TrustState::kCorrected;
-  } else if (sample->hasFused) {
+  } else if (std::isfinite(fusedSigma_mm)) {
     std::snprintf(sample->reason, kSize, "the fused tip is uncertain: σ %.1f mm (limit %.1f mm)",
-                  sample->tipFusedSigma_mm, settings_.maxFusedSigma_mm);
+                  fusedSigma_mm, settings_.maxFusedSigma_mm);
   } else if (!raw.fits) {
     std::snprintf(sample->reason, kSize,
                   "the bending model does not fit this sample: %.0f° and %.1f mm from the "

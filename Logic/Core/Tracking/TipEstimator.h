@@ -19,8 +19,8 @@ struct TipEstimatorSettings {
   // a rod near one sensor, hardly at all), so a large correction is an uncertain one.
   double redundancyNoiseFactor = 1.5;
   double redundancyCorrectionShare = 0.5;
-  double visionNoise_mm = 1.5;  // the vision correction's, per pose
-  double visionNoise_deg = 1.5;
+  double visionNoise_mm = 2.0;  // the vision correction's, per pose
+  double visionNoise_deg = 2.0;
   DistrustSource source = DistrustSource::kTip;
   double threshold_mm = 5.0;  // on TipDistrust_mm, when it sets the state
   double maxWarmStartGap_s = 0.5;
@@ -28,7 +28,8 @@ struct TipEstimatorSettings {
   // degrees of freedom: six residuals, two fitted) and that of its rotation residual alone
   // (3), each at this false-rejection rate on clean data.
   double fitRejectionRate = 1e-3;
-  // CORRECTED only when the fused tip's 1-σ position uncertainty is at most this.
+  // A fused tip only when its 1-σ position uncertainty is at most this (and so CORRECTED only
+  // then): a less certain one is no estimate to show.
   double maxFusedSigma_mm = 2.0;
   // The model's own error at the tip, RMS (calibrate bending: the sweep's residual beyond the
   // sensors' stated noise): part of every fused tip's σ, since no estimate removes it.
@@ -56,9 +57,10 @@ class TipEstimator {
   explicit TipEstimator(const TipEstimatorSettings& settings);
 
   // Fills the bending fields of `sample` (a result of DistrustMonitor::Evaluate) and, with
-  // DistrustSource::kTip, its state. A flagged sample becomes CORRECTED only when its fused tip
-  // exists and is certain enough; a raw tip the model cannot reach is DISTORTED, or UNKNOWN
-  // when it asks for more bending than the calibration covered, with the reason in words.
+  // DistrustSource::kTip, its state. A flagged sample becomes CORRECTED only where a fused tip
+  // exists (some estimate fits and σ is within the limit); a raw tip the model cannot reach is
+  // DISTORTED, or UNKNOWN when it asks for more bending than the calibration covered, with the
+  // reason in words.
   // `tipVisionToTracker` may be null.
   void Update(SampleResult* sample, const Rigid3* tipVisionToTracker = nullptr);
 
@@ -81,9 +83,29 @@ class TipEstimator {
   void FitInput(const Rigid3& shaft, const Rigid3& tip, const Bending* warm, const FitNoise& noise,
                 Input* input) const;
   FitNoise RedundancyNoise(const SampleResult& sample) const;
+  // Every input's bending weighted by its (discounted) information: the search's guess.
+  void Guess(const Input* inputs, int count, Eigen::Vector2d* bending,
+             Eigen::Matrix2d* covariance) const;
+  // The 1-σ position uncertainty of the tip at `bending` with `covariance` (rad²).
+  double SigmaOf(const Rigid3& shaft, const Bending& bending,
+                 const Eigen::Matrix2d& covariance) const;
+  // The fusion of the first `count` inputs that fit (Fuse), with its position σ.
+  bool FusedTip(Input* inputs, int count, const Rigid3& shaft, Bending* bending,
+                Eigen::Matrix2d* covariance, double* sigma_mm) const;
+  // Where the vision correction is to look (SampleResult::tipSearchToTracker), from the EM
+  // estimates alone: their fusion (when there is one) and the searched pose's σ in mm and
+  // degrees.
+  struct Search {
+    bool fused = false;
+    Bending bending;
+    double sigma_mm = 0.0;
+    FitNoise noise;
+  };
+  Search SetSearch(Input* inputs, const Rigid3& shaft, SampleResult* sample) const;
   // The fused bending and its covariance over the used inputs; drops disagreeing ones.
   bool Fuse(Input* inputs, int count, Eigen::Vector2d* bending, Eigen::Matrix2d* covariance) const;
-  void SetState(const Input& raw, SampleResult* sample) const;
+  // `fusedSigma_mm`: the fusion's σ, NaN without one (above the limit it left no fused tip).
+  void SetState(const Input& raw, double fusedSigma_mm, SampleResult* sample) const;
 
   TipEstimatorSettings settings_;
   TipModelSearch search_;

@@ -292,12 +292,26 @@ void TipModelSearch::Fit(const Rigid3& shaftToTracker, const Rigid3& tipToTracke
   const int count = Starts(measured, noise, &starts);
   Descent best;
   best.cost = std::numeric_limits<double>::infinity();
+  std::array<Eigen::Vector2d, kMaxStarts + 1> found;
+  int foundCount = 0;
   auto keepLower = [&](const Bending& start) {
     const Descent descent = Descend(settings_, d, {start.a_rad, start.b_rad});
+    found[std::size_t(foundCount++)] = descent.x;
     if (descent.cost < best.cost) best = descent;
   };
+  // A grid minimum within a step of a minimum already found is in its basin: not followed again.
+  auto alreadyFound = [&](const Bending& start) {
+    for (int k = 0; k < foundCount; ++k) {
+      const Eigen::Vector2d off =
+          (found[std::size_t(k)] - Eigen::Vector2d(start.a_rad, start.b_rad)).cwiseAbs();
+      if (off[0] <= step_.a_rad && off[1] <= step_.b_rad) return true;
+    }
+    return false;
+  };
   if (warm != nullptr) keepLower(*warm);
-  for (int k = 0; k < count; ++k) keepLower(starts[std::size_t(k)]);
+  for (int k = 0; k < count; ++k) {
+    if (!alreadyFound(starts[std::size_t(k)])) keepLower(starts[std::size_t(k)]);
+  }
   Finish(settings_, d, shaftToTracker, tipToTracker, best, fit);
 }
 
