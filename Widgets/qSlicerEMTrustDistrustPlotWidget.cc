@@ -226,33 +226,25 @@ void qSlicerEMTrustDistrustPlotWidgetPrivate::paintLabels(QPainter& painter) con
                                       : QString::fromUtf8("−%1").arg(Tick(age_s));
     painter.drawText(label, Qt::AlignHCenter | Qt::AlignTop, text);
   }
+  // The legend from the left, one entry after the other: the lead series, its threshold, and
+  // δ in grey when the tip distrust leads; the true tip error on the right.
   const QRect legend(area.left(), 0, area.width(), kTop_px - 2);
+  int left = legend.left();
+  const auto put = [&](const QString& text, const QColor& colour) {
+    painter.setPen(colour);
+    painter.drawText(QRect(left, legend.top(), legend.right() - left, legend.height()),
+                     Qt::AlignLeft | Qt::AlignVCenter, text);
+    left += painter.fontMetrics().horizontalAdvance(text) + 14;
+  };
+  using Widget = qSlicerEMTrustDistrustPlotWidget;
+  put(tipLeads() ? Widget::tr("tip distrust (mm)") : Widget::tr("distrust"), Ring::kDistrustColour);
   if (tipLeads()) {
-    // "tip distrust (mm)" in the lead colour, then "δ, same line at its threshold" in grey.
-    const QString lead = qSlicerEMTrustDistrustPlotWidget::tr("tip distrust (mm)");
-    painter.setPen(Ring::kDistrustColour);
-    painter.drawText(legend, Qt::AlignLeft | Qt::AlignVCenter, lead);
-    QRect second = legend;
-    second.setLeft(legend.left() + painter.fontMetrics().horizontalAdvance(lead) + 12);
-    painter.setPen(Ring::kSecondColour);
-    painter.drawText(second, Qt::AlignLeft | Qt::AlignVCenter,
-                     threshold > 0.0
-                         ? qSlicerEMTrustDistrustPlotWidget::tr("δ (its threshold %1 on the line)")
-                               .arg(threshold, 0, 'f', 2)
-                         : qSlicerEMTrustDistrustPlotWidget::tr("δ"));
-  } else {
-    painter.setPen(Ring::kDistrustColour);
-    painter.drawText(legend, Qt::AlignLeft | Qt::AlignVCenter,
-                     qSlicerEMTrustDistrustPlotWidget::tr("distrust"));
-  }
-  if (leadThreshold() > 0.0) {
-    painter.setPen(kThresholdColour);
-    painter.drawText(
-        legend, Qt::AlignHCenter | Qt::AlignVCenter,
-        tipLeads()
-            ? qSlicerEMTrustDistrustPlotWidget::tr("threshold %1 mm")
-                  .arg(tipThreshold_mm, 0, 'f', 2)
-            : qSlicerEMTrustDistrustPlotWidget::tr("threshold %1").arg(threshold, 0, 'f', 2));
+    put(Widget::tr("threshold %1 mm").arg(tipThreshold_mm, 0, 'f', 2), kThresholdColour);
+    put(threshold > 0.0 ? Widget::tr("δ (threshold %1 on the same line)").arg(threshold, 0, 'f', 2)
+                        : Widget::tr("δ"),
+        Ring::kSecondColour);
+  } else if (threshold > 0.0) {
+    put(Widget::tr("threshold %1").arg(threshold, 0, 'f', 2), kThresholdColour);
   }
   if (tipErrors > 0) {
     painter.setPen(Ring::kTipErrorColour);
@@ -369,6 +361,12 @@ void qSlicerEMTrustDistrustPlotWidget::setThreshold(double threshold) {
 double qSlicerEMTrustDistrustPlotWidget::distrustRange() const {
   Q_D(const qSlicerEMTrustDistrustPlotWidget);
   return d->wantedScale().distrustTop;
+}
+
+double qSlicerEMTrustDistrustPlotWidget::tipDistrustRange_mm() const {
+  Q_D(const qSlicerEMTrustDistrustPlotWidget);
+  return d->tipLeads() ? d->wantedScale().tipDistrustTop_mm
+                       : std::numeric_limits<double>::quiet_NaN();
 }
 
 double qSlicerEMTrustDistrustPlotWidget::tipErrorRange_mm() const {

@@ -40,13 +40,14 @@ class qSlicerEMTrustDistrustPlotWidget : public QWidget {
 
   double timeWindow_s() const;
   void setTimeWindow_s(double window_s);
-  double threshold() const;         // NaN until set: no threshold line
-  double tipThreshold() const;      // NaN: δ leads
-  double distrustRange() const;     // the top of δ's axis: 3 × threshold, else 1
-  double tipErrorRange_mm() const;  // the top of the tip-error axis: 3 × its limit
-  double tipErrorLimit_mm() const;  // DetectionTable's error limit (2 mm)
-  bool showsTipError() const;       // some sample in the window carries the true tip error
-  std::size_t sampleCount() const;  // samples kept: those of the window and the one before it
+  double threshold() const;            // NaN until set: no threshold line
+  double tipThreshold() const;         // NaN: δ leads
+  double distrustRange() const;        // the top of δ's axis: 3 × threshold, else 1
+  double tipDistrustRange_mm() const;  // the top of the tip distrust's axis when it leads, else NaN
+  double tipErrorRange_mm() const;     // the top of the tip-error axis: 3 × its limit
+  double tipErrorLimit_mm() const;     // DetectionTable's error limit (2 mm)
+  bool showsTipError() const;          // some sample in the window carries the true tip error
+  std::size_t sampleCount() const;     // samples kept: those of the window and the one before it
   // Where values are drawn, in widget pixels: the newest sample on the right-hand column, the
   // window's oldest on the left; zero at the bottom row, distrustRange() at the top row.
   QRect plotArea() const;

@@ -114,8 +114,8 @@ void qSlicerEMTrustStateWidgetPrivate::placeRows() {
     font.setBold(bold);
     label->setFont(font);
   };
-  setSize(tipDistrustLabel, tipFirst ? 16 : 12, tipFirst);
-  setSize(tipThresholdLabel, tipFirst ? 16 : 12, false);
+  setSize(tipDistrustLabel, tipFirst ? 14 : 12, tipFirst);
+  setSize(tipThresholdLabel, tipFirst ? 14 : 12, false);
   setSize(distrustLabel, tipFirst ? 12 : 16, !tipFirst);
   setSize(thresholdLabel, tipFirst ? 12 : 16, false);
   distrustCaption->setText(tipFirst ? qSlicerEMTrustStateWidget::tr("Shaft δ")

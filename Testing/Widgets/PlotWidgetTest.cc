@@ -124,6 +124,35 @@ TEST_F(PlotWidgetTest, PointsOfARealPipelineSitAtTheirValuesAndAgesOverTheirStat
   EXPECT_FALSE(plot_.showsTipError());
 }
 
+// Where the tip distrust sets the state, it is the plot's line and the threshold is its own;
+// δ stays as a grey second line, scaled so that its threshold falls on the same row.
+TEST_F(PlotWidgetTest, TheTipDistrustThatSetsTheStateLeadsAndDeltaIsTheGreyLineBeside) {
+  const QColor kSecondColour(150, 150, 160);
+  plot_.setThreshold(1.0);
+  plot_.setTipThreshold(3.0);
+  for (double t = 0.0; t < 10.0; t += kSample_s) {
+    writer_->SetScalar(outputs::kTipDistrust, t < 5.0 ? 1.5 : 6.0, t);
+    Write(t, t < 5.0 ? TrustState::kOk : TrustState::kDistorted, 0.5);
+  }
+  model_.DispatchChanges();
+  const QImage image = Grab(plot_);
+  SaveScreenshot(image, "plot-tip-leads");
+
+  const double tipTop_mm = plot_.tipDistrustRange_mm();
+  EXPECT_DOUBLE_EQ(tipTop_mm, 12.0) << "the round axis at or above 2.5 × the threshold";
+  EXPECT_DOUBLE_EQ(plot_.distrustRange(), 4.0) << "δ's threshold of 1 on the row of 3 mm";
+  const double newest_s = 10.0 - kSample_s;
+  ExpectPointAt(image, X(newest_s - 2.0), Y(1.5, tipTop_mm), kDistrustColour);
+  ExpectPointAt(image, X(newest_s - 8.0), Y(6.0, tipTop_mm), kDistrustColour);
+  ExpectPointAt(image, X(newest_s - 8.0), Y(0.5, plot_.distrustRange()), kSecondColour);
+  const RowRange threshold = RowsOf(image, X(newest_s - 3.0), plot_.plotArea().top(),
+                                    plot_.plotArea().bottom(), kThresholdColour);
+  EXPECT_EQ(threshold.first, Y(3.0, tipTop_mm));
+
+  plot_.setTipThreshold(NAN);
+  EXPECT_TRUE(std::isnan(plot_.tipDistrustRange_mm())) << "δ leads again";
+}
+
 TEST_F(PlotWidgetTest, EachStateHasItsColourInTheBand) {
   const TrustState states[] = {TrustState::kOk, TrustState::kDistorted, TrustState::kCorrected,
                                TrustState::kUnknown};

@@ -76,6 +76,32 @@ TEST_F(SettingsWidgetTest, ItShowsTheSessionsTuning) {
   EXPECT_EQ(Find<QComboBox>(widget_, "redundancyMethodComboBox")->currentText(), "Rigid");
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>(widget_, "staleLimitSpinBox")->value(),
                    tuning.staleLimit_s);
+  EXPECT_FALSE(Find<QDoubleSpinBox>(widget_, "tipThresholdSpinBox")->isEnabled())
+      << "no tip distrust without a bending calibration";
+  EXPECT_FALSE(Find<QDoubleSpinBox>(widget_, "maxFusedSigmaSpinBox")->isEnabled());
+}
+
+// With a bending calibration the tip distrust's threshold and the fused tip's σ limit are
+// shown from CALIB and change the running estimator.
+TEST(SettingsWidgetBending, TheTipsThresholdAndTheSigmaLimitComeFromTheCalibrationAndRetune) {
+  UpstreamRig upstream;
+  SceneModel model;
+  OnlineSession session(upstream.CalibrationWithBending(), &model);
+  qSlicerEMTrustSettingsWidget widget;
+  widget.setSession(&session);
+  SaveScreenshot(Grab(widget), "settings-bending");
+  QDoubleSpinBox* tipThreshold = Find<QDoubleSpinBox>(widget, "tipThresholdSpinBox");
+  QDoubleSpinBox* maxSigma = Find<QDoubleSpinBox>(widget, "maxFusedSigmaSpinBox");
+  ASSERT_TRUE(tipThreshold->isEnabled());
+  EXPECT_DOUBLE_EQ(tipThreshold->value(), 3.0);
+  EXPECT_DOUBLE_EQ(maxSigma->value(), 2.0);
+  EXPECT_TRUE(session.tuning().tipDistrustSetsState);
+
+  tipThreshold->setValue(4.5);
+  maxSigma->setValue(1.25);
+  EXPECT_DOUBLE_EQ(session.tuning().tipThreshold_mm, 4.5);
+  EXPECT_DOUBLE_EQ(session.tuning().maxFusedSigma_mm, 1.25);
+  EXPECT_TRUE(Find<QLabel>(widget, "errorLabel")->text().isEmpty());
 }
 
 TEST_F(SettingsWidgetTest, EachControlChangesItsFieldOfTheTuningAndTellsTheHost) {

@@ -2,6 +2,8 @@
 // name, sentence and reason, and the distrust numbers of a real pipeline.
 #include <gtest/gtest.h>
 
+#include <QApplication>
+#include <QGridLayout>
 #include <QLabel>
 #include <memory>
 
@@ -127,6 +129,75 @@ TEST(StateWidgetBendingTest, ShowsTheTipsDistrustAndWhatCorrectedTheTip) {
   EXPECT_EQ(Text(widget, "tipDistrustLabel"), "5.00 mm");
   EXPECT_TRUE(Text(widget, "sentenceLabel").contains("bending model"))
       << Text(widget, "sentenceLabel").toStdString();
+}
+
+// The grid row of a label in the panel's values.
+int RowOf(const qSlicerEMTrustStateWidget& widget, const char* label) {
+  auto* layout = widget.findChild<QGridLayout*>("valuesLayout");
+  int row = -1, column = -1, rowSpan = 0, columnSpan = 0;
+  const int index = layout->indexOf(widget.findChild<QLabel*>(label));
+  if (index >= 0) layout->getItemPosition(index, &row, &column, &rowSpan, &columnSpan);
+  return row;
+}
+
+// Fed samples of a hinge rig whose tip sensor is 5 mm off, through a pipeline with the given
+// largest σ of a fused tip that may correct.
+void FeedTheHingeRig(double maxFusedSigma_mm, SceneModel* model) {
+  OnlineRig rig;
+  rig.settings.tip = rig.HingeAtTheTip();
+  rig.settings.tip->maxFusedSigma_mm = maxFusedSigma_mm;
+  rig.emError.translation() = Eigen::Vector3d(4.0, -3.0, 0.0);
+  std::unique_ptr<SceneSink> writer = model->NewWriter();
+  OnlinePipeline pipeline(rig.settings, writer.get());
+  for (double t = 0.0; t < 0.5; t += kSample_s) {
+    for (const Message& m : rig.TrackingSample(t)) pipeline.OnMessage(m, t);
+    pipeline.Tick(t);
+  }
+}
+
+// Where the tip distrust sets the state, its row and threshold come first in large type, the
+// fused tip's σ and its limit under it, and δ after them as the shaft's.
+TEST(StateWidgetBendingTest, LeadsWithTheTipDistrustThatSetsTheStateAndShowsTheFusedSigma) {
+  SceneModel model;
+  FeedTheHingeRig(2.0, &model);
+  qSlicerEMTrustStateWidget widget;
+  widget.resize(380, 260);
+  widget.setSceneModel(&model);
+  model.DispatchChanges();
+  EXPECT_EQ(RowOf(widget, "distrustLabel"), 0) << "δ first while nothing says the tip leads";
+  widget.setTipThresholds(3.0, true, 2.0);
+  widget.show();
+  QApplication::processEvents();
+  widget.resize(widget.minimumSizeHint().expandedTo(QSize(380, 260)));  // as a layout would
+  SaveScreenshot(Grab(widget), "state-tip-leads");
+  EXPECT_EQ(RowOf(widget, "tipDistrustLabel"), 0);
+  EXPECT_EQ(RowOf(widget, "fusedSigmaLabel"), 1);
+  EXPECT_EQ(RowOf(widget, "distrustLabel"), 2);
+  EXPECT_EQ(Text(widget, "tipThresholdLabel"), "3.00 mm");
+  EXPECT_EQ(Text(widget, "sigmaLimitLabel"), "2.00 mm");
+  EXPECT_EQ(Text(widget, "distrustCaption"), "Shaft δ");
+  const double sigma_mm = Text(widget, "fusedSigmaLabel").chopped(3).toDouble();
+  EXPECT_GT(sigma_mm, 0.0) << Text(widget, "fusedSigmaLabel").toStdString();
+  EXPECT_LE(sigma_mm, 2.0) << "CORRECTED only within the limit";
+  EXPECT_GT(widget.findChild<QLabel*>("tipDistrustLabel")->font().pointSize(),
+            widget.findChild<QLabel*>("distrustLabel")->font().pointSize());
+}
+
+// A fused tip beyond the σ limit corrects nothing: DISTORTED, the measured tip shown, no σ.
+TEST(StateWidgetBendingTest, AnUncertainFusedTipLeavesItDistortedWithTheMeasuredTip) {
+  SceneModel model;
+  FeedTheHingeRig(1e-3, &model);
+  qSlicerEMTrustStateWidget widget;
+  widget.resize(380, 260);
+  widget.setSceneModel(&model);
+  widget.setTipThresholds(3.0, true, 1e-3);
+  model.DispatchChanges();
+  EXPECT_EQ(Text(widget, "stateLabel"), "DISTORTED");
+  EXPECT_TRUE(Text(widget, "sentenceLabel").contains("measured one"))
+      << Text(widget, "sentenceLabel").toStdString();
+  EXPECT_TRUE(Text(widget, "reasonLabel").contains("uncertain"))
+      << Text(widget, "reasonLabel").toStdString();
+  EXPECT_EQ(Text(widget, "fusedSigmaLabel"), QString::fromUtf8("–"));
 }
 
 TEST_F(StateWidgetTest, AStalledUpstreamTurnsItUnknownWithTheReasonAndNoStaleNumbers) {

@@ -21,13 +21,35 @@ IgtlServerOptions AnyPort() {
 
 UpstreamRig::UpstreamRig() : server(AnyPort()) { server.Start(); }
 
-PlusConfiguration UpstreamRig::Calibration() const {
+namespace {
+
+EMTrustCalibration RigCalibration(const OnlineRig& rig) {
   EMTrustCalibration calibration;
   calibration.shaftToShaftBody = rig.settings.distrust.shaftToShaftBody;
   calibration.emTrackerToEmBody = rig.settings.distrust.emTrackerToEmBody;
   calibration.distrustThreshold = rig.settings.distrust.threshold;
   calibration.rotationWeight_mmPerDeg = rig.settings.distrust.rotationWeight_mmPerDeg;
   calibration.redundancyMethod = rig.settings.distrust.redundancyMethod;
+  return calibration;
+}
+
+}  // namespace
+
+PlusConfiguration UpstreamRig::Calibration() const {
+  PlusConfiguration configuration;
+  WriteCalibration(RigCalibration(rig), &configuration);
+  return configuration;
+}
+
+PlusConfiguration UpstreamRig::CalibrationWithBending() const {
+  EMTrustCalibration calibration = RigCalibration(rig);
+  const TipEstimatorSettings hinge = rig.HingeAtTheTip();
+  BendingCalibrationRecord bending;
+  bending.model = hinge.fit.model;
+  bending.minimum = hinge.fit.minimum;
+  bending.maximum = hinge.fit.maximum;
+  bending.tipDistrustThreshold_mm = hinge.threshold_mm;
+  calibration.bending = bending;
   PlusConfiguration configuration;
   WriteCalibration(calibration, &configuration);
   return configuration;

@@ -16,6 +16,8 @@ struct UpstreamRig {
   UpstreamRig();
 
   PlusConfiguration Calibration() const;  // X, Y, threshold, weight and method of the rig
+  // The same with the rig's hinge-at-the-tip bending model, whose tip distrust sets the state.
+  PlusConfiguration CalibrationWithBending() const;
   // Waits (bounded) for a client to connect, then broadcasts tracker samples at 40 Hz of sample
   // time from `from_s` for `duration_s`, as fast as the server takes them (its queue holds them
   // all, however slowly this machine sends).
