@@ -28,6 +28,7 @@ set(EMTRUST_WIDGETS_SOURCES
   qSlicerEMTrustResources.cc
   qSlicerEMTrustSettingsWidget.cc
   qSlicerEMTrustStateWidget.cc
+  qSlicerEMTrustThresholds.cc
   "${PROJECT_SOURCE_DIR}/Resources/qSlicerEMTrustModule.qrc")
 set(EMTRUST_WIDGETS_FORMS
   qSlicerEMTrustCalibrationWidget.ui

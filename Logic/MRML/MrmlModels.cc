@@ -15,6 +15,7 @@
 #include "Pipeline/OnlinePipeline.h"
 #include "Scene/SceneModel.h"
 #include "Scene/SceneShapes.h"
+#include "Scene/SceneStyle.h"
 #include "Scene/SlicerNodes.h"
 #include "Vision/BScanOverlay.h"
 
@@ -25,6 +26,7 @@ namespace {
 constexpr const char* kShaftModel = "EMTrustShaft";
 constexpr const char* kTipModel = "EMTrustTip";
 constexpr const char* kFrameModel = "EMTrustBScanFrame";
+constexpr const char* kFusedTipModel = "EMTrustFusedTip";
 constexpr int kTubeSides = 16;
 
 // A tube of the transducer's diameter from `from` to `to` (the frame's coordinates).
@@ -90,6 +92,18 @@ void PlaceModel(vtkMRMLScene* scene, const char* name, vtkPolyData* shape, const
   model->SetAndObserveTransformNodeID(OutputTransform(scene, parent)->GetID());
 }
 
+vtkMRMLModelDisplayNode* DisplayOf(vtkMRMLScene* scene, const char* name) {
+  auto* model = vtkMRMLModelNode::SafeDownCast(scene->GetFirstNode(name, "vtkMRMLModelNode"));
+  return model ? model->GetModelDisplayNode() : nullptr;
+}
+
+SceneColour FusedMarkerColour() {
+  for (const TipMarkerStyle& style : TipMarkerStyles()) {
+    if (std::string(style.node) == outputs::kTipFusedToTracker) return style.colour;
+  }
+  return {};
+}
+
 Box BScanRectangle(const SceneModel* model) {
   const std::optional<SceneNode> bscan = model ? model->Node(outputs::kUltrasound) : std::nullopt;
   if (bscan && bscan->image) {
@@ -111,17 +125,30 @@ void CreateTransducerAndFrameModels(vtkMRMLScene* scene, const SceneModel* model
              Tube(shape.tipAxisBase_mm,
                   shape.tipAxisBase_mm + shape.tipLength_mm * shape.tipAxisDirection, radius_mm),
              outputs::kTipToTracker);
-  PlaceModel(scene, kFrameModel, Outline(BScanRectangle(model)), outputs::kImageToTracker);
-  if (auto* frame =
-          vtkMRMLModelNode::SafeDownCast(scene->GetFirstNode(kFrameModel, "vtkMRMLModelNode"))) {
-    if (vtkMRMLModelDisplayNode* display = frame->GetModelDisplayNode()) display->SetLineWidth(3);
+  // The fused tip as a thinner tube of the fused marker's colour, shown only while it is the
+  // current sample's (UpdateModelColours).
+  PlaceModel(
+      scene, kFusedTipModel,
+      Tube(shape.tipAxisBase_mm, shape.tipAxisBase_mm + shape.tipLength_mm * shape.tipAxisDirection,
+           0.6 * radius_mm),
+      outputs::kTipFusedToTracker);
+  if (vtkMRMLModelDisplayNode* display = DisplayOf(scene, kFusedTipModel)) {
+    const SceneColour colour = FusedMarkerColour();
+    display->SetColor(colour.red / 255.0, colour.green / 255.0, colour.blue / 255.0);
+    display->SetVisibility(false);
   }
+  PlaceModel(scene, kFrameModel, Outline(BScanRectangle(model)), outputs::kImageToTracker);
+  if (vtkMRMLModelDisplayNode* display = DisplayOf(scene, kFrameModel)) display->SetLineWidth(3);
 }
 
 void UpdateModelColours(vtkMRMLScene* scene, const SceneModel& model) {
-  auto* frame =
-      vtkMRMLModelNode::SafeDownCast(scene->GetFirstNode(kFrameModel, "vtkMRMLModelNode"));
-  vtkMRMLModelDisplayNode* display = frame ? frame->GetModelDisplayNode() : nullptr;
+  if (vtkMRMLModelDisplayNode* display = DisplayOf(scene, kFusedTipModel)) {
+    const std::optional<SceneNode> fused = model.Node(outputs::kTipFusedToTracker);
+    const std::optional<SceneNode> tip = model.Node(outputs::kTipToTracker);
+    const bool shown = fused && tip && MarkerShown(fused->time_s, tip->time_s, kSameSample_s);
+    if (display->GetVisibility() != int(shown)) display->SetVisibility(shown);
+  }
+  vtkMRMLModelDisplayNode* display = DisplayOf(scene, kFrameModel);
   if (!display) return;
   const std::optional<SceneNode> status = model.Node(scene::kStatus);
   const OutlineStyle style = OutlineStyleOf(status ? status->state : TrustState::kUnknown);

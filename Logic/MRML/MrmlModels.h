@@ -9,14 +9,16 @@ class SceneModel;
 // The module's models (the panel's "Create models"), as model nodes under the output transform
 // nodes so that Slicer moves them with every pose: `EMTrustShaft` (the rigid shaft behind the
 // shaft sensor) under ShaftToTracker, `EMTrustTip` (the rigid tip along the tip axis) under
-// TipToTracker, `EMTrustBScanFrame` (the outline of the B-scan, of the latest Ultrasound frame's
-// size, else the simulator's 820 × 616 at 0.08 mm) under ImageToTracker. Shapes from
-// Scene/SceneShapes.h (the simulator's transducer). Made once; calling again replaces their
+// TipToTracker, `EMTrustFusedTip` (the tip as the bending model fuses it, in the fused marker's
+// colour) under TipFusedToTracker, `EMTrustBScanFrame` (the outline of the B-scan, of the latest
+// Ultrasound frame's size, else the simulator's 820 × 616 at 0.08 mm) under ImageToTracker. Shapes
+// from Scene/SceneShapes.h (the simulator's transducer). Made once; calling again replaces their
 // geometry. Transform nodes not made yet are made, as the scene writer will fill them.
 void CreateTransducerAndFrameModels(vtkMRMLScene* scene, const SceneModel* model);
 
 // The B-scan frame in the colour of the state shown (OutlineStyleOf: green OK, red DISTORTED,
-// yellow CORRECTED, grey UNKNOWN), as the overlay outlines it.
+// yellow CORRECTED, grey UNKNOWN), as the overlay outlines it; the fused tip shown only where it
+// is the measured tip's own sample's (a sample whose fused tip cannot be trusted has none).
 void UpdateModelColours(vtkMRMLScene* scene, const SceneModel& model);
 
 }  // namespace emtrust

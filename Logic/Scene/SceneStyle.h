@@ -23,6 +23,8 @@ struct TipMarkerStyle {
   const char* label;  // the legend's text
   SceneColour colour;
   MarkerShape shape;
+  // How much older than the measured tip its pose may be and still be shown beside it.
+  double staleAfter_s;
 };
 
 // The measured tip, the two corrections, the fused tip (with a bending calibration) and the
@@ -32,8 +34,11 @@ const std::array<TipMarkerStyle, kTipMarkers>& TipMarkerStyles();
 // A marked pose older than the measured tip by more than this is gone, not beside it: the
 // vision-based correction is published only for frames in which it found the tip.
 inline constexpr double kMarkerStaleAfter_s = 0.5;
+// The fused tip is published with the EM sample it fuses, and only where it can be trusted: a
+// marker of an older sample's would show a correction the current sample does not have.
+inline constexpr double kSameSample_s = 1e-6;
 // Whether the marker of a pose of time `time_s` is shown beside the measured tip of `tip_s`.
-bool MarkerShown(double time_s, double tip_s);
+bool MarkerShown(double time_s, double tip_s, double staleAfter_s = kMarkerStaleAfter_s);
 
 namespace scene_colours {
 inline constexpr SceneColour kShaft{150, 160, 178};  // rigid shaft, steel

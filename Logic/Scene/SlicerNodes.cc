@@ -70,6 +70,8 @@ void AddState(const SceneModel& model, SlicerNodePlan* plan) {
                           ScalarOf(model, outputs::kDistrustTranslation));
   attributes.emplace_back(prefix + "DistrustRotation_deg",
                           ScalarOf(model, outputs::kDistrustRotation));
+  attributes.emplace_back(prefix + "TipDistrust_mm", ScalarOf(model, outputs::kTipDistrust));
+  attributes.emplace_back(prefix + "TipFusedSigma_mm", ScalarOf(model, outputs::kTipFusedSigma));
 }
 
 }  // namespace

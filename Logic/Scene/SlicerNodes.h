@@ -39,7 +39,8 @@ struct SlicerNodePlan {
   // Every node's "EMTrust.Origin" (output, upstream, calibration, truth), "EMTrust.Time_s" and
   // "EMTrust.Updates"; outputs and the status text also the latest update's "EMTrust.State",
   // "EMTrust.Reason", "EMTrust.Distrust", "EMTrust.DistrustTranslation_mm",
-  // "EMTrust.DistrustRotation_deg" (empty values while there are none), so that Python scripts
+  // "EMTrust.DistrustRotation_deg", "EMTrust.TipDistrust_mm" and "EMTrust.TipFusedSigma_mm"
+  // (with a bending calibration; empty values while there are none), so that Python scripts
   // and other modules read them off any output node.
   std::vector<std::pair<std::string, std::string>> attributes;
 };

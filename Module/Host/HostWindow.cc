@@ -32,6 +32,7 @@
 #include "qSlicerEMTrustDistrustPlotWidget.h"
 #include "qSlicerEMTrustSettingsWidget.h"
 #include "qSlicerEMTrustStateWidget.h"
+#include "qSlicerEMTrustThresholds.h"
 
 using emtrust::OnlineSession;
 using emtrust::PlusConfiguration;
@@ -149,13 +150,7 @@ HostWindow::HostWindow(const emtrust::host::HostArguments& arguments)
     d->calibration->loadCalibration(QString::fromStdString(arguments.calibration));
   }
   const auto showThresholds = [d](const emtrust::PipelineTuning& tuning) {
-    d->state->setThreshold(tuning.threshold);
-    d->state->setTipThresholds(tuning.tipThreshold_mm, tuning.tipDistrustSetsState,
-                               tuning.maxFusedSigma_mm);
-    d->plot->setThreshold(tuning.threshold);
-    d->plot->setTipThreshold(tuning.tipDistrustSetsState
-                                 ? tuning.tipThreshold_mm
-                                 : std::numeric_limits<double>::quiet_NaN());
+    qSlicerEMTrustShowThresholds(tuning, d->state, d->plot);
   };
   showThresholds(d->session->tuning());
   connect(d->settings, &qSlicerEMTrustSettingsWidget::tuningApplied, this, showThresholds);

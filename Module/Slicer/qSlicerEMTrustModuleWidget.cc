@@ -12,6 +12,7 @@
 #include "qSlicerEMTrustDistrustPlotWidget.h"
 #include "qSlicerEMTrustSettingsWidget.h"
 #include "qSlicerEMTrustStateWidget.h"
+#include "qSlicerEMTrustThresholds.h"
 #include "ui_qSlicerEMTrustModuleWidget.h"
 #include "vtkSlicerEMTrustLogic.h"
 
@@ -61,8 +62,7 @@ void qSlicerEMTrustModuleWidget::setup() {
             emtrust::ModuleParameters parameters = emtrust::ReadParameters(core->parameterNode());
             parameters.tuning = tuning;
             emtrust::WriteParameters(parameters, core->parameterNode());
-            d->state->setThreshold(tuning.threshold);
-            d->plot->setThreshold(tuning.threshold);
+            qSlicerEMTrustShowThresholds(tuning, d->state, d->plot);
           });
   d->timer.start(16);  // about the display's rate: the scene is written once per frame at most
 }
@@ -110,9 +110,7 @@ void qSlicerEMTrustModuleWidget::startOrStop() {
   d->connection->setSession(core->session());
   d->settings->setSession(core->session());
   d->calibration->setSession(core->session());
-  const double threshold = core->session()->tuning().threshold;
-  d->state->setThreshold(threshold);
-  d->plot->setThreshold(threshold);
+  qSlicerEMTrustShowThresholds(core->session()->tuning(), d->state, d->plot);
   d->StartButton->setText("Stop");
 }
 

@@ -124,6 +124,22 @@ TEST(SlicerNodes, OutputsCarryTheLatestStateAsAttributesAndEveryNodeItsOrigin) {
   const SlicerNodePlan text = fed.Plan("EMTrustStatus");
   EXPECT_EQ(text.text, status.text);
   EXPECT_NE(text.text.find("\"State\""), std::string::npos) << text.text;
+  EXPECT_EQ(tip.at("EMTrust.TipDistrust_mm"), "") << "no tip distrust without a bending model";
+  EXPECT_EQ(tip.at("EMTrust.TipFusedSigma_mm"), "");
+}
+
+// With a bending calibration the outputs also carry the tip distrust and the fused tip's σ.
+TEST(SlicerNodes, WithABendingModelOutputsCarryTheTipDistrustAndTheFusedSigma) {
+  OnlineRig rig;
+  rig.settings.tip = rig.HingeAtTheTip();
+  rig.emError.translation() = Eigen::Vector3d(4.0, -3.0, 0.0);
+  const Fed fed(rig);
+  const auto tip = Attributes(fed.Plan("TipToTracker"));
+  EXPECT_EQ(tip.at("EMTrust.State"), "CORRECTED");
+  EXPECT_NEAR(std::stod(tip.at("EMTrust.TipDistrust_mm")), 5.0, 1e-6);
+  const double sigma_mm = std::stod(tip.at("EMTrust.TipFusedSigma_mm"));
+  EXPECT_GT(sigma_mm, 0.0);
+  EXPECT_LE(sigma_mm, rig.settings.tip->maxFusedSigma_mm);
 }
 
 }  // namespace

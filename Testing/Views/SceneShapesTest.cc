@@ -248,5 +248,17 @@ TEST(MarkerShown, OnlyForPosesAsRecentAsTheMeasuredTip) {
   EXPECT_FALSE(MarkerShown(10.0, nan));
 }
 
+// A fused tip left out of a sample (it did not fit, or its σ was too large) is not shown beside
+// that sample's measured tip, not even the one of the sample before.
+TEST(MarkerShown, TheFusedTipOnlyForTheMeasuredTipsOwnSample) {
+  const TipMarkerStyle* fused = nullptr;
+  for (const TipMarkerStyle& style : TipMarkerStyles()) {
+    if (std::string(style.node) == outputs::kTipFusedToTracker) fused = &style;
+  }
+  ASSERT_NE(fused, nullptr);
+  EXPECT_TRUE(MarkerShown(10.0, 10.0, fused->staleAfter_s));
+  EXPECT_FALSE(MarkerShown(10.0 - 0.025, 10.0, fused->staleAfter_s)) << "the sample before's";
+}
+
 }  // namespace
 }  // namespace emtrust

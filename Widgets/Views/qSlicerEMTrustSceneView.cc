@@ -163,7 +163,9 @@ void qSlicerEMTrustSceneViewPrivate::UpdatePoses() {
   const auto& styles = TipMarkerStyles();
   views::TipMarkerProps::Poses marked;
   for (std::size_t i = 0; i < styles.size(); ++i) {
-    if (MarkerShown(markerTimes_s[i], markerTimes_s[0])) marked[i] = pose(styles[i].node);
+    if (MarkerShown(markerTimes_s[i], markerTimes_s[0], styles[i].staleAfter_s)) {
+      marked[i] = pose(styles[i].node);
+    }
   }
   markers.Update(marked);
 }
