@@ -146,6 +146,58 @@ TEST(HtmlReport, SetsThePapersTablesBesideOursAndShowsTheBetterDistrust) {
   EXPECT_TRUE(Has(html, "Distrusts compared"));
 }
 
+// A summary whose bending calibration makes the tip's own distrust set the state.
+json TipLeadingSummary() {
+  json s = FullSummary();
+  json errors = {{"Samples", 400},
+                 {"TipToTracker", 6.0},
+                 {"TipRedundToTracker", 3.0},
+                 {"TipModelToTracker", 2.0},
+                 {"TipFusedToTracker", 1.0},
+                 {"FusedSamples", 120},
+                 {"TipToTrackerWhereFused", 7.5},
+                 {"TipShown", 4.25}};
+  s["Estimators"] = {{"ErrorRms_mm", {{"none", errors}, {"overall", errors}}}};
+  s["TipDetection"] = {{"Threshold_mm", 3.5},
+                       {"SetsTheState", true},
+                       {"Table", {{"none", DetectionRows(0.3)}, {"overall", DetectionRows(0.3)}}}};
+  s["ROCByDistrust"]["TipDistrust_mm"] = {{"5", RocRow(0.99, 0.93)}};
+  return s;
+}
+
+// Where the tip's own distrust sets the state, the front page says so and leads with it: its
+// threshold sentences, Table 1 and the ROC table before δ's, which stay beside them.
+TEST(HtmlReport, LeadsWithTheTipDistrustWhereItSetsTheState) {
+  const std::string html = HtmlReport(Input(TipLeadingSummary()));
+  EXPECT_TRUE(Has(html, "State set by")) << "the header's fact";
+  EXPECT_TRUE(Has(html, "threshold 3.50 mm (bending calibration)"));
+  EXPECT_TRUE(Has(html, "Shaft distrust threshold"));
+  const std::size_t tipSentence = html.find("At a tip distrust of 3.50 mm");
+  const std::size_t deltaSentence = html.find("At δ = 20.00 the distrust");
+  ASSERT_NE(tipSentence, std::string::npos);
+  ASSERT_NE(deltaSentence, std::string::npos) << "δ kept beside it";
+  EXPECT_LT(tipSentence, deltaSentence);
+  const std::size_t tipRoc = html.find("the tip's own distrust (it sets the state)");
+  const std::size_t deltaRoc = html.find("δ (the paper's distrust)");
+  ASSERT_NE(tipRoc, std::string::npos);
+  ASSERT_NE(deltaRoc, std::string::npos);
+  EXPECT_LT(tipRoc, deltaRoc);
+  const std::size_t deltaTable = html.find("This evaluation, calibrated threshold δ");
+  ASSERT_NE(deltaTable, std::string::npos);
+  EXPECT_LT(html.find("which sets the state"), deltaTable) << "Table 1 of the tip distrust first";
+  EXPECT_TRUE(Has(html, "<td>4.25</td>")) << "the tip shown";
+  EXPECT_TRUE(Has(html, "<td>7.50</td>")) << "raw where fused";
+}
+
+// Without it (δ sets the state) the page is as before: δ's sentences first, no "State set by".
+TEST(HtmlReport, LeadsWithDeltaWhereTheTipDistrustDoesNotSetTheState) {
+  json summary = TipLeadingSummary();
+  summary["TipDetection"]["SetsTheState"] = false;
+  const std::string html = HtmlReport(Input(summary));
+  EXPECT_FALSE(Has(html, "State set by"));
+  EXPECT_LT(html.find("At δ = 20.00 the distrust"), html.find("At a tip distrust of"));
+}
+
 TEST(HtmlReport, LeavesOutWhatTheSummaryHasNotAndSaysWhy) {
   json summary = FullSummary();
   summary.erase("Overlay");
