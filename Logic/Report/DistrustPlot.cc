@@ -16,6 +16,7 @@ const cv::Scalar kErrorColour(0, 130, 255);
 const cv::Scalar kThresholdColour(40, 40, 220);
 const cv::Scalar kInk(40, 40, 40);
 const cv::Scalar kGrid(225, 225, 225);
+const cv::Scalar kSecondColour(160, 150, 150);  // δ, grey, when the tip's distrust leads
 
 // The state's colour as the overlay outlines it (BGR for OpenCV).
 cv::Scalar StateColour(TrustState state) {
@@ -23,11 +24,15 @@ cv::Scalar StateColour(TrustState state) {
   return {double(style.blue), double(style.green), double(style.red)};
 }
 
-// The plot area and its two value ranges.
+bool TipLeads(const DistrustPlotLimits& limits) { return limits.tipThreshold_mm > 0.0; }
+
+// The plot area and its value ranges: the left axis is the distrust that sets the state (δ, or
+// the tip's own in mm), δ's own top when the tip leads sets its threshold on the same row.
 struct Axes {
   cv::Rect area{90, 50, 1420, 470};
   double t0_s = 0.0, t1_s = 1.0;
   double maxDistrust = 1.0, maxError_mm = 1.0;
+  double maxDelta = 1.0;
   int X(double t_s) const {
     return area.x + int(std::lround((t_s - t0_s) / (t1_s - t0_s) * area.width));
   }
@@ -54,11 +59,15 @@ Axes MakeAxes(const std::vector<StatusPoint>& points, const DistrustPlotLimits& 
   axes.t1_s = std::max(points.back().time_s, axes.t0_s + 1.0);
   std::vector<double> distrust, error;
   for (const StatusPoint& p : points) {
-    distrust.push_back(p.distrust);
+    distrust.push_back(TipLeads(limits) ? p.tipDistrust_mm : p.distrust);
     error.push_back(p.tipError_mm);
   }
-  axes.maxDistrust = UpperValue(distrust, 1.5 * limits.threshold);
+  const double threshold = TipLeads(limits) ? limits.tipThreshold_mm : limits.threshold;
+  axes.maxDistrust = UpperValue(distrust, 1.5 * threshold);
   axes.maxError_mm = UpperValue(error, 3.0 * limits.errorLimit_mm);
+  axes.maxDelta = TipLeads(limits) && limits.threshold > 0.0
+                      ? axes.maxDistrust * limits.threshold / limits.tipThreshold_mm
+                      : axes.maxDistrust;
   return axes;
 }
 
@@ -79,7 +88,7 @@ void DrawDashed(cv::Mat& canvas, cv::Point from, cv::Point to, const cv::Scalar&
   }
 }
 
-void DrawFrame(cv::Mat& canvas, const Axes& axes, bool withError) {
+void DrawFrame(cv::Mat& canvas, const Axes& axes, bool withError, bool tipLeads) {
   const cv::Rect& a = axes.area;
   for (int k = 0; k <= 5; ++k) {
     const int y = a.y + a.height - k * a.height / 5;
@@ -97,7 +106,7 @@ void DrawFrame(cv::Mat& canvas, const Axes& axes, bool withError) {
   }
   cv::rectangle(canvas, a, kInk, 1);
   Label(canvas, "time (s)", {a.x + a.width / 2 - 30, a.y + a.height + 80}, kInk);
-  Label(canvas, "distrust", {a.x - 80, a.y - 15}, kDistrustColour);
+  Label(canvas, tipLeads ? "tip distrust (mm)" : "distrust", {a.x - 80, a.y - 15}, kDistrustColour);
   if (withError)
     Label(canvas, "true tip error (mm)", {a.x + a.width - 130, a.y - 15}, kErrorColour);
 }
@@ -142,8 +151,14 @@ void DrawLegend(cv::Mat& canvas, const Axes& axes, const DistrustPlotLimits& lim
     Label(canvas, text, {x + 30, y}, kInk);
     x += 40 + int(text.size()) * 9;
   };
-  entry(kDistrustColour, "distrust");
-  entry(kThresholdColour, "threshold " + Number(limits.threshold));
+  if (TipLeads(limits)) {
+    entry(kDistrustColour, "tip distrust (sets the state)");
+    entry(kThresholdColour, "threshold " + Number(limits.tipThreshold_mm) + " mm");
+    entry(kSecondColour, "shaft delta (threshold " + Number(limits.threshold) + " on the line)");
+  } else {
+    entry(kDistrustColour, "distrust");
+    entry(kThresholdColour, "threshold " + Number(limits.threshold));
+  }
   if (withError) {
     entry(kErrorColour, "true tip error");
     entry(kErrorColour, "error limit " + Number(limits.errorLimit_mm) + " mm (dashed)");
@@ -171,7 +186,7 @@ void WriteDistrustPlot(const RunEvaluation& evaluation, const DistrustPlotLimits
     const bool withError = std::any_of(points.begin(), points.end(), [](const StatusPoint& p) {
       return std::isfinite(p.tipError_mm);
     });
-    DrawFrame(canvas, axes, withError);
+    DrawFrame(canvas, axes, withError, TipLeads(limits));
     DrawStateStrip(canvas, axes, points);
     const cv::Rect& a = axes.area;
     if (withError) {
@@ -181,10 +196,17 @@ void WriteDistrustPlot(const RunEvaluation& evaluation, const DistrustPlotLimits
           canvas, axes, points, [](const StatusPoint& p) { return p.tipError_mm; },
           axes.maxError_mm, kErrorColour);
     }
+    const bool tipLeads = TipLeads(limits);
     DrawSeries(
-        canvas, axes, points, [](const StatusPoint& p) { return p.distrust; }, axes.maxDistrust,
-        kDistrustColour);
-    const int thresholdY = axes.Y(limits.threshold, axes.maxDistrust);
+        canvas, axes, points, [](const StatusPoint& p) { return p.distrust; }, axes.maxDelta,
+        tipLeads ? kSecondColour : kDistrustColour);
+    if (tipLeads) {
+      DrawSeries(
+          canvas, axes, points, [](const StatusPoint& p) { return p.tipDistrust_mm; },
+          axes.maxDistrust, kDistrustColour);
+    }
+    const int thresholdY =
+        axes.Y(tipLeads ? limits.tipThreshold_mm : limits.threshold, axes.maxDistrust);
     cv::line(canvas, {a.x, thresholdY}, {a.x + a.width, thresholdY}, kThresholdColour, 2,
              cv::LINE_AA);
     DrawLegend(canvas, axes, limits, withError);

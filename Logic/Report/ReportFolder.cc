@@ -259,9 +259,14 @@ void WritePage(const std::filesystem::path& dir, const ResultLog& log,
                                 Millimetres(evaluation.visionBefore) + " mm before, " +
                                 Millimetres(evaluation.visionAfter) + " mm after");
   }
+  const std::string lead =
+      limits.tipThreshold_mm > 0.0
+          ? "The tip's own distrust, which sets the state, with its threshold, and δ in grey, "
+            "scaled so that its threshold falls on the same line; "
+          : "Distrust with its threshold; ";
   page.figures.push_back({"Distrust over time", (dir / "distrust.png").string(),
-                          "Distrust with its threshold, the true tip error with the error limit "
-                          "when the truth is known, and the state of each status under the plot.",
+                          lead + "the true tip error with the error limit when the truth is "
+                                 "known, and the state of each status under the plot.",
                           FigurePlace::kDetection});
   if (!evaluation.table.rows().empty()) {
     page.figures.push_back({"ROC curves of the distrust (the paper's Figure 6)",

@@ -31,8 +31,12 @@ RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* 
     } else if (truth != nullptr && (sample = truth->SampleAt(status.time_s)) != nullptr) {
       true_mm = sample->tipTrue_mm;
     }
-    StatusPoint point{status.time_s, status.state, status.distrust, ErrorOf(row.tip_mm, true_mm),
-                      ErrorOf(row.shownTip_mm, true_mm)};
+    StatusPoint point{status.time_s,
+                      status.state,
+                      status.distrust,
+                      ErrorOf(row.tip_mm, true_mm),
+                      ErrorOf(row.shownTip_mm, true_mm),
+                      status.tipDistrust_mm};
     evaluation.points.push_back(point);
     if (frame) {
       if (true_mm && row.shownTip_mm && !std::isnan(lastSampleError_mm)) {
@@ -50,8 +54,9 @@ RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* 
     evaluation.table.Add(sample->distortion, status.state != TrustState::kOk, point.tipError_mm,
                          point.shownError_mm);
     if (std::isfinite(deltaThreshold) && std::isfinite(status.distrust)) {
+      // δ's table corrects as the paper does, by redundancy, whatever the state showed.
       evaluation.deltaTable.Add(sample->distortion, status.distrust > deltaThreshold,
-                                point.tipError_mm, point.shownError_mm);
+                                point.tipError_mm, ErrorOf(row.redundTip_mm, true_mm));
     }
     if (std::isfinite(status.distrust))
       evaluation.scored.push_back({status.distrust, point.tipError_mm});

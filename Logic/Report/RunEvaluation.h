@@ -19,6 +19,7 @@ struct StatusPoint {
   double distrust = 0.0;       // NaN when not known
   double tipError_mm = 0.0;    // true error of TipToTracker; NaN without truth or tip
   double shownError_mm = 0.0;  // true error of the tip shown; NaN without truth or tip
+  double tipDistrust_mm = std::numeric_limits<double>::quiet_NaN();  // with a bending model
 };
 
 // A run of the bridge judged against the simulator's truth, in the layout of Feuerstein et al.

@@ -268,6 +268,48 @@ TEST(RunEvaluation, SamplesCorrectedByTheFusedTipAreFlaggedAndEveryEstimateIsJud
   EXPECT_NEAR(all.errors[EstimatorTable::kRedundancy].rms(), 2.0, 1e-9);
 }
 
+// Where the tip's own distrust sets the state, the plot's line and threshold are its own, and
+// δ is drawn in grey beside it.
+TEST(ReportFolder, ThePlotLeadsWithTheTipDistrustWhereItSetsTheState) {
+  Bridge bridge;
+  for (int k = 0; k <= 20; ++k) {
+    bridge.Status(1.0 + 0.05 * k, TrustState::kOk, k < 10 ? 1.0 : 6.0);
+  }
+  const RunEvaluation evaluation = EvaluateRun(bridge.log.rows(), nullptr);
+  const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) /
+                                       ("emtrust_report_tip_" + std::to_string(getpid()));
+  DistrustPlotLimits limits{5.0, 2.0};
+  limits.tipThreshold_mm = 3.0;
+  WriteReportFolder(folder.string(), bridge.log, evaluation, limits);
+  const cv::Mat plot = cv::imread((folder / "distrust.png").string());
+  ASSERT_EQ(plot.cols, 1600);
+  // The threshold's row (red), the tip distrust above it after the step (blue), δ of 1 on its
+  // own axis (5 × lower than the tip's: its threshold 5 on the tip's 3 mm) in grey below it.
+  int thresholdRow = -1;
+  for (int y = 60; y < 520 && thresholdRow < 0; ++y) {
+    int red = 0;
+    for (int x = 90; x < 1510; ++x) red += plot.at<cv::Vec3b>(y, x) == cv::Vec3b(40, 40, 220);
+    if (red > 1400) thresholdRow = y;
+  }
+  ASSERT_GE(thresholdRow, 0) << "no threshold line";
+  int blueAbove = 0, greyBelow = 0;
+  for (int y = 60; y < 520; ++y) {
+    for (int x = 90; x < 1510; ++x) {
+      const cv::Vec3b pixel = plot.at<cv::Vec3b>(y, x);
+      blueAbove += y < thresholdRow - 3 && pixel[0] > 150 && pixel[1] < 160 && pixel[2] < 100;
+      const bool grey = std::abs(pixel[0] - 160) < 20 && std::abs(pixel[1] - 150) < 20 &&
+                        std::abs(pixel[2] - 150) < 20;
+      greyBelow += y > thresholdRow + 3 && grey;
+    }
+  }
+  EXPECT_GT(blueAbove, 300) << "the tip distrust of 6 mm above its 3 mm threshold";
+  EXPECT_GT(greyBelow, 300) << "δ of 1, under its threshold of 5";
+  std::ifstream page(folder / "report.html");
+  const std::string html{std::istreambuf_iterator<char>(page), std::istreambuf_iterator<char>()};
+  EXPECT_NE(html.find("own distrust, which sets the state, with its threshold"), std::string::npos);
+  std::filesystem::remove_all(folder);
+}
+
 TEST(ReportFolder, HoldsTheSnapshotsThePlotTheCsvAndTheSummaries) {
   Bridge bridge;
   bridge.Status(1.0, TrustState::kOk);
