@@ -106,7 +106,7 @@ void DrawFrame(cv::Mat& canvas, const Axes& axes, bool withError, bool tipLeads)
   }
   cv::rectangle(canvas, a, kInk, 1);
   Label(canvas, "time (s)", {a.x + a.width / 2 - 30, a.y + a.height + 80}, kInk);
-  Label(canvas, tipLeads ? "tip distrust (mm)" : "distrust", {a.x - 80, a.y - 15}, kDistrustColour);
+  Label(canvas, tipLeads ? "mm" : "distrust", {a.x - 80, a.y - 15}, kDistrustColour);
   if (withError)
     Label(canvas, "true tip error (mm)", {a.x + a.width - 130, a.y - 15}, kErrorColour);
 }
@@ -152,16 +152,19 @@ void DrawLegend(cv::Mat& canvas, const Axes& axes, const DistrustPlotLimits& lim
     x += 40 + int(text.size()) * 9;
   };
   if (TipLeads(limits)) {
-    entry(kDistrustColour, "tip distrust (sets the state)");
+    // Short entries: the legend shares its row with the right-hand axis's title.
+    entry(kDistrustColour, "tip distrust");
     entry(kThresholdColour, "threshold " + Number(limits.tipThreshold_mm) + " mm");
-    entry(kSecondColour, "shaft delta (threshold " + Number(limits.threshold) + " on the line)");
+    entry(kSecondColour, "delta, " + Number(limits.threshold) + " on the line");
   } else {
     entry(kDistrustColour, "distrust");
     entry(kThresholdColour, "threshold " + Number(limits.threshold));
   }
   if (withError) {
     entry(kErrorColour, "true tip error");
-    entry(kErrorColour, "error limit " + Number(limits.errorLimit_mm) + " mm (dashed)");
+    entry(kErrorColour, (TipLeads(limits) ? "limit " : "error limit ") +
+                            Number(limits.errorLimit_mm) +
+                            (TipLeads(limits) ? " mm" : " mm (dashed)"));
   }
   for (const TrustState s :
        {TrustState::kOk, TrustState::kDistorted, TrustState::kCorrected, TrustState::kUnknown}) {
