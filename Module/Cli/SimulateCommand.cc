@@ -115,8 +115,8 @@ void AddSimulateCommand(CLI::App& app) {
           "--scenario", arguments->scenario,
           "handeye-calibration, tipaxis-calibration, bending-calibration, ultrasound-calibration, "
           "paper-protocol (the paper's error population), mild-protocol (the same with the "
-          "metal farther away), freehand or random-poses (every 0.1 s an unrelated pose, bending "
-          "and metal)")
+          "metal farther away), freehand or random-poses (400 unrelated poses, bendings and metal "
+          "placements, 0.14 s each, with an unrecorded jump between: a gap before every one)")
       ->required();
   simulate->add_option("--seed", arguments->seed, "Seed of the noise and the motion")
       ->capture_default_str();
