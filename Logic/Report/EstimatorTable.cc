@@ -3,15 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "Core/Geometry/InputError.h"
 
 namespace emtrust {
 
 const char* EstimatorTable::NameOf(Estimate estimate) {
-  constexpr const char* kNames[] = {"TipToTracker",      "TipRedundToTracker",
-                                    "TipModelToTracker", "TipFusedToTracker",
-                                    "TipShown",          "TipToTrackerWhereFused"};
+  constexpr const char* kNames[] = {
+      "TipToTracker", "TipRedundToTracker",     "TipModelToTracker", "TipFusedToTracker",
+      "TipShown",     "TipToTrackerWhereFused", "TipFusedSigma"};
   return kNames[estimate];
 }
 
@@ -20,8 +21,14 @@ void EstimatorTable::Add(const std::string& distortion, const TipErrors& e) {
                           [&](const Row& r) { return r.distortion == distortion; });
   if (row == rows_.end()) row = rows_.insert(rows_.end(), Row{distortion, {}});
   const bool fused = std::isfinite(e.fused_mm);
-  const double errors[] = {e.raw_mm,   e.redundancy_mm, e.model_mm,
-                           e.fused_mm, e.shown_mm,      fused ? e.raw_mm : e.fused_mm};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double errors[] = {e.raw_mm,
+                           e.redundancy_mm,
+                           e.model_mm,
+                           e.fused_mm,
+                           e.shown_mm,
+                           fused ? e.raw_mm : nan,
+                           fused ? e.fusedSigma_mm : nan};
   for (int i = 0; i < kEstimates; ++i)
     if (std::isfinite(errors[i])) row->errors[i].Add(errors[i]);
 }

@@ -256,20 +256,22 @@ std::string EstimatorTables(const SummaryView& s) {
   for (const EstimatorRowView& r : e.rows) {
     rows += Row({Escape(r.distortion), Integer(r.samples), Fixed(r.raw_mm), Fixed(r.redundancy_mm),
                  Fixed(r.model_mm), Fixed(r.fused_mm), Integer(r.fusedSamples),
-                 Fixed(r.rawWhereFused_mm), Fixed(r.shown_mm)},
+                 Fixed(r.rawWhereFused_mm), Fixed(r.shown_mm), Fixed(r.fusedSigma_mm)},
                 r.distortion == "overall" ? "total" : nullptr);
   }
   std::string html =
       "<h3>Tip position error of every estimate, RMS (mm)</h3>\n" +
       Table(HeaderRow({"distortion", "samples", "raw EM", "redundancy", "bending model", "fused",
-                       "fused<br>samples", "raw EM<br>there", "tip<br>shown"}),
+                       "fused<br>samples", "raw EM<br>there", "tip<br>shown", "fused σ<br>stated"}),
             rows) +
       Caption(
           "Each EM sample's tip against the truth: raw, corrected by redundancy (eq. 3–4), "
           "the reachable pose nearest the raw one from the shaft's optical pose, and the "
           "fused tip where it is given (some estimate fits the model and its σ is within the "
           "limit), with the raw tip on those same samples, and the tip a user is shown (the "
-          "fused one where CORRECTED, else the raw one)." +
+          "fused one where CORRECTED, else the raw one). The last column is no error: the RMS "
+          "of the 1-σ the fused tip states for itself (TipFusedSigma_mm), beside the RMS it "
+          "achieves." +
           (std::isfinite(e.jitterFused_mm)
                ? " Frame-to-frame jitter while held: raw " + Fixed(e.jitterRaw_mm) + " mm, fused " +
                      Fixed(e.jitterFused_mm) + " mm (" + Integer(e.jitterPairs) +

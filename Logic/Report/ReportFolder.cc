@@ -129,8 +129,10 @@ nlohmann::json EstimatorsJson(const RunEvaluation& evaluation) {
 std::string EstimatorSummary(const RunEvaluation& evaluation) {
   std::ostringstream md;
   md << "\nEvery estimate of the tip, RMS in mm against the truth (raw EM, redundancy-corrected, "
-        "the bending model's nearest reachable pose, fused):\n\n"
-     << "| distortion | samples | raw | redundancy | model | fused |\n|---|---|---|---|---|---|\n";
+        "the bending model's nearest reachable pose, fused, the tip shown, the raw tip where a "
+        "fused one is given), and the RMS of the fused tip's stated σ:\n\n"
+     << "| distortion | samples | raw | redundancy | model | fused | shown | raw where fused | "
+        "fused σ |\n|---|---|---|---|---|---|---|---|---|\n";
   std::vector<EstimatorTable::Row> rows = evaluation.estimators.rows();
   rows.push_back(evaluation.estimators.Overall());
   for (const EstimatorTable::Row& row : rows) {

@@ -64,7 +64,7 @@ RunEvaluation EvaluateRun(const std::vector<ResultRow>& rows, const TruthTrack* 
       evaluation.estimators.Add(
           sample->distortion,
           {point.tipError_mm, ErrorOf(row.redundTip_mm, true_mm), ErrorOf(row.modelTip_mm, true_mm),
-           ErrorOf(row.fusedTip_mm, true_mm), point.shownError_mm});
+           ErrorOf(row.fusedTip_mm, true_mm), point.shownError_mm, status.tipFusedSigma_mm});
       if (std::isfinite(status.tipDistrust_mm))
         evaluation.scoredByTip.push_back({status.tipDistrust_mm, point.tipError_mm});
     }

@@ -136,7 +136,7 @@ EstimatorView ReadEstimators(const json& summary, const json& estimators) {
                            Number(*e, "TipRedundToTracker", at),
                            Number(*e, "TipModelToTracker", at), Number(*e, "TipFusedToTracker", at),
                            Number(*e, "FusedSamples", at), Number(*e, "TipToTrackerWhereFused", at),
-                           Number(*e, "TipShown", at)});
+                           Number(*e, "TipShown", at), Number(*e, "TipFusedSigma", at)});
     }
   }
   const json* jitter = Object(estimators, "JitterHeld_mm", "Estimators.JitterHeld_mm");

@@ -34,7 +34,7 @@ struct OverlayGroupView {
 struct EstimatorRowView {
   std::string distortion;
   double samples, raw_mm, redundancy_mm, model_mm, fused_mm;
-  double fusedSamples, rawWhereFused_mm, shown_mm;  // issue 21; NaN from an older summary
+  double fusedSamples, rawWhereFused_mm, shown_mm, fusedSigma_mm;  // issue 21; NaN if older
 };
 struct EstimatorView {
   std::vector<EstimatorRowView> rows;  // none, static, dynamic, any other, overall last

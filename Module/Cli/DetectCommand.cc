@@ -76,7 +76,8 @@ void DetectSummary::Add(const FrameDetection& detection) {
   estimators.Add(distortion,
                  {error(sample.tipToTracker), error(sample.tipRedundToTracker),
                   error(sample.tipModelToTracker), fused_mm,
-                  sample.state == TrustState::kCorrected ? fused_mm : error(sample.tipToTracker)});
+                  sample.state == TrustState::kCorrected ? fused_mm : error(sample.tipToTracker),
+                  sample.hasFused ? sample.tipFusedSigma_mm : fused_mm});
 }
 
 void PrintRow(const DetectionRow& row) {
@@ -109,15 +110,16 @@ void DetectSummary::Print(const DistrustSettings& settings) const {
   if (estimators.empty()) return;
   std::fprintf(stderr,
                "emtrust detect: tip position error in mm, RMS, of every estimate:\n"
-               "  %-10s %9s %10s %9s %9s\n",
-               "distortion", "raw", "redundancy", "model", "fused");
+               "  %-10s %9s %10s %9s %9s %9s\n",
+               "distortion", "raw", "redundancy", "model", "fused", "fused σ");
   std::vector<EstimatorTable::Row> rows = estimators.rows();
   rows.push_back(estimators.Overall());
   for (const EstimatorTable::Row& row : rows) {
-    std::fprintf(
-        stderr, "  %-10s %9.2f %10.2f %9.2f %9.2f\n", row.distortion.c_str(),
-        row.errors[EstimatorTable::kRaw].rms(), row.errors[EstimatorTable::kRedundancy].rms(),
-        row.errors[EstimatorTable::kModel].rms(), row.errors[EstimatorTable::kFused].rms());
+    std::fprintf(stderr, "  %-10s %9.2f %10.2f %9.2f %9.2f %9.2f\n", row.distortion.c_str(),
+                 row.errors[EstimatorTable::kRaw].rms(),
+                 row.errors[EstimatorTable::kRedundancy].rms(),
+                 row.errors[EstimatorTable::kModel].rms(), row.errors[EstimatorTable::kFused].rms(),
+                 row.errors[EstimatorTable::kFusedSigma].rms());
   }
 }
 

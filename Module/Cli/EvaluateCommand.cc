@@ -268,7 +268,7 @@ nlohmann::json WriteEstimators(const EvaluationPool& pool, const std::filesystem
   for (const EvaluatedSample& s : pool.samples()) {
     if (s.hasModel()) {
       table.Add(s.distortion, {s.tipError_mm, s.tipRedundError_mm, s.tipModelError_mm,
-                               s.tipFusedError_mm, s.tipShownError_mm});
+                               s.tipFusedError_mm, s.tipShownError_mm, s.tipFusedSigma_mm});
     }
   }
   table.WriteCsv((folder / "estimators.csv").string());

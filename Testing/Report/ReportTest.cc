@@ -266,6 +266,21 @@ TEST(RunEvaluation, SamplesCorrectedByTheFusedTipAreFlaggedAndEveryEstimateIsJud
   EXPECT_NEAR(all.errors[EstimatorTable::kFused].rms(), 0.5, 1e-9);
   EXPECT_NEAR(all.errors[EstimatorTable::kModel].rms(), 1.0, 1e-9);
   EXPECT_NEAR(all.errors[EstimatorTable::kRedundancy].rms(), 2.0, 1e-9);
+  EXPECT_EQ(all.errors[EstimatorTable::kFusedSigma].count, 0) << "the statuses state no σ";
+}
+
+// The fused tip's stated σ is kept beside its error, over the samples that have a fused tip.
+TEST(EstimatorTable, KeepsTheFusedTipsStatedSigmaWhereItIsGiven) {
+  EstimatorTable table;
+  table.Add("static", {6.0, 2.0, 1.0, 0.5, 0.5, 0.3});
+  table.Add("static", {4.0, 2.0, 1.0, 1.5, 1.5, 0.4});
+  table.Add("static", {9.0, 8.0, 7.0, NAN, 9.0, NAN});  // no fused tip: no σ either
+  const EstimatorTable::Row all = table.Overall();
+  EXPECT_EQ(all.errors[EstimatorTable::kFusedSigma].count, 2);
+  EXPECT_NEAR(all.errors[EstimatorTable::kFusedSigma].rms(), std::sqrt((0.09 + 0.16) / 2), 1e-12);
+  EXPECT_NEAR(all.errors[EstimatorTable::kRawWhereFused].rms(), std::sqrt((36.0 + 16.0) / 2),
+              1e-12);
+  EXPECT_NEAR(table.ToJson()["overall"]["TipFusedSigma"].get<double>(), 0.3535533906, 1e-9);
 }
 
 // Where the tip's own distrust sets the state, the plot's line and threshold are its own, and
