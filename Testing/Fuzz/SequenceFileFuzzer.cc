@@ -1,7 +1,9 @@
 // libFuzzer target for the sequence file reader: the input bytes are a sequence file (MetaIO or
 // NRRD, told apart by content). Rejecting them with InputError is fine; anything else that
 // escapes, a crash or a sanitizer report is a bug. What the reader accepts must also write and
-// read back the same, which keeps reader and writer agreeing on what a valid file is.
+// read back the same, which keeps reader and writer agreeing on what a valid file is, and the
+// frame-by-frame reader must agree with the whole-file one: the same pixels of every frame for
+// what it accepts, an error somewhere for what it refuses.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +14,7 @@
 
 #include "Core/Geometry/InputError.h"
 #include "IO/Sequence/SequenceReader.h"
+#include "IO/Sequence/SequenceStream.h"
 #include "IO/Sequence/SequenceWriter.h"
 
 namespace {
@@ -51,6 +54,27 @@ bool SameFrames(const emtrust::Sequence& a, const emtrust::Sequence& b) {
 
 }  // namespace
 
+// Whether the frame-by-frame reader gives what the whole-file reader gives: every frame when it
+// accepted the input (`whole`), else an InputError at some frame or at the start.
+bool StreamAgrees(std::string_view bytes, const emtrust::DataFileLoader& loadDataFile,
+                  const emtrust::Sequence* whole) {
+  try {
+    emtrust::SequenceStream stream =
+        emtrust::SequenceStream::FromBytes(std::string(bytes), "fuzz input", loadDataFile);
+    if (whole != nullptr && stream.frameCount() != whole->frameCount()) return false;
+    const std::size_t frameBytes = stream.geometry().FrameBytes();
+    for (std::size_t k = 0; frameBytes > 0 && k < stream.frameCount(); ++k) {
+      const std::uint8_t* pixels = stream.FramePixels(k);
+      if (whole != nullptr && std::memcmp(pixels, whole->FramePixels(k), frameBytes) != 0) {
+        return false;
+      }
+    }
+  } catch (const emtrust::InputError&) {
+    return whole == nullptr;
+  }
+  return whole != nullptr;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   // A detached data file gets the input itself, so that those paths are fuzzed too.
@@ -59,8 +83,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     sequence = emtrust::ParseSequence(bytes, "fuzz input", loadDataFile);
   } catch (const emtrust::InputError&) {
+    if (!StreamAgrees(bytes, loadDataFile, nullptr)) std::abort();
     return 0;
   }
+  if (!StreamAgrees(bytes, loadDataFile, &sequence)) std::abort();
   const emtrust::SequenceFormat format = emtrust::DetectFormat(bytes);
   for (const bool compress : {false, true}) {
     const std::string written = emtrust::FormatSequence(sequence, format, {compress});

@@ -14,9 +14,11 @@ emtrust_add_library(emtrust_sequence
     PixelPayload.cc
     Sequence.cc
     SequenceAppender.cc
+    SequenceFile.cc
     SequenceFormat.cc
     SequenceHeader.cc
     SequenceReader.cc
+    SequenceStream.cc
     SequenceWriter.cc
   DEPENDS emtrust_tracking Eigen3::Eigen
   PRIVATE_DEPENDS ZLIB::ZLIB)

@@ -5,6 +5,7 @@ emtrust_add_test(emtrust_sequence_test
     PlusDataSequenceTest.cc
     SequenceAppenderTest.cc
     SequenceReaderTest.cc
+    SequenceStreamTest.cc
     SequenceTest.cc
     SequenceTestSupport.cc
     SequenceWriterTest.cc
