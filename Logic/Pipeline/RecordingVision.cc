@@ -139,7 +139,7 @@ std::optional<VisionCalibration> VisionCalibrationOf(const EMTrustCalibration& c
 RecordingVision::RecordingVision(const VisionCalibration& calibration, std::string videoSource)
     : calibration_(calibration), videoSource_(std::move(videoSource)) {}
 
-void RecordingVision::RequireVideo(const Sequence& video, const std::string& source) {
+void RecordingVision::RequireVideo(const SequenceStream& video, const std::string& source) {
   const ImageGeometry& geometry = video.geometry();
   if (!geometry.HasPixels()) {
     throw InputError(source, "DimSize",
@@ -156,7 +156,7 @@ void RecordingVision::RequireVideo(const Sequence& video, const std::string& sou
   }
 }
 
-void RecordingVision::Run(const Sequence& tracking, const Sequence& video,
+void RecordingVision::Run(const Sequence& tracking, SequenceStream& video,
                           const std::function<void(const RecordedVisionFrame&)>& onFrame,
                           const std::function<void(const std::string&)>& warn,
                           const std::function<void(std::size_t)>& progress) {

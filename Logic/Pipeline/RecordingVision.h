@@ -8,6 +8,7 @@
 
 #include "IO/Config/CalibrationFile.h"
 #include "IO/Sequence/Sequence.h"
+#include "IO/Sequence/SequenceStream.h"
 #include "Pipeline/TipSearch.h"
 #include "Vision/CameraModel.h"
 #include "Vision/ImageBuffer.h"
@@ -50,7 +51,7 @@ struct RecordedVisionFrame {
   const VisionCorrectionResult* correction = nullptr;
   // "corrected", the correction's Describe(status), or why it could not run.
   std::string reason;
-  const Rgb8View* image = nullptr;            // the frame's pixels, in the video's buffer
+  const Rgb8View* image = nullptr;            // the frame's pixels, in the stream's buffer
   const SequenceFrame* videoFrame = nullptr;  // its fields (truth, Distortion) for callers
 };
 
@@ -60,7 +61,9 @@ struct RecordedVisionFrame {
 // Per frame at its timestamp: LapBodyToTracker and TelescopeToTracker from the frame's own
 // transforms when it has them, else interpolated in the tracking recording; the raw tip
 // EmBodyToTracker · EmTrackerToEmBody · TipToEmTracker interpolated in the tracking recording
-// (PoseTrack: SLERP, never beyond maxPoseGap_s). Pixels are read in place in the video's buffer.
+// (PoseTrack: SLERP, never beyond maxPoseGap_s). The video is read frame by frame (SequenceStream),
+// its pixels used in place in the stream's buffer; a frame whose pixels cannot be read ends the
+// pass with the stream's InputError, after the frames before it.
 // A video whose frames are not of the calibrated camera's size is taken as that camera
 // resampled (CameraModel::Scaled, as the overlay takes it), said once through `warn`.
 class RecordingVision {
@@ -68,7 +71,7 @@ class RecordingVision {
   RecordingVision(const VisionCalibration& calibration, std::string videoSource);
 
   // Throws InputError naming `source` unless `video` holds 8-bit RGB frames.
-  static void RequireVideo(const Sequence& video, const std::string& source);
+  static void RequireVideo(const SequenceStream& video, const std::string& source);
 
   // Where to look for the tip of each tracking frame's EM sample (RecordingTipSearches): the
   // video frame nearest to it searches around its fused tip, carried to the frame's time. Without
@@ -77,7 +80,7 @@ class RecordingVision {
 
   // Calls `onFrame` for every video frame in order. Problems with a frame's own transforms go
   // to `warn`; the tracking recording's are RecordingDetector's to report.
-  void Run(const Sequence& tracking, const Sequence& video,
+  void Run(const Sequence& tracking, SequenceStream& video,
            const std::function<void(const RecordedVisionFrame&)>& onFrame,
            const std::function<void(const std::string&)>& warn,
            const std::function<void(std::size_t)>& progress = {});

@@ -35,7 +35,7 @@ TransformPath PathOf(const Sequence& recording, const std::string& source,
   }
 }
 
-void RequireGrayscale(const Sequence& recording, const std::string& source) {
+void RequireGrayscale(const SequenceStream& recording, const std::string& source) {
   const ImageGeometry& geometry = recording.geometry();
   if (!geometry.HasPixels() || geometry.components != 1 ||
       geometry.elementType != ElementType::kUInt8) {
@@ -46,7 +46,7 @@ void RequireGrayscale(const Sequence& recording, const std::string& source) {
 
 // The wall and check frames of `recording`, with the probe pose of frame k from `probePose`.
 template <class ProbePose>
-UltrasoundFrames Collect(const Sequence& recording, const ProbePose& probePose,
+UltrasoundFrames Collect(SequenceStream& recording, const ProbePose& probePose,
                          const std::optional<TransformPath>& target,
                          const ReflectorLineOptions& lineOptions) {
   UltrasoundFrames frames;
@@ -95,12 +95,12 @@ PoseTrack PoseTrackOf(const Sequence& recording, const TransformPath& path) {
 
 }  // namespace
 
-UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string& source,
+UltrasoundFrames UltrasoundFramesOf(SequenceStream& recording, const std::string& source,
                                     const std::string& probeTransform,
                                     const std::string& targetTransform,
                                     const ReflectorLineOptions& lineOptions) {
   RequireGrayscale(recording, source);
-  const TransformPath probe = PathOf(recording, source, probeTransform);
+  const TransformPath probe = PathOf(recording.withoutPixels(), source, probeTransform);
   std::optional<TransformPath> target;
   try {
     target = FindTransformPath(targetTransform, recording.TransformNames());
@@ -115,7 +115,7 @@ UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string
   return frames;
 }
 
-UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string& source,
+UltrasoundFrames UltrasoundFramesOf(SequenceStream& recording, const std::string& source,
                                     const SeparatePoses& poses, const std::string& probeTransform,
                                     const ReflectorLineOptions& lineOptions) {
   RequireGrayscale(recording, source);
@@ -134,7 +134,7 @@ UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string
   return frames;
 }
 
-SegmentedTargets SegmentTargets(const Sequence& recording, const UltrasoundFrames& frames,
+SegmentedTargets SegmentTargets(SequenceStream& recording, const UltrasoundFrames& frames,
                                 const ScaledImagePose& image, const TargetSegmentation& options) {
   SegmentedTargets segmented;
   const int width = static_cast<int>(frames.imageSize_px.x());

@@ -7,6 +7,7 @@
 #include "Core/Calibration/SingleWallObservation.h"
 #include "Core/Calibration/UltrasoundAccuracy.h"
 #include "IO/Sequence/Sequence.h"
+#include "IO/Sequence/SequenceStream.h"
 #include "Vision/PointTarget.h"
 #include "Vision/ReflectorLine.h"
 
@@ -37,8 +38,8 @@ struct UltrasoundFrames {
 // composed, as FindTransformPath finds it; e.g. TipToEmTracker, ProbeToReference). The wall
 // line's observation points are the fitted line at its leftmost and rightmost inliers. Throws
 // InputError naming `source` for frames that are not 8-bit grayscale or a probe transform the
-// recording cannot give.
-UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string& source,
+// recording cannot give; its B-scans are read frame by frame, in order.
+UltrasoundFrames UltrasoundFramesOf(SequenceStream& recording, const std::string& source,
                                     const std::string& probeTransform,
                                     const std::string& targetTransform,
                                     const ReflectorLineOptions& lineOptions = {});
@@ -54,7 +55,7 @@ struct SeparatePoses {
   double poseTimeOffset_s = 0.0;
   double maxGap_s = 0.1;
 };
-UltrasoundFrames UltrasoundFramesOf(const Sequence& recording, const std::string& source,
+UltrasoundFrames UltrasoundFramesOf(SequenceStream& recording, const std::string& source,
                                     const SeparatePoses& poses, const std::string& probeTransform,
                                     const ReflectorLineOptions& lineOptions = {});
 
@@ -73,7 +74,7 @@ struct SegmentedTargets {
 // Segments the check frames' targets in the B-scans: each is sought near where `image` (the
 // calibration under test) puts the target's true position, so a wrong calibration shows as
 // large errors, not as a search elsewhere.
-SegmentedTargets SegmentTargets(const Sequence& recording, const UltrasoundFrames& frames,
+SegmentedTargets SegmentTargets(SequenceStream& recording, const UltrasoundFrames& frames,
                                 const ScaledImagePose& image,
                                 const TargetSegmentation& options = {});
 

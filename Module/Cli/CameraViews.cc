@@ -88,13 +88,13 @@ void VisitFolder(const std::string& folderPath, const CameraViewVisitor& visit) 
 }
 
 void VisitRecording(const std::string& path, int everyNth, const CameraViewVisitor& visit) {
-  const Sequence recording = ReadRecording(path, "calibrate");
+  SequenceStream recording = OpenRecording(path, "calibrate");
   const ImageGeometry& geometry = recording.geometry();
   if (!geometry.HasPixels() || geometry.elementType != ElementType::kUInt8 ||
       (geometry.components != 1 && geometry.components != 3)) {
     throw InputError(path, "image", "8-bit grey or RGB frames", "no such frames");
   }
-  RequireTransforms(recording, path, {"LapBodyToTracker"});
+  RequireTransforms(recording.withoutPixels(), path, {"LapBodyToTracker"});
   const int rows = int(geometry.height), columns = int(geometry.width);
   const int type = geometry.components == 3 ? CV_8UC3 : CV_8UC1;
   for (std::size_t i = 0; i < recording.frameCount(); i += std::size_t(everyNth)) {
@@ -115,7 +115,7 @@ void VisitRecording(const std::string& path, int everyNth, const CameraViewVisit
     if (type == CV_8UC3) {
       cv::cvtColor(pixels, view.grey, cv::COLOR_RGB2GRAY);
     } else {
-      view.grey = pixels;
+      view.grey = pixels.clone();  // the stream's buffer holds the next frame next
     }
     visit(view);
   }

@@ -214,6 +214,8 @@ void RunDetect(const DetectArguments& arguments) {
   vision.Print();
   Warn("detect", "wrote " + arguments.output);
   if (arguments.json) std::printf("%s\n", summary.Json(settings, vision).c_str());
+  // The output is written: a video cut short still fails the command, naming the frame.
+  if (!vision.videoError().empty()) throw InputError(vision.videoError());
 }
 
 }  // namespace

@@ -61,44 +61,51 @@ DetectVision::DetectVision(const std::string& videoPath, const EMTrustCalibratio
                        missing + "; TipVisionToTracker and VisionReason left empty");
     return;
   }
-  const Sequence video = ReadRecording(videoPath, "detect");
+  SequenceStream video = OpenRecording(videoPath, "detect");
   RecordingVision::RequireVideo(video, videoPath);
   ran_ = true;
   Progress progress("emtrust detect: " + videoPath, video.frameCount(), 300);
   int warnings = 0;
   RecordingVision pass(*vision, videoPath);
   pass.SetTipSearches(std::move(searches));
-  pass.Run(
-      recording, video,
-      [&](const RecordedVisionFrame& frame) {
-        ++frames_;
-        if (!frame.emFrameIndex) {
-          ++unmatched_;
-          return;
-        }
-        std::optional<Entry>& entry = cells_[*frame.emFrameIndex];
-        if (entry && entry->cell.gap_s <= frame.emGap_s) return;  // a nearer frame has it
-        entry.emplace();
-        entry->cell.corrected = frame.correction != nullptr && frame.correction->corrected();
-        if (entry->cell.corrected) {
-          entry->cell.tipVisionToTracker = frame.correction->tipVisionToTracker;
-        }
-        entry->cell.reason = frame.reason;
-        entry->cell.gap_s = frame.emGap_s;
-        const SequenceFrame& tracking = recording.frame(*frame.emFrameIndex);
-        entry->distortion = DistortionOf(*frame.videoFrame, tracking);
-        const SequenceTransform* truth = TruthOf(*frame.videoFrame);
-        if (truth == nullptr) truth = TruthOf(tracking);
-        if (truth != nullptr && entry->cell.corrected) {
-          const Eigen::Vector3d true_mm = truth->matrix.topRightCorner<3, 1>();
-          entry->vision_mm = (entry->cell.tipVisionToTracker.translation() - true_mm).norm();
-          entry->raw_mm = (frame.tipToTracker.translation() - true_mm).norm();
-        }
-      },
-      [&](const std::string& message) {
-        if (++warnings <= kWarningsShown) Warn("detect", message);
-      },
-      [&](std::size_t done) { progress.Update(done); });
+  try {
+    pass.Run(
+        recording, video,
+        [&](const RecordedVisionFrame& frame) {
+          ++frames_;
+          if (!frame.emFrameIndex) {
+            ++unmatched_;
+            return;
+          }
+          std::optional<Entry>& entry = cells_[*frame.emFrameIndex];
+          if (entry && entry->cell.gap_s <= frame.emGap_s) return;  // a nearer frame has it
+          entry.emplace();
+          entry->cell.corrected = frame.correction != nullptr && frame.correction->corrected();
+          if (entry->cell.corrected) {
+            entry->cell.tipVisionToTracker = frame.correction->tipVisionToTracker;
+          }
+          entry->cell.reason = frame.reason;
+          entry->cell.gap_s = frame.emGap_s;
+          const SequenceFrame& tracking = recording.frame(*frame.emFrameIndex);
+          entry->distortion = DistortionOf(*frame.videoFrame, tracking);
+          const SequenceTransform* truth = TruthOf(*frame.videoFrame);
+          if (truth == nullptr) truth = TruthOf(tracking);
+          if (truth != nullptr && entry->cell.corrected) {
+            const Eigen::Vector3d true_mm = truth->matrix.topRightCorner<3, 1>();
+            entry->vision_mm = (entry->cell.tipVisionToTracker.translation() - true_mm).norm();
+            entry->raw_mm = (frame.tipToTracker.translation() - true_mm).norm();
+          }
+        },
+        [&](const std::string& message) {
+          if (++warnings <= kWarningsShown) Warn("detect", message);
+        },
+        [&](std::size_t done) { progress.Update(done); });
+  } catch (const InputError& error) {
+    // A video cut short or damaged part way: what came before it is kept, and said.
+    videoError_ = error.what();
+    Warn("detect", videoPath + ": the vision-based correction stopped after " +
+                       std::to_string(frames_) + " frames, which are in the output");
+  }
   if (warnings > kWarningsShown) {
     Warn("detect", std::to_string(warnings) + " warnings about " + videoPath + " in all");
   }

@@ -36,12 +36,17 @@ class DetectVision {
 
   // Runs the correction on `videoPath` (empty: none), around each EM sample's tip as `searches`
   // says (RecordingTipSearches; empty: the raw tips). A calibration without what it needs is
-  // warned about once, and the cells stay empty.
+  // warned about once, and the cells stay empty. A video whose pixels cannot be read part way
+  // keeps the cells of the frames before, and videoError() says why.
   DetectVision(const std::string& videoPath, const EMTrustCalibration& calibration,
                const Sequence& recording, std::vector<TipSearch> searches = {});
 
   // The cell of the recording's frame `frameIndex`, or null when no video frame is its.
   const VisionCell* CellOf(std::size_t frameIndex) const;
+
+  // The video's InputError, naming the frame, when it could not be read to its end; empty
+  // otherwise.
+  const std::string& videoError() const { return videoError_; }
 
   void Print() const;
   // Adds "Vision": {...} when a video was processed.
@@ -61,6 +66,7 @@ class DetectVision {
   void Tally();
 
   bool ran_ = false;
+  std::string videoError_;
   std::vector<std::optional<Entry>> cells_;  // by the recording's frame index
   long frames_ = 0, written_ = 0, corrected_ = 0, unmatched_ = 0;
   std::vector<Figures> figures_;  // in order of first appearance

@@ -4,7 +4,6 @@
 #include <cstdio>
 
 #include "Core/Geometry/InputError.h"
-#include "IO/Sequence/SequenceReader.h"
 #include "Pipeline/RecordedPose.h"
 #include "Pipeline/RecordingDetector.h"
 
@@ -15,7 +14,12 @@ void Warn(const char* verb, const std::string& message) {
 }
 
 Sequence ReadRecording(const std::string& path, const char* verb) {
-  Sequence recording = ReadSequence(path);
+  Sequence recording = OpenRecording(path, verb).TakeWithoutPixels();
+  return recording;
+}
+
+SequenceStream OpenRecording(const std::string& path, const char* verb) {
+  SequenceStream recording(path);
   Warn(verb, path + ": " + std::to_string(recording.frameCount()) + " frames");
   return recording;
 }

@@ -5,11 +5,17 @@
 
 #include "Core/Calibration/HandEyeStation.h"
 #include "IO/Sequence/Sequence.h"
+#include "IO/Sequence/SequenceStream.h"
 
 namespace emtrust::cli {
 
-// Reads a PLUS sequence file, saying on standard error how much was read.
+// Reads the frames of a PLUS sequence file, their poses and fields, without the pixels it may
+// hold, saying on standard error how many there are.
 Sequence ReadRecording(const std::string& path, const char* verb);
+
+// Opens a PLUS sequence file whose pixels are read frame by frame (SequenceStream), saying on
+// standard error how many frames it has.
+SequenceStream OpenRecording(const std::string& path, const char* verb);
 
 // The hand-eye stations of a recording: every frame whose `body` (ShaftBodyToTracker),
 // EmBodyToTracker and `sensor` (ShaftToEmTracker) are all present, valid and rigid. Frames that

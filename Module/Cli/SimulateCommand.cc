@@ -1,6 +1,6 @@
 // emtrust simulate --scenario NAME [--seed N] [--duration S] [--config FILE]
 //                  --output REC.igs.mha [--truth-calibration TRUE.xml]
-//                  [--no-images] [--video-size WxH]
+//                  [--no-images] [--no-bscans] [--video-size WxH]
 //                  [--tip-shape arc|hinge|two-sections] [--tip-slack DEG]
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -29,6 +29,7 @@ struct SimulateArguments {
   std::string truthCalibration;
   double falseAlarmRate = 0.01;
   bool noImages = false;
+  bool noBScans = false;
   std::string videoSize;
   std::string tipShape;
   std::optional<double> tipSlack_deg;
@@ -71,7 +72,7 @@ void WriteImages(const SimulateArguments& arguments, const world::World& simulat
                                       });
     std::fprintf(stderr, "emtrust simulate: %zu %s frames in %s\n", frames, suffix, path.c_str());
   };
-  if (images.ultrasound) write("Ultrasound", WriteUltrasoundRecording);
+  if (images.ultrasound && !arguments.noBScans) write("Ultrasound", WriteUltrasoundRecording);
   if (images.laparoscope) write("Laparoscope", WriteLaparoscopeRecording);
 }
 
@@ -139,6 +140,8 @@ void AddSimulateCommand(CLI::App& app) {
       ->check(CLI::Range(1e-6, 0.5));
   simulate->add_flag("--no-images", arguments->noImages,
                      "Write the tracking recording only, no B-scans or video");
+  simulate->add_flag("--no-bscans", arguments->noBScans,
+                     "Write the laparoscope video but not the B-scans (REC_Ultrasound.igs.mha)");
   simulate->add_option("--video-size", arguments->videoSize,
                        "Laparoscope frame size WIDTHxHEIGHT (default: the config's camera, "
                        "720x576); the same lens, resampled");

@@ -43,7 +43,7 @@ MotionSignal TransformSignal(const Sequence& recording, const std::string& path,
 
 // The depth of the first strong reflector (the water-tank bottom) in each B-scan, in pixels;
 // frames without pixels or where no line is found are counted in `skipped`.
-MotionSignal VideoSignal(const Sequence& recording, const std::string& path, int* skipped) {
+MotionSignal VideoSignal(SequenceStream& recording, const std::string& path, int* skipped) {
   const ImageGeometry& geometry = recording.geometry();
   if (!geometry.HasPixels() || geometry.components != 1 ||
       geometry.elementType != ElementType::kUInt8) {
@@ -70,8 +70,11 @@ MotionSignal VideoSignal(const Sequence& recording, const std::string& path, int
 }
 
 MotionSignal FixedSignal(const TemporalArguments& arguments, int* skipped) {
+  if (arguments.fixedVideo) {
+    SequenceStream video = OpenRecording(arguments.fixed, "calibrate");
+    return VideoSignal(video, arguments.fixed, skipped);
+  }
   const Sequence recording = ReadRecording(arguments.fixed, "calibrate");
-  if (arguments.fixedVideo) return VideoSignal(recording, arguments.fixed, skipped);
   return TransformSignal(recording, arguments.fixed, arguments.fixedTransform, skipped);
 }
 

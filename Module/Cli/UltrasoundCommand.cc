@@ -60,7 +60,7 @@ void Report(const SingleWallResult& result, const UltrasoundFrames& frames) {
                result.cornerUncertainty_mm);
 }
 
-void AddCheck(const Sequence& recording, const UltrasoundFrames& frames,
+void AddCheck(SequenceStream& recording, const UltrasoundFrames& frames,
               const UltrasoundArguments& arguments, const SingleWallResult& result,
               JsonObject* json) {
   const SegmentedTargets segmented =
@@ -91,7 +91,7 @@ void AddCheck(const Sequence& recording, const UltrasoundFrames& frames,
       .Number("CheckMax_mm", accuracy.max_mm);
 }
 
-UltrasoundFrames FramesOf(const Sequence& recording, const UltrasoundArguments& arguments) {
+UltrasoundFrames FramesOf(SequenceStream& recording, const UltrasoundArguments& arguments) {
   if (arguments.poses.empty()) {
     return UltrasoundFramesOf(recording, arguments.recording, arguments.probeTransform,
                               arguments.targetTransform);
@@ -103,7 +103,7 @@ UltrasoundFrames FramesOf(const Sequence& recording, const UltrasoundArguments& 
 }
 
 void RunUltrasound(const UltrasoundArguments& arguments) {
-  const Sequence recording = ReadRecording(arguments.recording, "calibrate");
+  SequenceStream recording = OpenRecording(arguments.recording, "calibrate");
   const UltrasoundFrames frames = FramesOf(recording, arguments);
   if (!frames.probeDerivation.empty())
     Warn(kVerb, arguments.recording + ": " + frames.probeDerivation);

@@ -18,6 +18,7 @@
 #include "CommandRun.h"
 #include "IO/Config/CalibrationFile.h"
 #include "IO/Sequence/SequenceReader.h"
+#include "IO/Sequence/SequenceStream.h"
 #include "Pipeline/RecordingVision.h"
 
 namespace emtrust {
@@ -206,7 +207,7 @@ TEST_F(DetectVisionCli, CorrectedRowsAreRigidAndNearTheTruthInWhatTheImageSees) 
 
 TEST_F(DetectVisionCli, TheLogicGivesTheNumbersOfTheCommand) {
   const Sequence recording = ReadSequence(File("rec.igs.mha"));
-  const Sequence video = ReadSequence(File("rec_Laparoscope.igs.mha"));
+  SequenceStream video(File("rec_Laparoscope.igs.mha"));
   std::string missing;
   const std::optional<VisionCalibration> calibration =
       VisionCalibrationOf(ReadCalibration(PlusConfiguration::Load(File("truth.xml"))), &missing);
@@ -224,7 +225,7 @@ TEST_F(DetectVisionCli, TheLogicGivesTheNumbersOfTheCommand) {
           recording, video,
           [&](const RecordedVisionFrame& frame) {
             EXPECT_EQ(frame.image->pixels, video.FramePixels(frame.videoFrameIndex))
-                << "read in place";
+                << "read in place, in the stream's buffer";
             if (!frame.emFrameIndex) return;
             const bool corrected = frame.correction != nullptr && frame.correction->corrected();
             if (corrected) {

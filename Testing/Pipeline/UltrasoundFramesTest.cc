@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "Core/Geometry/InputError.h"
+#include "IO/Sequence/SequenceWriter.h"
 #include "Pipeline/UltrasoundFrames.h"
 #include "SyntheticBScan.h"
 
@@ -9,7 +10,12 @@ namespace {
 
 constexpr int kWidth = 320, kHeight = 240;
 
-Sequence BScans(const std::vector<double>& times_s) {
+// As a file of them would be read: frame by frame.
+SequenceStream Streamed(const Sequence& sequence, const char* name) {
+  return SequenceStream::FromBytes(FormatSequence(sequence, SequenceFormat::kMetaImage), name);
+}
+
+SequenceStream BScans(const std::vector<double>& times_s) {
   ImageGeometry geometry;
   geometry.width = kWidth;
   geometry.height = kHeight;
@@ -25,7 +31,7 @@ Sequence BScans(const std::vector<double>& times_s) {
     frame.imageStatus = ImageStatus::kOk;
     scans.AddFrame(std::move(frame), pixels.data());
   }
-  return scans;
+  return Streamed(scans, "scans");
 }
 
 // Tracker poses at 0 and 1 s, 10 mm and 0.2 rad apart, and an invalid one at 2 s.
@@ -46,7 +52,7 @@ Sequence TrackerBuffer() {
 
 TEST(UltrasoundFrames, InterpolatesPosesFromASeparateTrackerBuffer) {
   const Sequence tracker = TrackerBuffer();
-  const Sequence scans = BScans({0.15, 0.5, 1.5, 2.0});
+  SequenceStream scans = BScans({0.15, 0.5, 1.5, 2.0});
   // 0.15 s + 0.1 s offset = 0.25 s; 1.6 and 2.1 s lie nearest the invalid pose at 2 s.
   const UltrasoundFrames frames =
       UltrasoundFramesOf(scans, "scans", {&tracker, "tracker", 0.1, 2.0}, "ProbeToTracker");
@@ -63,7 +69,7 @@ TEST(UltrasoundFrames, InterpolatesPosesFromASeparateTrackerBuffer) {
 
 TEST(UltrasoundFrames, PoseGapsWiderThanTheLimitAreNotBridged) {
   const Sequence tracker = TrackerBuffer();
-  const Sequence scans = BScans({0.5});  // 0.5 s from either pose, which are 1 s apart
+  SequenceStream scans = BScans({0.5});  // 0.5 s from either pose, which are 1 s apart
   const UltrasoundFrames frames =
       UltrasoundFramesOf(scans, "scans", {&tracker, "tracker", 0.0, 0.4}, "ProbeToTracker");
   EXPECT_TRUE(frames.wall.empty());
@@ -72,9 +78,10 @@ TEST(UltrasoundFrames, PoseGapsWiderThanTheLimitAreNotBridged) {
 
 TEST(UltrasoundFrames, RefusesTrackerOnlyRecordingsAndUnknownTransforms) {
   const Sequence tracker = TrackerBuffer();
-  EXPECT_THROW(UltrasoundFramesOf(tracker, "tracker", "ProbeToTracker", "TargetToTracker"),
+  SequenceStream trackerOnly = Streamed(tracker, "tracker");
+  EXPECT_THROW(UltrasoundFramesOf(trackerOnly, "tracker", "ProbeToTracker", "TargetToTracker"),
                InputError);
-  const Sequence scans = BScans({0.5});
+  SequenceStream scans = BScans({0.5});
   EXPECT_THROW(
       UltrasoundFramesOf(scans, "scans", {&tracker, "tracker", 0.0, 2.0}, "NeedleToTracker"),
       InputError);

@@ -19,6 +19,8 @@
 #include "IGTL/Devices/Streamer.h"
 #include "IGTL/MessageCodec.h"
 #include "IO/Sequence/SequenceReader.h"
+#include "IO/Sequence/SequenceStream.h"
+#include "IO/Sequence/SequenceWriter.h"
 #include "Support/PlusData.h"
 
 namespace emtrust {
@@ -44,8 +46,10 @@ class SteppedClock : public StreamClock {
 };
 
 ReplaySource SmallSource(int frames, bool repeat) {
-  return ReplaySource(std::make_shared<const Sequence>(testing::SmallRecording(frames)), repeat,
-                      "small.igs.mha");
+  return ReplaySource(SequenceStream::FromBytes(FormatSequence(testing::SmallRecording(frames),
+                                                               SequenceFormat::kMetaImage),
+                                                "small.igs.mha"),
+                      repeat, "small.igs.mha");
 }
 
 PlusServerConfig SmallConfig(bool sendValidOnly = true) {
@@ -211,7 +215,8 @@ TEST(DevicesReplay, PlusNwirePhantomServesWhatPlusServerServes) {
   const PlusServerConfig config = LoadPlusServerConfig(configPath);
   const auto recording =
       std::make_shared<const Sequence>(ReadSequence(config.savedDataSource->sequenceFile));
-  ReplaySource source(recording, false, config.savedDataSource->sequenceFile);
+  ReplaySource source(SequenceStream(config.savedDataSource->sequenceFile), false,
+                      config.savedDataSource->sequenceFile);
   const ServePlan plan = ServePlan::FromConfig(config, source, configPath);
   const std::vector<Message> messages = plan.Messages(*source.Next(), 1.7e9);
   ASSERT_EQ(Names(messages), (std::vector<std::string>{"ProbeToTracker", "ReferenceToTracker",
@@ -267,7 +272,8 @@ TEST(DevicesReplay, PlusNwirePhantomImagesCarryPlusServersFloatSpacingFrameByFra
   const PlusServerConfig config = LoadPlusServerConfig(configPath);
   const auto recording =
       std::make_shared<const Sequence>(ReadSequence(config.savedDataSource->sequenceFile));
-  ReplaySource source(recording, false, config.savedDataSource->sequenceFile);
+  ReplaySource source(SequenceStream(config.savedDataSource->sequenceFile), false,
+                      config.savedDataSource->sequenceFile);
   const ServePlan plan = ServePlan::FromConfig(config, source, configPath);
   Eigen::Matrix4d imageToProbe;
   imageToProbe << 0, 0.08, 0, 11, -0.08, 0, 0, 50, 0, 0, 0.08, 0, 0, 0, 0, 1;
