@@ -1,5 +1,6 @@
 #include "Report/OverlayEvaluation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -58,6 +59,22 @@ void OverlayEvaluation::Add(const OverlayFrameInput& input) {
   if (input.tipModelToTracker == nullptr) errors_.error_mm[kModel] = kNone;
   if (input.tipFusedToTracker == nullptr) errors_.error_mm[kFused] = kNone;
   table_.Add(input.distorted ? 1 : 0, errors_);
+  Accepted& accepted = accepted_.emplace_back();
+  accepted.group = input.distorted ? 1 : 0;
+  std::copy(errors_.error_mm.begin(), errors_.error_mm.end(), accepted.error_mm.begin());
+}
+
+void OverlayEvaluation::Append(const OverlayEvaluation& later) {
+  for (const Accepted& frame : later.accepted_) {
+    for (int estimator = 0; estimator < kEstimators; ++estimator) {
+      table_.Add(frame.group, estimator, frame.error_mm[estimator]);
+    }
+    accepted_.push_back(frame);
+  }
+  segmented_ += later.segmented_;
+  projected_ += later.projected_;
+  rejected_ += later.rejected_;
+  for (std::size_t i = 0; i < markerStatus_.size(); ++i) markerStatus_[i] += later.markerStatus_[i];
 }
 
 }  // namespace emtrust

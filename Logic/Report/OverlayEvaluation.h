@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "Core/Geometry/RigidTransform.h"
 #include "Report/OverlayErrors.h"
@@ -39,6 +40,10 @@ class OverlayEvaluation {
                     double markerDiameter_mm = kMarkerDiameter_mm);
 
   void Add(const OverlayFrameInput& input);
+  // Adds the frames of `later`, an evaluation of other frames made apart (`emtrust evaluate
+  // --jobs`) with the same camera, after this one's: the table is that of one evaluation of all
+  // frames in this order, to the last bit (the accepted frames' errors are replayed).
+  void Append(const OverlayEvaluation& later);
 
   const OverlayErrorTable& table() const { return table_; }
   long segmented() const { return segmented_; }
@@ -59,6 +64,12 @@ class OverlayEvaluation {
   long projected_ = 0;
   long rejected_ = 0;
   std::array<long, 4> markerStatus_{};
+  // The accepted frames, in order, for Append: their group and each estimator's error.
+  struct Accepted {
+    int group = 0;
+    std::array<double, 6> error_mm{};
+  };
+  std::vector<Accepted> accepted_;
 };
 
 }  // namespace emtrust

@@ -130,12 +130,33 @@ void EvaluationPool::Add(const FrameDetection& detection) {
   const Previous current{truth_mm, sample.tipToTracker.translation() - truth_mm,
                          sample.tipFusedToTracker.translation() - truth_mm, sample.hasFused};
   if (previous_ && (truth_mm - previous_->truth_mm).norm() < kHeldMotion_mm) {
-    jitter_.raw.Add((current.raw_mm - previous_->raw_mm).norm());
+    jitterRaw_mm_.push_back((current.raw_mm - previous_->raw_mm).norm());
     if (current.hasModel && previous_->hasModel) {
-      jitter_.fused.Add((current.fused_mm - previous_->fused_mm).norm());
+      jitterFused_mm_.push_back((current.fused_mm - previous_->fused_mm).norm());
     }
   }
   previous_ = current;
+}
+
+void EvaluationPool::Append(EvaluationPool&& later) {
+  samples_.insert(samples_.end(), later.samples_.begin(), later.samples_.end());
+  unknown_ += later.unknown_;
+  withoutTruth_ += later.withoutTruth_;
+  fromTipBody_ += later.fromTipBody_;
+  fromSimulator_ += later.fromSimulator_;
+  withModel_ += later.withModel_;
+  jitterRaw_mm_.insert(jitterRaw_mm_.end(), later.jitterRaw_mm_.begin(), later.jitterRaw_mm_.end());
+  jitterFused_mm_.insert(jitterFused_mm_.end(), later.jitterFused_mm_.begin(),
+                         later.jitterFused_mm_.end());
+  previous_.reset();  // a recording's last sample and the next one's first are no pair
+  later = EvaluationPool(later.truth_, later.tipToTipBody_);
+}
+
+JitterStatistics EvaluationPool::jitter() const {
+  JitterStatistics jitter;
+  for (const double change_mm : jitterRaw_mm_) jitter.raw.Add(change_mm);
+  for (const double change_mm : jitterFused_mm_) jitter.fused.Add(change_mm);
+  return jitter;
 }
 
 DetectionTable TipDetectionAt(const std::vector<EvaluatedSample>& samples, double threshold_mm,

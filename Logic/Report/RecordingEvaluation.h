@@ -102,13 +102,17 @@ class EvaluationPool {
   // the tracker's at the frame's timestamp, another instant than its EM sample's once the
   // devices' latencies differ; taken as they are, they put the truth of a moving tip off.)
   void StartRecording(const Sequence& recording, const DistrustSettings& distrust);
+  // Pools the samples of `later`, recordings evaluated apart (`emtrust evaluate --jobs`), after
+  // this pool's: the result is the pool that would have had the same recordings one after the
+  // other, to the last bit (jitter is replayed in order, not summed in parts).
+  void Append(EvaluationPool&& later);
   const std::vector<EvaluatedSample>& samples() const { return samples_; }
   std::size_t unknown() const { return unknown_; }
   std::size_t withoutTruth() const { return withoutTruth_; }
   std::size_t fromTipBody() const { return fromTipBody_; }
   std::size_t fromSimulator() const { return fromSimulator_; }
   std::size_t withModel() const { return withModel_; }
-  const JitterStatistics& jitter() const { return jitter_; }
+  JitterStatistics jitter() const;
 
  private:
   // The true tip of the frame, or false when it has none that `truth_` allows.
@@ -129,7 +133,8 @@ class EvaluationPool {
     bool hasModel;
   };
   std::optional<Previous> previous_;
-  JitterStatistics jitter_;
+  // Each pair's change of the raw and the fused tip's error while held, in order.
+  std::vector<double> jitterRaw_mm_, jitterFused_mm_;
 };
 
 // Table 1 for the tip's distrust at its own threshold: flagged when TipDistrust_mm exceeds it

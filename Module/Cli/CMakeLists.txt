@@ -11,8 +11,10 @@ add_executable(emtrust
   DevicesRemote.cc
   EvaluateCommand.cc
   EvaluateOverlay.cc
+  EvaluateRecordings.cc
   JsonWriter.cc
   Progress.cc
+  ProgressBar.cc
   RecordingInput.cc
   ReportCommand.cc
   RunCommand.cc

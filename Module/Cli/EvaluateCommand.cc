@@ -11,14 +11,14 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "Commands.h"
 #include "Core/Geometry/InputError.h"
 #include "CsvWriter.h"
 #include "EvaluateOverlay.h"
+#include "EvaluateRecordings.h"
 #include "IO/Config/CalibrationFile.h"
-#include "Pipeline/TipSearch.h"
-#include "Progress.h"
 #include "RecordingInput.h"
 #include "Report/DetectionJson.h"
 #include "Report/EstimatorTable.h"
@@ -26,7 +26,6 @@
 #include "Report/RecordingEvaluation.h"
 #include "Report/RocJson.h"
 #include "Report/RocPlot.h"
-#include "Vision/VisionCorrection.h"
 
 namespace emtrust::cli {
 namespace {
@@ -41,82 +40,8 @@ struct EvaluateArguments {
   std::string groundTruth = "auto";
   bool noVideo = false;
   bool json = false;
+  std::size_t jobs = std::max(1u, std::thread::hardware_concurrency());
 };
-
-// Refuses a recording with no ground truth `truth` may use, naming what it holds.
-void RequireGroundTruth(const Sequence& recording, const std::string& path, GroundTruth truth,
-                        bool haveTipToTipBody) {
-  const bool tipBody = haveTipToTipBody && Holds(recording, names::kTipBodyToTracker);
-  const bool simulator = Holds(recording, names::kTipTrueToTracker);
-  if ((truth != GroundTruth::kSimulator && tipBody) ||
-      (truth != GroundTruth::kTipBody && simulator)) {
-    return;
-  }
-  std::string wanted = truth == GroundTruth::kSimulator
-                           ? "TipTrueToTracker (a simulated recording)"
-                           : "TipBodyToTracker with TipToTipBody in the calibration (emtrust "
-                             "calibrate tipbody)";
-  if (truth == GroundTruth::kAuto) wanted += ", or TipTrueToTracker (a simulated recording)";
-  std::string held;
-  for (const std::string& name : recording.TransformNames()) {
-    held += (held.empty() ? "" : ", ") + name;
-  }
-  if (!haveTipToTipBody && Holds(recording, names::kTipBodyToTracker)) {
-    held += "; the calibration has no TipToTipBody";
-  }
-  throw InputError(path, "ground truth", wanted, held.empty() ? "no transforms" : "only " + held);
-}
-
-// Every recording through the detector, into one pool, and its video into Table 3.
-EvaluationPool Evaluate(const EvaluateArguments& arguments, const DistrustSettings& settings,
-                        const std::optional<TipEstimatorSettings>& tipSettings, GroundTruth truth,
-                        const std::optional<Rigid3>& tipToTipBody, EvaluateOverlay* overlay) {
-  EvaluationPool pool(truth, tipToTipBody);
-  for (const std::string& path : arguments.recordings) {
-    const Sequence recording = ReadRecording(path, "evaluate");
-    RequireTransforms(recording, path, {names::kShaftToEmTracker, names::kTipToEmTracker});
-    RequireGroundTruth(recording, path, truth, tipToTipBody.has_value());
-    Progress progress("emtrust evaluate", recording.frameCount());
-    int warnings = 0;
-    RecordingDetector detector(settings, path);
-    // With a bending calibration the video is searched around each sample's fused tip, from a
-    // pass without it; the vision tips then join the fusion.
-    std::vector<TipSearch> searches;
-    std::vector<std::optional<Rigid3>> visionTips;
-    if (tipSettings && !arguments.noVideo) {
-      searches = RecordingTipSearches(recording, settings, *tipSettings,
-                                      VisionCorrectionOptions().roiMargin_mm, path);
-      visionTips = overlay->VisionTips(path, recording, searches);
-    }
-    if (tipSettings) {
-      detector.SetTipEstimator(*tipSettings, [&visionTips](std::size_t frame) -> const Rigid3* {
-        return frame < visionTips.size() && visionTips[frame] ? &*visionTips[frame] : nullptr;
-      });
-    }
-    pool.StartRecording(recording, settings);
-    EvaluateOverlay::FrameCorrections corrections(recording.frameCount());
-    detector.Run(
-        recording,
-        [&](const FrameDetection& detection) {
-          pool.Add(detection);
-          const SampleResult& sample = detection.sample;
-          const Rigid3 rawInverse = sample.tipToTracker.inverse();
-          if (sample.hasTip && sample.state != TrustState::kUnknown) {
-            corrections.redundancy[detection.frameIndex] = sample.tipRedundToTracker * rawInverse;
-          }
-          if (sample.hasModel)
-            corrections.model[detection.frameIndex] = sample.tipModelToTracker * rawInverse;
-          if (sample.hasFused)
-            corrections.fused[detection.frameIndex] = sample.tipFusedToTracker * rawInverse;
-        },
-        [&](const std::string& message) {
-          if (++warnings <= 5) Warn("evaluate", message);
-        },
-        [&](std::size_t done) { progress.Update(done); });
-    if (!arguments.noVideo) overlay->Add(path, recording, corrections, searches);
-  }
-  return pool;
-}
 
 void AddDetectionRows(CsvWriter& csv, const char* at, double threshold,
                       const DetectionTable& table) {
@@ -344,9 +269,16 @@ void RunEvaluate(const EvaluateArguments& arguments) {
       ReadCalibration(PlusConfiguration::Load(arguments.calibration));
   const DistrustSettings settings = MakeDistrustSettings(calibration, arguments.calibration);
   const std::optional<TipEstimatorSettings> tipSettings = MakeTipEstimatorSettings(calibration);
-  EvaluateOverlay overlay(calibration);
-  const EvaluationPool pool =
-      Evaluate(arguments, settings, tipSettings, truth, calibration.tipToTipBody, &overlay);
+  RecordingsToEvaluate recordings;
+  recordings.paths = arguments.recordings;
+  recordings.calibration = &calibration;
+  recordings.settings = settings;
+  recordings.tipSettings = tipSettings;
+  recordings.truth = truth;
+  recordings.video = !arguments.noVideo;
+  const PooledEvaluation pooled = EvaluateRecordings(recordings, arguments.jobs);
+  const EvaluationPool& pool = pooled.pool;
+  const EvaluateOverlay& overlay = pooled.overlay;
   if (pool.samples().empty()) {
     throw InputError(arguments.recordings.front(), "", "EM samples with a tip and ground truth",
                      "none (" + std::to_string(pool.unknown()) + " UNKNOWN)");
@@ -385,6 +317,8 @@ void RunEvaluate(const EvaluateArguments& arguments) {
                        " from the simulator), " + std::to_string(pool.unknown()) +
                        " UNKNOWN left out; wrote " + arguments.output + ", its front page " + page);
   if (arguments.json) std::printf("%s\n", summary.dump().c_str());
+  // Everything is written: a video cut short still fails the command, naming the frame.
+  if (!overlay.videoError().empty()) throw InputError(overlay.videoError());
 }
 
 }  // namespace
@@ -428,6 +362,11 @@ void AddEvaluateCommand(CLI::App& app) {
   evaluate->add_flag("--no-video", arguments->noVideo,
                      "Leave out Table 3 (the overlay errors in REC_Laparoscope.igs.mha)");
   evaluate->add_flag("--json", arguments->json, "Print the summary as JSON on standard output");
+  evaluate
+      ->add_option("--jobs", arguments->jobs,
+                   "Recordings evaluated at once, each on a thread of its own; the results are "
+                   "those of one after the other, bit for bit. Default: the number of cores")
+      ->check(CLI::PositiveNumber);
   evaluate->callback([arguments] { RunEvaluate(*arguments); });
 }
 

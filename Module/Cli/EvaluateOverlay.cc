@@ -5,10 +5,9 @@
 
 #include "Core/Geometry/InputError.h"
 #include "IO/Sequence/SequenceFormat.h"
+#include "IO/Sequence/SequenceStream.h"
 #include "Pipeline/RecordedPose.h"
 #include "Pipeline/RecordingDetector.h"
-#include "Progress.h"
-#include "RecordingInput.h"
 
 namespace emtrust::cli {
 namespace {
@@ -40,19 +39,24 @@ EvaluateOverlay::EvaluateOverlay(const EMTrustCalibration& calibration) {
   reason_ = "no recording has a laparoscope video beside it (REC_Laparoscope.igs.mha)";
 }
 
+bool EvaluateOverlay::HasVideo(const std::string& recordingPath) const {
+  return vision_ && std::filesystem::is_regular_file(CompanionPath(recordingPath, "Laparoscope"));
+}
+
 void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& recording,
                           const FrameCorrections& corrections,
-                          const std::vector<TipSearch>& searches) {
-  if (!vision_) return;
+                          const std::vector<TipSearch>& searches, const JobReport& report) {
+  if (!HasVideo(recordingPath)) return;
   const std::string videoPath = CompanionPath(recordingPath, "Laparoscope");
-  if (!std::filesystem::is_regular_file(videoPath)) return;
-  const Sequence video = ReadRecording(videoPath, "evaluate");
+  SequenceStream video(videoPath);
+  report.warn(videoPath + ": " + std::to_string(video.frameCount()) + " frames");
   RecordingVision::RequireVideo(video, videoPath);
   const int width_px = int(video.geometry().width);
   const int height_px = int(video.geometry().height);
   if (evaluation_ == nullptr) {
     width_px_ = width_px;
     height_px_ = height_px;
+    firstVideo_ = videoPath;
     const CameraModel& camera = vision_->camera;
     evaluation_ = std::make_unique<OverlayEvaluation>(
         camera.width_px() == width_px_ && camera.height_px() == height_px_
@@ -60,10 +64,9 @@ void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& reco
             : camera.Scaled(width_px_, height_px_),
         tipToTipBody_);
   } else if (width_px != width_px_ || height_px != height_px_) {
-    Warn("evaluate", videoPath + ": frames of " + std::to_string(width_px) + " x " +
-                         std::to_string(height_px) + ", not the first video's " +
-                         std::to_string(width_px_) + " x " + std::to_string(height_px_) +
-                         "; left out of Table 3");
+    report.warn(videoPath + ": frames of " + std::to_string(width_px) + " x " +
+                std::to_string(height_px) + ", not the first video's " + std::to_string(width_px_) +
+                " x " + std::to_string(height_px_) + "; left out of Table 3");
     return;
   }
   PoseTrack tipBodies(recording.frameCount() + 1);
@@ -75,44 +78,86 @@ void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& reco
         RecordedPose(frame, i, names::kTipBodyToTracker, recordingPath, &pose, &problem);
     if (status != TransformStatus::kMissing) tipBodies.Add(frame.timestamp_s, pose, status);
   }
-  Progress progress("emtrust evaluate: " + videoPath, video.frameCount(), 300);
+  report.expect(double(video.frameCount()));
   int warnings = 0;
+  std::size_t done = 0;
   RecordingVision pass(*vision_, videoPath);
   pass.SetTipSearches(searches);
-  pass.Run(
-      recording, video,
-      [&](const RecordedVisionFrame& frame) { AddFrame(frame, recording, corrections, tipBodies); },
-      [&](const std::string& message) {
-        if (++warnings <= 5) Warn("evaluate", message);
-      },
-      [&](std::size_t done) { progress.Update(done); });
+  try {
+    pass.Run(
+        recording, video,
+        [&](const RecordedVisionFrame& frame) {
+          AddFrame(frame, recording, corrections, tipBodies);
+        },
+        [&](const std::string& message) {
+          if (++warnings <= 5) report.warn(message);
+        },
+        [&](std::size_t now) {
+          report.advance(double(now - done));
+          done = now;
+        });
+  } catch (const InputError& error) {
+    if (videoError_.empty()) videoError_ = error.what();
+    report.warn(videoPath + ": Table 3 stopped after its first " + std::to_string(done) +
+                " frames, which it holds: " + error.what());
+  }
 }
 
 std::vector<std::optional<Rigid3>> EvaluateOverlay::VisionTips(
     const std::string& recordingPath, const Sequence& recording,
-    const std::vector<TipSearch>& searches) const {
+    const std::vector<TipSearch>& searches, const JobReport& report) {
   std::vector<std::optional<Rigid3>> tips(recording.frameCount());
+  if (!HasVideo(recordingPath)) return tips;
   const std::string videoPath = CompanionPath(recordingPath, "Laparoscope");
-  if (!vision_ || !std::filesystem::is_regular_file(videoPath)) return tips;
-  const Sequence video = ReadRecording(videoPath, "evaluate");
+  SequenceStream video(videoPath);
   RecordingVision::RequireVideo(video, videoPath);
   std::vector<double> gaps_s(recording.frameCount(), std::numeric_limits<double>::infinity());
-  Progress progress("emtrust evaluate: vision for the fused tip, " + videoPath, video.frameCount(),
-                    300);
+  report.expect(double(video.frameCount()));
+  std::size_t done = 0;
   RecordingVision pass(*vision_, videoPath);
   pass.SetTipSearches(searches);
-  pass.Run(
-      recording, video,
-      [&](const RecordedVisionFrame& frame) {
-        if (!frame.emFrameIndex || frame.emGap_s >= gaps_s[*frame.emFrameIndex]) return;
-        gaps_s[*frame.emFrameIndex] = frame.emGap_s;  // the nearest frame has the sample
-        const bool corrected = frame.correction != nullptr && frame.correction->corrected();
-        tips[*frame.emFrameIndex] =
-            corrected ? std::optional<Rigid3>(frame.correction->tipVisionToTracker) : std::nullopt;
-      },
-      [](const std::string&) {},  // the pass for Table 3 warns
-      [&](std::size_t done) { progress.Update(done); });
+  try {
+    pass.Run(
+        recording, video,
+        [&](const RecordedVisionFrame& frame) {
+          if (!frame.emFrameIndex || frame.emGap_s >= gaps_s[*frame.emFrameIndex]) return;
+          gaps_s[*frame.emFrameIndex] = frame.emGap_s;  // the nearest frame has the sample
+          const bool corrected = frame.correction != nullptr && frame.correction->corrected();
+          tips[*frame.emFrameIndex] =
+              corrected ? std::optional<Rigid3>(frame.correction->tipVisionToTracker)
+                        : std::nullopt;
+        },
+        [](const std::string&) {},  // the pass for Table 3 warns
+        [&](std::size_t now) {
+          report.advance(double(now - done));
+          done = now;
+        });
+  } catch (const InputError& error) {
+    // The pass for Table 3 stops at the same frame and says so; the tips found before are kept.
+    if (videoError_.empty()) videoError_ = error.what();
+  }
   return tips;
+}
+
+void EvaluateOverlay::Append(EvaluateOverlay&& later,
+                             const std::function<void(const std::string&)>& warn) {
+  if (videoError_.empty()) videoError_ = later.videoError_;
+  if (later.evaluation_ == nullptr) return;
+  if (evaluation_ == nullptr) {
+    evaluation_ = std::move(later.evaluation_);
+    firstVideo_ = later.firstVideo_;
+    width_px_ = later.width_px_;
+    height_px_ = later.height_px_;
+  } else if (later.width_px_ != width_px_ || later.height_px_ != height_px_) {
+    warn(later.firstVideo_ + ": frames of " + std::to_string(later.width_px_) + " x " +
+         std::to_string(later.height_px_) + ", not the first video's " + std::to_string(width_px_) +
+         " x " + std::to_string(height_px_) + "; left out of Table 3");
+    return;
+  } else {
+    evaluation_->Append(*later.evaluation_);
+  }
+  videoFrames_ += later.videoFrames_;
+  withoutPoses_ += later.withoutPoses_;
 }
 
 bool EvaluateOverlay::TipBodyAt(const RecordedVisionFrame& frame, const PoseTrack& tipBodies,
