@@ -1,5 +1,9 @@
 #include "IO/Sequence/AtomicFile.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -30,6 +34,30 @@ void AtomicFile::CopyFrom(std::FILE* source) {
   std::size_t got = 0;
   while ((got = std::fread(chunk.data(), 1, chunk.size(), source)) > 0) Write(chunk.data(), got);
   if (std::ferror(source)) Fail("cannot read the data file for");
+}
+
+void AtomicFile::CopyPrefix(std::FILE* source, std::uint64_t bytes) {
+  if (std::fflush(file_) != 0) Fail("cannot write");
+  const int out = fileno(file_);
+  off_t from = 0;
+  while (std::uint64_t(from) < bytes) {
+    const ssize_t copied = copy_file_range(fileno(source), &from, out, nullptr,
+                                           std::size_t(bytes - std::uint64_t(from)), 0);
+    if (copied > 0) continue;
+    if (copied == 0) Fail("cannot read (the file ended) for");
+    if (errno == EINTR) continue;
+    // No kernel copy between these files here: through a buffer.
+    std::vector<char> chunk(1 << 20);
+    while (std::uint64_t(from) < bytes) {
+      const ssize_t got =
+          pread(fileno(source), chunk.data(),
+                std::size_t(std::min<std::uint64_t>(chunk.size(), bytes - from)), from);
+      if (got <= 0) Fail("cannot read for");
+      if (write(out, chunk.data(), std::size_t(got)) != got) Fail("cannot write");
+      from += got;
+    }
+  }
+  if (fseeko(file_, 0, SEEK_END) != 0) Fail("cannot write");
 }
 
 void AtomicFile::Commit() {

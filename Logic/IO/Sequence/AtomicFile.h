@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <string_view>
@@ -21,6 +22,8 @@ class AtomicFile {
   void Write(std::string_view text) { Write(text.data(), text.size()); }
   // Appends the contents of the open file `source` from its start.
   void CopyFrom(std::FILE* source);
+  // Appends the first `bytes` of the open file `source`, flushed, copied by the kernel.
+  void CopyPrefix(std::FILE* source, std::uint64_t bytes);
   void Commit();
 
  private:

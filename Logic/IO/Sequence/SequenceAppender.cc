@@ -1,5 +1,6 @@
 #include "IO/Sequence/SequenceAppender.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -19,9 +20,9 @@ using namespace sequence_internal;
   throw std::runtime_error(std::string(what) + " " + path + ": " + std::strerror(errno));
 }
 
-// "rec.igs.mha" -> "rec.igs.raw"
-std::string DataPathFor(const std::string& path) {
-  return path.substr(0, path.size() - std::string_view(".mha").size()) + ".raw";
+// "rec.igs.mha" -> "rec.igs.raw" (with ".raw"), "rec.igs.fields"
+std::string SidePathFor(const std::string& path, std::string_view extension) {
+  return path.substr(0, path.size() - std::string_view(".mha").size()) + std::string(extension);
 }
 
 }  // namespace
@@ -37,17 +38,23 @@ SequenceAppender::SequenceAppender(std::string path, const ImageGeometry& geomet
     throw std::invalid_argument(path_ + ": live recording writes .igs.mha only");
   }
   CheckWritableHeaderFields(headerFields_, SequenceFormat::kMetaImage);
-  if (geometry_.HasPixels()) {
-    dataPath_ = DataPathFor(path_);
-    dataName_ = std::filesystem::path(dataPath_).filename().string();
-    data_ = std::fopen(dataPath_.c_str(), "w+b");
-    if (data_ == nullptr) ThrowIoError("cannot create", dataPath_);
-    blank_.resize(geometry_.FrameBytes(), 0);
-  }
+  interval_s_ = options_.headerInterval_s;
+  linesPath_ = SidePathFor(path_, ".fields");
+  lines_ = std::fopen(linesPath_.c_str(), "w+b");
+  if (lines_ == nullptr) ThrowIoError("cannot create", linesPath_);
   try {
+    if (geometry_.HasPixels()) {
+      dataPath_ = SidePathFor(path_, ".raw");
+      dataName_ = std::filesystem::path(dataPath_).filename().string();
+      data_ = std::fopen(dataPath_.c_str(), "w+b");
+      if (data_ == nullptr) ThrowIoError("cannot create", dataPath_);
+      blank_.resize(geometry_.FrameBytes(), 0);
+    }
     Flush();
   } catch (...) {
     if (data_ != nullptr) std::fclose(data_);
+    std::fclose(lines_);
+    std::remove(linesPath_.c_str());
     throw;
   }
 }
@@ -59,6 +66,7 @@ SequenceAppender::~SequenceAppender() {
     // The last complete header stays readable; there is nobody to tell.
   }
   if (data_ != nullptr) std::fclose(data_);
+  if (lines_ != nullptr) std::fclose(lines_);
 }
 
 void SequenceAppender::Append(const SequenceFrame& frame, const std::uint8_t* pixels) {
@@ -70,44 +78,59 @@ void SequenceAppender::Append(const SequenceFrame& frame, const std::uint8_t* pi
       ThrowIoError("cannot write", dataPath_);
     }
   }
+  frameLines_.clear();
   AppendFrameFields(&frameLines_, frame, frameCount_, SequenceFormat::kMetaImage);
+  if (std::fwrite(frameLines_.data(), 1, frameLines_.size(), lines_) != frameLines_.size()) {
+    ThrowIoError("cannot write", linesPath_);
+  }
+  linesBytes_ += frameLines_.size();
   ++frameCount_;
   const std::chrono::duration<double> sinceFlush = std::chrono::steady_clock::now() - lastFlush_;
-  if (sinceFlush.count() >= options_.headerInterval_s) Flush();
+  if (sinceFlush.count() >= interval_s_) Flush();
 }
 
 void SequenceAppender::Flush() {
   if (closed_) return;
+  const auto start = std::chrono::steady_clock::now();
   // The pixels first: the header must never name frames whose data is not in the file yet.
   if (data_ != nullptr && std::fflush(data_) != 0) ThrowIoError("cannot write", dataPath_);
+  if (std::fflush(lines_) != 0) ThrowIoError("cannot write", linesPath_);
   AtomicFile header(path_);
-  header.Write(Header(data_ == nullptr));
+  WriteHeader(header, data_ == nullptr);
   header.Commit();
   lastFlush_ = std::chrono::steady_clock::now();
+  const std::chrono::duration<double> took = lastFlush_ - start;
+  // 0 asks for every frame, whatever it costs.
+  interval_s_ = options_.headerInterval_s <= 0.0
+                    ? 0.0
+                    : std::max(options_.headerInterval_s, options_.rewriteShare * took.count());
 }
 
 void SequenceAppender::Close() {
   if (closed_) return;
   Flush();
   closed_ = true;
-  if (data_ == nullptr) return;
-  if (options_.mergeOnClose) {
+  const bool merge = data_ != nullptr && options_.mergeOnClose;
+  if (merge) {
     AtomicFile merged(path_);
-    merged.Write(Header(true));
-    merged.CopyFrom(data_);
+    WriteHeader(merged, true);
+    merged.CopyPrefix(data_, std::uint64_t{frameCount_} * geometry_.FrameBytes());
     merged.Commit();
   }
+  std::fclose(lines_);
+  lines_ = nullptr;
+  std::remove(linesPath_.c_str());  // every header now holds them
+  if (data_ == nullptr) return;
   std::fclose(data_);
   data_ = nullptr;
-  if (options_.mergeOnClose) std::remove(dataPath_.c_str());
+  if (merge) std::remove(dataPath_.c_str());
 }
 
-std::string SequenceAppender::Header(bool local) const {
+void SequenceAppender::WriteHeader(AtomicFile& out, bool local) {
   const MetaDataLayout layout{false, 0, local ? "LOCAL" : dataName_};
-  std::string text = FormatMetaHeaderStart(geometry_, headerFields_, frameCount_, layout);
-  text += frameLines_;
-  text += FormatMetaHeaderEnd(layout);
-  return text;
+  out.Write(FormatMetaHeaderStart(geometry_, headerFields_, frameCount_, layout));
+  out.CopyPrefix(lines_, linesBytes_);
+  out.Write(FormatMetaHeaderEnd(layout));
 }
 
 }  // namespace emtrust

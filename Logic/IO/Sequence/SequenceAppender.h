@@ -11,6 +11,10 @@
 
 namespace emtrust {
 
+namespace sequence_internal {
+class AtomicFile;
+}
+
 // A recorded sequence file and the frames it holds, as a recording reports what it wrote.
 struct RecordedFile {
   std::string path;
@@ -20,8 +24,12 @@ struct RecordedFile {
 struct SequenceAppenderOptions {
   // While frames come, the header is rewritten at most this often (and at Flush and Close):
   // if the process dies, the frames after the last rewrite are lost. 0 rewrites it after every
-  // frame. Each rewrite writes the whole header, about 150 bytes per transform and frame.
+  // frame. Each rewrite writes the whole header, about 150 bytes per transform and frame, which
+  // after hours is hundreds of megabytes: the interval then grows so that rewriting takes at
+  // most 1/rewriteShare of the time (except with 0, which asks for every frame).
   double headerInterval_s = 1.0;
+  // The time between two rewrites is at least this many times the last rewrite's own.
+  double rewriteShare = 20.0;
   // Close() then leaves one file with the pixels after the header (ElementDataFile = LOCAL),
   // as WriteSequence writes it; otherwise the header keeps naming the separate data file.
   bool mergeOnClose = true;
@@ -33,7 +41,10 @@ struct SequenceAppenderOptions {
 // file ("rec.igs.raw" beside "rec.igs.mha", flushed with each header rewrite) and the header,
 // naming it, is rewritten whole under a temporary name and renamed over the old one. At any
 // moment "rec.igs.mha" is thus a complete header for the frames flushed so far, whose pixels
-// are all in the data file (which may hold more): ReadSequence opens it as it is.
+// are all in the data file (which may hold more): ReadSequence opens it as it is. The frame
+// fields wait in a file of their own too ("rec.igs.fields", copied into each header by the
+// kernel), so that memory stays the same however long the recording: hours of tracking hold
+// hundreds of megabytes of them.
 // Only .igs.mha: write NRRD afterwards with WriteSequence.
 class SequenceAppender {
  public:
@@ -62,7 +73,8 @@ class SequenceAppender {
   const std::string& dataPath() const { return dataPath_; }
 
  private:
-  std::string Header(bool local) const;
+  // The header with the frame fields so far into `out`.
+  void WriteHeader(sequence_internal::AtomicFile& out, bool local);
 
   std::string path_;
   ImageGeometry geometry_;
@@ -71,8 +83,12 @@ class SequenceAppender {
   std::string dataPath_;
   std::string dataName_;  // as written in ElementDataFile: the name beside the header
   std::FILE* data_ = nullptr;
-  std::string frameLines_;  // the header's frame fields so far
+  std::string linesPath_;  // the header's frame fields so far, "rec.igs.fields"
+  std::FILE* lines_ = nullptr;
+  std::uint64_t linesBytes_ = 0;
+  std::string frameLines_;  // one frame's, reused
   std::size_t frameCount_ = 0;
+  double interval_s_ = 0.0;  // until the next rewrite
   std::vector<std::uint8_t> blank_;
   std::chrono::steady_clock::time_point lastFlush_;
   bool closed_ = false;

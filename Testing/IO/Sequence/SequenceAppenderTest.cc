@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <malloc.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -150,6 +151,34 @@ TEST_F(SequenceAppenderTest, DestructorFinishesTheRecording) {
   }
   EXPECT_TRUE(SameSequence(expected_, ReadSequence(Path())));
   EXPECT_FALSE(std::filesystem::exists(folder_.Path("rec.igs.raw")));
+}
+
+// Hours of tracking hold hundreds of megabytes of frame fields: they wait in a file, not in
+// memory, and each header rewrite copies them from there.
+TEST_F(SequenceAppenderTest, MemoryStaysTheSameHoweverManyFrames) {
+  const Sequence frames = MakeTestSequence(ImageGeometry(), 1, 23);
+  SequenceAppenderOptions options;
+  options.headerInterval_s = 0.05;
+  SequenceAppender appender(Path(), frames.geometry(), frames.headerFields(), options);
+  auto heapInUse = [] {
+    const struct mallinfo2 info = mallinfo2();
+    return info.uordblks + info.hblkhd;
+  };
+  SequenceFrame frame = frames.frame(0);
+  std::size_t warm = 0;
+  constexpr std::size_t kFrames = 40000;  // about 25 MB of frame fields
+  for (std::size_t k = 0; k < kFrames; ++k) {
+    frame.timestamp_s = 0.01 * double(k);
+    appender.Append(frame);
+    if (k == 2000) warm = heapInUse();
+  }
+  EXPECT_LT(heapInUse(), warm + (1u << 20)) << "frame fields held in memory";
+  EXPECT_TRUE(std::filesystem::exists(folder_.Path("rec.igs.fields")));
+  appender.Close();
+  EXPECT_FALSE(std::filesystem::exists(folder_.Path("rec.igs.fields")));
+  const Sequence read = ReadSequence(Path());
+  ASSERT_EQ(read.frameCount(), kFrames);
+  EXPECT_EQ(read.frame(kFrames - 1).timestamp_s, frame.timestamp_s);
 }
 
 TEST_F(SequenceAppenderTest, TrackerOnlyRecordingNeedsNoDataFile) {
