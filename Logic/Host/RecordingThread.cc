@@ -43,7 +43,7 @@ void RecordingThread::Run() {
       notesSize = notes_.size();
     }
     if (Clock::now() >= nextFlush) {
-      recorder_.Flush();
+      recorder_.FlushIfDue();
       nextFlush = Clock::now() + std::chrono::milliseconds(500);
     }
     if (stopping && batch.empty()) return;

@@ -253,6 +253,14 @@ void MessageRecorder::Flush() {
   }
 }
 
+void MessageRecorder::FlushIfDue() {
+  AppendPending();
+  tracking_.FlushIfDue();
+  for (auto& entry : images_) {
+    if (entry.second.file) entry.second.file->FlushIfDue();
+  }
+}
+
 void MessageRecorder::Close() {
   AppendPending();
   tracking_.Close();

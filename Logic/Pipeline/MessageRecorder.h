@@ -38,8 +38,11 @@ class MessageRecorder {
 
   void Record(const Message& message);
   // Appends the frame being assembled and rewrites every file's header: after this everything
-  // recorded so far opens. The host calls it about twice a second.
+  // recorded so far opens.
   void Flush();
+  // The same for the files whose header is due (SequenceAppender::FlushIfDue): the host calls
+  // it about twice a second, so that a stream that stops is in its file a second later too.
+  void FlushIfDue();
   void Close();
 
   std::uint64_t recorded() const { return recorded_; }

@@ -85,6 +85,11 @@ void SequenceAppender::Append(const SequenceFrame& frame, const std::uint8_t* pi
   }
   linesBytes_ += frameLines_.size();
   ++frameCount_;
+  FlushIfDue();
+}
+
+void SequenceAppender::FlushIfDue() {
+  if (closed_ || frameCount_ == flushedFrames_) return;
   const std::chrono::duration<double> sinceFlush = std::chrono::steady_clock::now() - lastFlush_;
   if (sinceFlush.count() >= interval_s_) Flush();
 }
@@ -99,6 +104,7 @@ void SequenceAppender::Flush() {
   WriteHeader(header, data_ == nullptr);
   header.Commit();
   lastFlush_ = std::chrono::steady_clock::now();
+  flushedFrames_ = frameCount_;
   const std::chrono::duration<double> took = lastFlush_ - start;
   // 0 asks for every frame, whatever it costs.
   interval_s_ = options_.headerInterval_s <= 0.0

@@ -65,6 +65,9 @@ class SequenceAppender {
   void Append(const SequenceFrame& frame, const std::uint8_t* pixels = nullptr);
   // Makes all frames appended so far readable from the file.
   void Flush();
+  // Flush(), when frames came since the last one and its interval has passed (as Append checks
+  // it): for a caller that looks in now and then, so that a stream that stops is flushed too.
+  void FlushIfDue();
   // Flushes and finishes the file (see SequenceAppenderOptions::mergeOnClose).
   void Close();
 
@@ -88,7 +91,8 @@ class SequenceAppender {
   std::uint64_t linesBytes_ = 0;
   std::string frameLines_;  // one frame's, reused
   std::size_t frameCount_ = 0;
-  double interval_s_ = 0.0;  // until the next rewrite
+  std::size_t flushedFrames_ = 0;  // in the header on disk
+  double interval_s_ = 0.0;        // until the next rewrite
   std::vector<std::uint8_t> blank_;
   std::chrono::steady_clock::time_point lastFlush_;
   bool closed_ = false;
