@@ -43,6 +43,12 @@ bool EvaluateOverlay::HasVideo(const std::string& recordingPath) const {
   return vision_ && std::filesystem::is_regular_file(CompanionPath(recordingPath, "Laparoscope"));
 }
 
+std::size_t EvaluateOverlay::VideoFrames(const std::string& recordingPath) const {
+  return HasVideo(recordingPath)
+             ? SequenceStream(CompanionPath(recordingPath, "Laparoscope")).frameCount()
+             : 0;
+}
+
 void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& recording,
                           const FrameCorrections& corrections,
                           const std::vector<TipSearch>& searches, const JobReport& report) {
@@ -78,7 +84,6 @@ void EvaluateOverlay::Add(const std::string& recordingPath, const Sequence& reco
         RecordedPose(frame, i, names::kTipBodyToTracker, recordingPath, &pose, &problem);
     if (status != TransformStatus::kMissing) tipBodies.Add(frame.timestamp_s, pose, status);
   }
-  report.expect(double(video.frameCount()));
   int warnings = 0;
   std::size_t done = 0;
   RecordingVision pass(*vision_, videoPath);
@@ -112,7 +117,6 @@ std::vector<std::optional<Rigid3>> EvaluateOverlay::VisionTips(
   SequenceStream video(videoPath);
   RecordingVision::RequireVideo(video, videoPath);
   std::vector<double> gaps_s(recording.frameCount(), std::numeric_limits<double>::infinity());
-  report.expect(double(video.frameCount()));
   std::size_t done = 0;
   RecordingVision pass(*vision_, videoPath);
   pass.SetTipSearches(searches);

@@ -42,7 +42,8 @@ class EvaluateOverlay {
   };
   // `searches`: where each EM sample's video frame looks for the tip (RecordingTipSearches;
   // empty: around the raw tips), as for VisionTips.
-  // Warnings go to `report.warn`, the video frames to do and done to its expect and advance.
+  // Warnings go to `report.warn`, each video frame done to its advance (VideoFrames says how
+  // many there are to do).
   void Add(const std::string& recordingPath, const Sequence& recording,
            const FrameCorrections& corrections, const std::vector<TipSearch>& searches,
            const JobReport& report);
@@ -55,6 +56,8 @@ class EvaluateOverlay {
                                                 const JobReport& report);
   // Whether Add or VisionTips will find a video beside `recordingPath` to use.
   bool HasVideo(const std::string& recordingPath) const;
+  // Its frames (its header read), 0 without one: the work of each of its passes.
+  std::size_t VideoFrames(const std::string& recordingPath) const;
 
   // The frames of `later` (a recording evaluated apart) after this one's, as if Add had run on
   // them here; a video of another frame size than the first one's is left out, said to `warn`.

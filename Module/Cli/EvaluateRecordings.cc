@@ -67,7 +67,11 @@ RecordingShare EvaluateOne(const RecordingsToEvaluate& what, std::size_t index, 
   // pass without it; the vision tips then join the fusion.
   const bool searchFirst = what.tipSettings && what.video && share.overlay.HasVideo(path);
   const double frames = double(recording.frameCount());
-  report.expect(frames * kTrackingFrameUnits * (searchFirst ? 2 : 1));
+  // All of the recording's work at once, for the time left: the detector's passes over the
+  // tracking, each pass over the video.
+  const double videoFrames = what.video ? double(share.overlay.VideoFrames(path)) : 0.0;
+  report.expect(frames * kTrackingFrameUnits * (searchFirst ? 2 : 1) +
+                videoFrames * (searchFirst ? 2 : 1));
   std::vector<TipSearch> searches;
   std::vector<std::optional<Rigid3>> visionTips;
   if (searchFirst) {

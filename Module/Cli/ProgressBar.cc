@@ -112,9 +112,12 @@ void ProgressBar::DrawLocked(bool force) {
   const std::string left = left_s < 0.0 ? "time left unknown" : FormatDuration(left_s) + " left";
   const int percent = int(std::floor(100.0 * fraction));
   if (!terminal_) {
+    // A line at each tenth, and one when the last job is done (its work may reach 100 % first).
     const int tenth = percent / 10;
-    if (tenth <= lastTenth_ || tenth == 0) return;
+    const bool allDone = std::size_t(finished) == jobs_.size();
+    if ((tenth <= lastTenth_ || tenth == 0) && !(allDone && !saidAllDone_)) return;
     lastTenth_ = tenth;
+    saidAllDone_ = allDone;
     std::fprintf(out_, "%s: %d %% (%ld of %zu done), %s\n", label_.c_str(), 10 * tenth, finished,
                  jobs_.size(), left.c_str());
     return;

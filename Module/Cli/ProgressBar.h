@@ -23,7 +23,8 @@ struct JobReport {
 // estimated from the pace so far: a job's work is counted once it is announced (Expect), and the
 // jobs not started yet are taken to be as large as the mean of those that have. On a terminal
 // one line is redrawn at most four times a second ("emtrust evaluate [######    ] 62 %, 2 of 4
-// done, 1:05 left"); otherwise, for logs, a line at each tenth of the way. Thread-safe.
+// done, 1:05 left"); otherwise, for logs, a line at each tenth of the way and one once every job is
+// done. Thread-safe.
 class ProgressBar {
  public:
   ProgressBar(std::string label, std::size_t jobs, std::FILE* out = stderr);
@@ -59,6 +60,7 @@ class ProgressBar {
   mutable std::mutex mutex_;
   std::vector<Job> jobs_;
   int lastTenth_ = 0;
+  bool saidAllDone_ = false;  // without a terminal: the line of every job done is out
   bool drawn_ = false;
 };
 

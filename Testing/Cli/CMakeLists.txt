@@ -124,6 +124,17 @@ target_compile_definitions(emtrust_evaluate_cli_test PRIVATE
   EMTRUST_CHROMIUM="${EMTRUST_CHROMIUM}")
 add_dependencies(emtrust_evaluate_cli_test emtrust)
 
+# `evaluate --jobs` against a serial run, byte for byte; a video cut short in `detect` and
+# `evaluate`.
+emtrust_add_test(emtrust_streaming_cli_test
+  SOURCES
+    StreamingCliTest.cc
+    CommandRun.cc
+  DEPENDS emtrust_sequence)
+target_compile_definitions(emtrust_streaming_cli_test PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_streaming_cli_test emtrust)
+
 # `calibrate tipbody` on the simulator's hand-eye session (against its true TipToTipBody) and on
 # recordings it must refuse.
 emtrust_add_test(emtrust_tipbody_cli_test
