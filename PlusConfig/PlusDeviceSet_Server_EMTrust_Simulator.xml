@@ -44,7 +44,9 @@
       </OutputChannels>
     </Device>
   </DataCollection>
-  <!-- Served as PlusServer serves the hardware set (emtrust devices --config this file). -->
+  <!-- Served as PlusServer serves the hardware set (emtrust devices --config this file): the
+       tracking and the B-scans on one port, the laparoscope video on the next, so that the
+       tracking never waits on the wire behind a video frame (emtrust run --upstream twice). -->
   <PlusOpenIGTLinkServer ListeningPort="18944" SendValidTransformsOnly="true"
                          OutputChannelId="EMTrustStream">
     <DefaultClientInfo>
@@ -63,6 +65,16 @@
       </TransformNames>
       <ImageNames>
         <Image Name="Image" EmbeddedTransformToFrame="Image" />
+      </ImageNames>
+    </DefaultClientInfo>
+  </PlusOpenIGTLinkServer>
+  <PlusOpenIGTLinkServer ListeningPort="18945" SendValidTransformsOnly="true"
+                         OutputChannelId="EMTrustStream">
+    <DefaultClientInfo>
+      <MessageTypes>
+        <Message Type="IMAGE" />
+      </MessageTypes>
+      <ImageNames>
         <Image Name="Video" EmbeddedTransformToFrame="Video" />
       </ImageNames>
     </DefaultClientInfo>

@@ -29,6 +29,8 @@ class qSlicerEMTrustConnectionWidgetPrivate : public Ui_qSlicerEMTrustConnection
 
   qSlicerEMTrustConnectionWidget& q;
   emtrust::OnlineSession* session = nullptr;
+  // The device set's other servers (the video's port) from setUpstream, kept with the form's.
+  std::vector<emtrust::UpstreamSpec::Server> moreServers;
   QTimer timer;
 };
 
@@ -179,6 +181,7 @@ emtrust::UpstreamSpec qSlicerEMTrustConnectionWidget::upstream() const {
   spec.port = static_cast<std::uint16_t>(d->portSpinBox->value());
   spec.scenario = d->scenarioComboBox->currentText().toStdString();
   spec.seed = static_cast<std::uint64_t>(d->seedSpinBox->value());
+  spec.moreServers = d->moreServers;
   return spec;
 }
 
@@ -191,6 +194,7 @@ void qSlicerEMTrustConnectionWidget::setUpstream(const emtrust::UpstreamSpec& up
   d->portSpinBox->setValue(upstream.port);
   d->scenarioComboBox->setCurrentText(QString::fromStdString(upstream.scenario));
   d->seedSpinBox->setValue(static_cast<int>(upstream.seed));
+  d->moreServers = upstream.moreServers;
   d->enableSources();
 }
 

@@ -26,7 +26,8 @@ class qSlicerEMTrustConnectionWidget : public QWidget {
   void setSession(emtrust::OnlineSession* session);
   emtrust::OnlineSession* session() const;
 
-  // The upstream the form describes, and the form set from one (the host's command line).
+  // The upstream the form describes, and the form set from one (the host's command line); the
+  // form edits the first server, the device set's others (a video port) are kept as set.
   emtrust::UpstreamSpec upstream() const;
   void setUpstream(const emtrust::UpstreamSpec& upstream);
 

@@ -28,10 +28,11 @@ config="$root/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml"
 pids=()
 trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done' EXIT
 
-# The port a server of ours printed ("listening on 127.0.0.1:PORT") in its log.
+# The port of the Nth (default: first) "listening on 127.0.0.1:PORT" a server of ours printed in
+# its log.
 port_of() {
   for _ in $(seq 100); do
-    port=$(sed -n 's/.*listening on [0-9.]*:\([0-9]*\).*/\1/p' "$1" | head -1)
+    port=$(sed -n 's/.*listening on [0-9.]*:\([0-9]*\).*/\1/p' "$1" | sed -n "${2:-1}p")
     [ -n "$port" ] && { echo "$port"; return; }
     sleep 0.1
   done
@@ -60,10 +61,13 @@ echo "== 2. Device server: the simulator live, paper's protocol (seed $((seed + 
 "$emtrust" devices --config "$config" --scenario paper-protocol --seed "$((seed + 1))" --port 0 \
   --truth "$out/truth.igs.mha" 2> "$out/devices.log" &
 pids+=($!)
+# The device set's two servers, as PlusServer starts them: the tracking and the B-scans, and the
+# laparoscope's video on a port of its own.
 devices_port=$(port_of "$out/devices.log")
+video_port=$(port_of "$out/devices.log" 2)
 
-echo "== 3. Bridge: emtrust run --upstream 127.0.0.1:$devices_port"
-"$emtrust" run --upstream "127.0.0.1:$devices_port" --listen 0 \
+echo "== 3. Bridge: emtrust run --upstream 127.0.0.1:$devices_port --upstream 127.0.0.1:$video_port"
+"$emtrust" run --upstream "127.0.0.1:$devices_port" --upstream "127.0.0.1:$video_port" --listen 0 \
   --calibration "$out/calibration.xml" 2> "$out/run.log" &
 pids+=($!)
 run_port=$(port_of "$out/run.log")

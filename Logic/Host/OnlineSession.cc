@@ -1,6 +1,7 @@
 #include "Host/OnlineSession.h"
 
 #include <atomic>
+#include <cstring>
 #include <deque>
 #include <mutex>
 #include <thread>
@@ -26,7 +27,13 @@
 namespace emtrust {
 
 std::string UpstreamSpec::Describe() const {
-  if (kind == Kind::kIgtl) return host + ":" + std::to_string(port);
+  if (kind == Kind::kIgtl) {
+    std::string servers = host + ":" + std::to_string(port);
+    for (const Server& more : moreServers) {
+      servers += " + " + more.host + ":" + std::to_string(more.port);
+    }
+    return servers;
+  }
   if (kind == Kind::kPushed) return "the host's nodes";
   return "simulator " + scenario + ", seed " + std::to_string(seed);
 }
@@ -144,7 +151,8 @@ class OnlineSession::Impl {
     spec_.reset();
   }
 
-  void Listen(std::uint16_t port, const std::string& address) {
+  void Listen(std::uint16_t port, const std::string& address,
+              std::optional<std::uint16_t> videoPort) {
     StopCommands();
     std::lock_guard<std::mutex> lock(control_);
     StopServer();
@@ -154,6 +162,12 @@ class OnlineSession::Impl {
     server.limits.maxBodyBytes = options_.maxBodyBytes;
     auto started = std::make_shared<IgtlServer>(server);
     started->Start();
+    if (videoPort) {
+      server.port = *videoPort;
+      auto video = std::make_shared<IgtlServer>(server);
+      video->Start();
+      std::atomic_store(&videoServer_, video);
+    }
     listenAddress_ = address;
     std::atomic_store(&server_, started);
     sinks_.SetDownstream(true);
@@ -240,6 +254,10 @@ class OnlineSession::Impl {
       const IgtlServerStats served = server->stats();
       status.downstreamClients = served.connectedClients;
       status.downstreamDropped = served.droppedMessages;
+    }
+    if (const auto video = std::atomic_load(&videoServer_)) {
+      status.videoListenPort = video->port();
+      status.downstreamDropped += video->stats().droppedMessages;
     }
     if (commands_) {
       const CommandServiceStats commands = commands_->stats();
@@ -334,10 +352,29 @@ class OnlineSession::Impl {
     if (const auto server = std::atomic_exchange(&server_, std::shared_ptr<IgtlServer>())) {
       server->Stop();
     }
+    if (const auto video = std::atomic_exchange(&videoServer_, std::shared_ptr<IgtlServer>())) {
+      video->Stop();
+    }
   }
 
   void Send(std::shared_ptr<const Bytes> message) {
+    if (const auto video = std::atomic_load(&videoServer_)) {
+      if (IsOverlay(*message)) {
+        video->Broadcast(std::move(message));
+        return;
+      }
+    }
     if (const auto server = std::atomic_load(&server_)) server->Broadcast(std::move(message));
+  }
+
+  // Whether an encoded message is the Overlay image (its header's device name).
+  static bool IsOverlay(const Bytes& message) {
+    constexpr std::size_t kNameOffset = 2 + 12;
+    constexpr std::size_t kNameBytes = 20;
+    const std::string_view name = outputs::kOverlay;
+    return message.size() >= kNameOffset + kNameBytes &&
+           std::memcmp(message.data() + kNameOffset, name.data(), name.size()) == 0 &&
+           (name.size() == kNameBytes || message[kNameOffset + name.size()] == 0);
   }
 
   // The tracking thread: every upstream message in order; the images the pipeline draws go on to
@@ -440,6 +477,7 @@ class OnlineSession::Impl {
   std::optional<UpstreamSpec> spec_;
   std::string listenAddress_;
   std::shared_ptr<IgtlServer> server_;         // atomic_load/store: read by the pipeline
+  std::shared_ptr<IgtlServer> videoServer_;    // atomic_load/store: the Overlay's, or null
   std::shared_ptr<RecordingThread> recorder_;  // atomic_load/store: read by the pipeline
   std::shared_ptr<const TransformTap> tap_;    // atomic_load/store: read by the tracking thread
   std::shared_ptr<MessageQueue> pushed_;       // atomic_load/store: kPushed's queue, or null
@@ -472,8 +510,9 @@ void OnlineSession::Disconnect() { impl_->Disconnect(); }
 bool OnlineSession::PushUpstream(Message message) {
   return impl_->PushUpstream(std::move(message));
 }
-void OnlineSession::Listen(std::uint16_t port, const std::string& address) {
-  impl_->Listen(port, address);
+void OnlineSession::Listen(std::uint16_t port, const std::string& address,
+                           std::optional<std::uint16_t> videoPort) {
+  impl_->Listen(port, address, videoPort);
 }
 void OnlineSession::StopListening() { impl_->StopListening(); }
 void OnlineSession::StartRecording(const std::string& path) { impl_->StartRecording(path); }

@@ -24,9 +24,16 @@ struct UpstreamSpec {
   // the transform and volume nodes that Slicer's OpenIGTLinkIF fills (Logic/MRML).
   enum class Kind { kIgtl, kSimulator, kPushed };
   Kind kind = Kind::kIgtl;
-  // kIgtl: a PlusServer or `emtrust devices`.
+  // kIgtl: a PlusServer or `emtrust devices`, and the other servers of its device set, if any
+  // (the laparoscope's video on a port of its own, PlusConfig/): a connection to each, their
+  // messages merged as they arrive, each keeping its device's timestamps.
   std::string host = "127.0.0.1";
   std::uint16_t port = kDefaultIgtlPort;
+  struct Server {
+    std::string host;
+    std::uint16_t port = kDefaultIgtlPort;
+  };
+  std::vector<Server> moreServers;
   // kSimulator: the built-in simulator in this process (no socket), as `emtrust devices` serves
   // it; `config` is its device-set file (the project's simulator set when empty).
   std::string scenario = "paper-protocol";
@@ -35,7 +42,8 @@ struct UpstreamSpec {
   int videoWidth_px = 0;  // 0: the device set's size
   int videoHeight_px = 0;
 
-  std::string Describe() const;  // "127.0.0.1:18944" or "simulator paper-protocol, seed 1"
+  // "127.0.0.1:18944", "127.0.0.1:18944 + 127.0.0.1:18945" or "simulator paper-protocol, seed 1"
+  std::string Describe() const;
 };
 
 // What of the pipeline a user may change while it runs (the settings panel). Applied between
@@ -84,6 +92,7 @@ struct SessionStatus {
   bool listening = false;  // the downstream server of `emtrust run`
   std::string listenAddress;
   std::uint16_t listenPort = 0;
+  std::uint16_t videoListenPort = 0;  // the Overlay's server of its own, 0 without one
   std::size_t downstreamClients = 0;
   std::uint64_t downstreamDropped = 0;  // messages dropped for slow downstream clients
 
@@ -144,7 +153,11 @@ class OnlineSession {
   // status().listenPort). Throws std::runtime_error when the address cannot be bound. Its
   // clients may also drive the session as a PlusServer, with PLUS's remote-control commands
   // (Host/SessionCommands.h: the device and channel ids, StartRecording / StopRecording).
-  void Listen(std::uint16_t port, const std::string& address = "127.0.0.1");
+  // With `videoPort`, the Overlay goes out on a second server of its own (as the device set serves
+  // the laparoscope's video apart; 0: any free port, see status().videoListenPort), so that no
+  // result waits on the wire behind a frame of it; without it on the first, with the rest.
+  void Listen(std::uint16_t port, const std::string& address = "127.0.0.1",
+              std::optional<std::uint16_t> videoPort = std::nullopt);
   void StopListening();
 
   // Records every received message as `emtrust run --record` does. Throws InputError for a path

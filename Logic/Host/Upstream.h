@@ -32,7 +32,7 @@ class Upstream {
 };
 
 // An OpenIGTLink client with `emtrust run`'s short retries: the state must recover within a
-// second of the server's return.
+// second of the server's return. With UpstreamSpec::moreServers, a client per server, merged.
 std::unique_ptr<Upstream> ConnectIgtl(const UpstreamSpec& spec, const DecodeLimits& limits);
 
 // The simulator as `emtrust devices --config` serves it (the device set's PlusOpenIGTLinkServer

@@ -176,6 +176,7 @@ void IgtlClient::Push(DecodeResult result) {
     ++stats_.receivedMessages;
   }
   changed_.notify_all();
+  if (options_.onQueued) options_.onQueued();
 }
 
 std::optional<Message> IgtlClient::Pop(std::chrono::milliseconds timeout) {

@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -29,6 +30,9 @@ struct IgtlClientOptions {
   std::chrono::milliseconds connectTimeout{1000};
   std::chrono::milliseconds firstRetryDelay{50};  // doubles after each failed attempt...
   std::chrono::milliseconds maxRetryDelay{2000};  // ...up to this
+  // Called after each message is queued, on the client's threads and outside its locks (one
+  // consumer of several clients waits on all of them): it must be quick and must not block.
+  std::function<void()> onQueued;
 };
 
 struct IgtlClientStats {

@@ -80,16 +80,21 @@ void IgtlServer::Wake() {
   [[maybe_unused]] const auto written = ::write(wakeWrite_.fd(), &byte, 1);
 }
 
-void IgtlServer::Broadcast(const Message& message) {
-  Broadcast(std::make_shared<const Bytes>(Encode(message)));
+std::size_t IgtlServer::Broadcast(const Message& message) {
+  return Broadcast(std::make_shared<const Bytes>(Encode(message)));
 }
 
-void IgtlServer::Broadcast(std::shared_ptr<const Bytes> encoded) {
+std::size_t IgtlServer::Broadcast(std::shared_ptr<const Bytes> encoded) {
+  std::size_t clients = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (auto& client : clients_) Queue(*client, encoded);
+    for (auto& client : clients_) {
+      Queue(*client, encoded);
+      clients += client->closed ? 0 : 1;
+    }
   }
   Wake();
+  return clients;
 }
 
 bool IgtlServer::SendTo(IgtlClientId client, const Message& message) {

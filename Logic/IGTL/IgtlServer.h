@@ -68,8 +68,9 @@ class IgtlServer {
   std::uint16_t port() const { return port_; }
 
   // Encodes once and queues for every client; throws InputError for an unencodable message.
-  void Broadcast(const Message& message);
-  void Broadcast(std::shared_ptr<const Bytes> encoded);
+  // Returns how many clients it was queued for (0: nobody was connected to get it).
+  std::size_t Broadcast(const Message& message);
+  std::size_t Broadcast(std::shared_ptr<const Bytes> encoded);
   // Queues for one client only, behind what is already queued for it; false when it is gone.
   // Throws InputError for an unencodable message.
   bool SendTo(IgtlClientId client, const Message& message);

@@ -4,8 +4,11 @@
 // (ARCHITECTURE §4-5), answering PLUS's remote control (DevicesRemote).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <string>
 
 #include "Commands.h"
 #include "Core/Geometry/InputError.h"
@@ -19,7 +22,7 @@
 #include "IGTL/Devices/TransformResolver.h"
 #include "IGTL/IgtlServer.h"
 #include "IO/Sequence/SequenceAppender.h"
-#include "IO/Sequence/SequenceReader.h"
+#include "IO/Sequence/SequenceStream.h"
 #include "Simulation/Live/SimulatorSource.h"
 #include "Simulation/World/WorldConfigFile.h"
 #include "StopSignal.h"
@@ -33,6 +36,7 @@ struct DevicesArguments {
   std::optional<int> port;
   std::string address = "127.0.0.1";
   bool repeat = false;
+  double speed = 1.0;
   std::string scenario = "freehand";
   std::uint64_t seed = 1;
   std::string truth;
@@ -70,8 +74,7 @@ std::unique_ptr<DeviceSource> MakeSource(const DevicesArguments& arguments,
   *sourceName = RecordingPath(arguments, config);
   const bool repeat =
       arguments.repeat || (arguments.replay.empty() && config->savedDataSource->repeat);
-  return std::make_unique<ReplaySource>(std::make_shared<const Sequence>(ReadSequence(*sourceName)),
-                                        repeat, *sourceName);
+  return std::make_unique<ReplaySource>(SequenceStream(*sourceName), repeat, *sourceName);
 }
 
 void PrintPlan(const ServePlan& plan) {
@@ -84,11 +87,15 @@ void PrintPlan(const ServePlan& plan) {
   std::fprintf(stderr, "emtrust devices: serving%s\n", text.empty() ? " nothing" : text.c_str());
 }
 
+// Server `index` of the device set: --port for the first and the ports after it for the others
+// (0: any free port for each), else the config's ListeningPort, else 18944 and on.
 std::uint16_t ListeningPort(const DevicesArguments& arguments,
-                            const std::optional<PlusServerConfig>& config) {
-  if (arguments.port) return static_cast<std::uint16_t>(*arguments.port);
-  if (config && config->listeningPort) return *config->listeningPort;
-  return kDefaultIgtlPort;
+                            const std::vector<PlusServerConfig>& configs, std::size_t index) {
+  if (arguments.port) {
+    return *arguments.port == 0 ? 0 : static_cast<std::uint16_t>(*arguments.port + int(index));
+  }
+  if (index < configs.size() && configs[index].listeningPort) return *configs[index].listeningPort;
+  return static_cast<std::uint16_t>(kDefaultIgtlPort + index);
 }
 
 // The simulator's ground truth of every sample that has some, stamped as its messages were
@@ -130,59 +137,90 @@ std::vector<ListedDevice> Devices(const DevicesArguments& arguments,
 // sample on; an update that makes a loop (RequireNoNewLoop) or leaves a served transform
 // without a chain is refused, and the plan stays as it was.
 std::shared_ptr<TransformRepository> Transforms(const DevicesArguments& arguments,
-                                                const std::optional<PlusServerConfig>& config,
-                                                const DeviceSource& source, ServePlanSlot* plan) {
+                                                const std::vector<PlusServerConfig>& configs,
+                                                const DeviceSource& source,
+                                                const std::vector<ServePlanSlot*>& plans) {
   std::vector<CoordinateDefinition> definitions;
-  if (config) definitions = config->coordinateDefinitions;
+  if (!configs.empty()) definitions = configs.front().coordinateDefinitions;
   const std::vector<std::string> measured = source.TransformNames();
-  // Called under the repository's lock, one update at a time.
-  auto rebuild = [&arguments, config, &source, plan, measured,
+  // Called under the repository's lock, one update at a time. Every server's plan is made anew
+  // before any is replaced: one that cannot be leaves them all as they were.
+  auto rebuild = [&arguments, configs, &source, plans, measured,
                   current = definitions](const std::vector<CoordinateDefinition>& updated) mutable {
     RequireNoNewLoop(measured, current, updated);
-    if (config) {
-      PlusServerConfig served = *config;
+    std::vector<ServePlan> rebuilt;
+    for (PlusServerConfig served : configs) {
       served.coordinateDefinitions = updated;
-      plan->Replace(ServePlan::FromConfig(served, source, arguments.config));
+      rebuilt.push_back(ServePlan::FromConfig(served, source, arguments.config));
     }
+    for (std::size_t i = 0; i < rebuilt.size(); ++i) plans[i]->Replace(std::move(rebuilt[i]));
     current = updated;
   };
   return std::make_shared<TransformRepository>(definitions, measured, std::move(rebuild));
 }
 
 void Run(const DevicesArguments& arguments) {
+  std::vector<PlusServerConfig> configs;
+  if (!arguments.config.empty()) configs = LoadPlusServerConfigs(arguments.config);
   std::optional<PlusServerConfig> config;
-  if (!arguments.config.empty()) config = LoadPlusServerConfig(arguments.config);
+  if (!configs.empty()) config = configs.front();
   std::string sourceName;
   const std::unique_ptr<DeviceSource> source = MakeSource(arguments, config, &sourceName);
-  ServePlanSlot plan(config ? ServePlan::FromConfig(*config, *source, arguments.config)
-                            : ServePlan::Everything(*source, sourceName));
-  PrintPlan(*plan.Current());
-
-  IgtlServerOptions options;
-  options.address = arguments.address;
-  options.port = ListeningPort(arguments, config);
-  // As PlusServer sends: first in first out, tracking and images alike (a stand-in that put its
-  // transforms ahead of its frames would be kinder to its clients than the peer it replaces).
-  options.smallMessageBytes = 0;
-  IgtlServer server(options);
-  DevicesRemote remote(server, Devices(arguments, config),
-                       Transforms(arguments, config, *source, &plan));
+  // One plan and one server for each PlusOpenIGTLinkServer, as PlusServer starts them.
+  std::vector<std::unique_ptr<ServePlanSlot>> plans;
+  if (configs.empty()) {
+    plans.push_back(std::make_unique<ServePlanSlot>(ServePlan::Everything(*source, sourceName)));
+  }
+  for (const PlusServerConfig& served : configs) {
+    plans.push_back(
+        std::make_unique<ServePlanSlot>(ServePlan::FromConfig(served, *source, arguments.config)));
+  }
+  std::vector<std::unique_ptr<IgtlServer>> servers;
+  std::vector<IgtlServer*> served;
+  std::vector<ServePlanSlot*> slots;
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    PrintPlan(*plans[i]->Current());
+    IgtlServerOptions options;
+    options.address = arguments.address;
+    options.port = ListeningPort(arguments, configs, i);
+    // As PlusServer sends: first in first out, tracking and images alike (a stand-in that put
+    // its transforms ahead of its frames would be kinder to its clients than the peer it
+    // replaces).
+    options.smallMessageBytes = 0;
+    servers.push_back(std::make_unique<IgtlServer>(options));
+    served.push_back(servers.back().get());
+    slots.push_back(plans[i].get());
+  }
+  DevicesRemote remote(served, Devices(arguments, config),
+                       Transforms(arguments, configs, *source, slots));
   SystemStreamClock clock;
   // Recordings get what clients get, message for message.
-  Streamer streamer(
-      *source, plan,
-      [&server, &remote](const Message& message) {
-        server.Broadcast(message);
-        remote.Record(message);
-      },
-      clock);
+  // What went to at least one client, by device name: what a client connected from the start
+  // has (the lanes' threads call the sinks at once).
+  std::mutex deliveredMutex;
+  std::map<std::string, std::uint64_t> delivered;
+  std::vector<StreamOutput> outputs;
+  for (std::size_t i = 0; i < servers.size(); ++i) {
+    outputs.push_back({plans[i].get(), [server = servers[i].get(), &remote, &deliveredMutex,
+                                        &delivered](const Message& message) {
+                         if (server->Broadcast(message) > 0) {
+                           std::lock_guard<std::mutex> lock(deliveredMutex);
+                           ++delivered[DeviceName(message)];
+                         }
+                         remote.Record(message);
+                       }});
+  }
+  Streamer streamer(*source, std::move(outputs), clock);
+  if (arguments.speed != 1.0) streamer.SetSpeed(arguments.speed);
   // Before listening: a refused --truth must not look like a server that started.
   const std::unique_ptr<SequenceAppender> truth = TruthRecorder(arguments, config, &streamer);
   remote.StartCapturingOnStart();
   InstallStopHandlers();
-  server.Start();
-  std::fprintf(stderr, "emtrust devices: listening on %s:%u\n", options.address.c_str(),
-               unsigned(server.port()));
+  for (const auto& server : servers) {
+    server->Start();
+    std::fprintf(stderr, "emtrust devices: listening on %s:%u\n", arguments.address.c_str(),
+                 unsigned(server->port()));
+  }
   const StreamStats stats = streamer.Run(stopRequested);
   if (truth) truth->Close();
   if (stats.sourceEnded) {
@@ -191,13 +229,25 @@ void Run(const DevicesArguments& arguments) {
                  sourceName.c_str(), static_cast<unsigned long long>(stats.samples));
     clock.SleepUntil(1e300, stopRequested);
   }
-  const IgtlServerStats served = server.stats();
-  server.Stop();
-  std::fprintf(stderr,
-               "emtrust devices: stopped after %llu frames, %llu messages; %llu clients served\n",
-               static_cast<unsigned long long>(stats.samples),
-               static_cast<unsigned long long>(stats.messages),
-               static_cast<unsigned long long>(served.acceptedClients));
+  std::uint64_t clients = 0;
+  for (const auto& server : servers) {
+    clients += server->stats().acceptedClients;
+    server->Stop();
+  }
+  std::fprintf(
+      stderr, "emtrust devices: stopped after %llu frames, %llu messages; %llu clients served\n",
+      static_cast<unsigned long long>(stats.samples),
+      static_cast<unsigned long long>(stats.messages), static_cast<unsigned long long>(clients));
+  std::string sent;
+  for (const auto& [name, count] : stats.messagesOf) {
+    sent += (sent.empty() ? "" : ", ") + name + " " + std::to_string(count);
+  }
+  std::fprintf(stderr, "emtrust devices: sent %s\n", sent.empty() ? "nothing" : sent.c_str());
+  std::string got;
+  for (const auto& [name, count] : delivered) {
+    got += (got.empty() ? "" : ", ") + name + " " + std::to_string(count);
+  }
+  std::fprintf(stderr, "emtrust devices: to a client %s\n", got.empty() ? "nothing" : got.c_str());
 }
 
 }  // namespace
@@ -236,6 +286,12 @@ void AddDevicesCommand(CLI::App& app) {
   devices->add_option("--address", arguments->address, "Address to listen on")
       ->capture_default_str();
   devices->add_flag("--repeat", arguments->repeat, "Start the recording over at its end");
+  devices
+      ->add_option("--speed", arguments->speed,
+                   "Run the source this many times faster than real time: every interval, the "
+                   "devices' latencies included, shortened by it (a soak test of hours in less)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
   devices
       ->add_option(
           "--scenario", arguments->scenario,

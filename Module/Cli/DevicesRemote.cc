@@ -24,7 +24,8 @@ void LogFiles(const VirtualCapture& capture, const std::vector<RecordedFile>& fi
 
 }  // namespace
 
-DevicesRemote::DevicesRemote(IgtlServer& server, std::vector<ListedDevice> devices,
+DevicesRemote::DevicesRemote(const std::vector<IgtlServer*>& servers,
+                             std::vector<ListedDevice> devices,
                              std::shared_ptr<TransformRepository> transforms) {
   std::vector<RemoteDevice> remote;
   std::vector<CaptureControl> controls;
@@ -34,15 +35,17 @@ DevicesRemote::DevicesRemote(IgtlServer& server, std::vector<ListedDevice> devic
     captures_.push_back(std::make_unique<VirtualCapture>(device.id, *device.capture));
     controls.push_back(captures_.back()->Control());
   }
-  CommandDispatcher dispatcher;
-  AddIdCommands(&dispatcher, std::move(remote));
-  AddCaptureCommands(&dispatcher, std::move(controls));
-  AddTransformCommands(&dispatcher, std::move(transforms));
-  service_ = std::make_unique<CommandService>(server, std::move(dispatcher), Log);
+  for (IgtlServer* server : servers) {
+    CommandDispatcher dispatcher;
+    AddIdCommands(&dispatcher, remote);
+    AddCaptureCommands(&dispatcher, controls);
+    AddTransformCommands(&dispatcher, transforms);
+    services_.push_back(std::make_unique<CommandService>(*server, std::move(dispatcher), Log));
+  }
 }
 
 DevicesRemote::~DevicesRemote() {
-  service_.reset();
+  services_.clear();
   for (const auto& capture : captures_) LogFiles(*capture, capture->Stop());
 }
 

@@ -12,13 +12,14 @@
 
 namespace emtrust::cli {
 
-// PLUS's remote control as `emtrust devices` answers it on its server: RequestChannelIds and
-// RequestDeviceIds from `devices`, StartRecording and StopRecording for each VirtualCapture among
-// them, GetTransform and UpdateTransform on `transforms`. One line per command on stderr.
+// PLUS's remote control as `emtrust devices` answers it on each of its servers: RequestChannelIds
+// and RequestDeviceIds from `devices`, StartRecording and StopRecording for each VirtualCapture
+// among them (which records what every server sends), GetTransform and UpdateTransform on
+// `transforms`. One line per command on stderr.
 class DevicesRemote {
  public:
-  // `server` must outlive this.
-  DevicesRemote(IgtlServer& server, std::vector<ListedDevice> devices,
+  // The servers must outlive this.
+  DevicesRemote(const std::vector<IgtlServer*>& servers, std::vector<ListedDevice> devices,
                 std::shared_ptr<TransformRepository> transforms);
   ~DevicesRemote();  // stops answering, then finishes the recordings under way
 
@@ -29,7 +30,7 @@ class DevicesRemote {
 
  private:
   std::vector<std::unique_ptr<VirtualCapture>> captures_;
-  std::unique_ptr<CommandService> service_;  // after captures_: destroyed before them
+  std::vector<std::unique_ptr<CommandService>> services_;  // destroyed before captures_
 };
 
 }  // namespace emtrust::cli

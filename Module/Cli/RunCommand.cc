@@ -1,4 +1,5 @@
-// emtrust run --upstream HOST:PORT --listen PORT --calibration CALIB.xml [--record FILE]
+// emtrust run --upstream HOST:PORT [--upstream HOST:PORT ...] --listen PORT --calibration CALIB.xml
+//             [--record FILE]
 //             [--address A] [--upstream-timing raw|corrected] [--upstream-config FILE]:
 // the online bridge (ARCHITECTURE §2, §4), the host session without a
 // scene: a receive thread decodes the upstream server's messages, the pipeline's tracking and
@@ -26,8 +27,8 @@ namespace emtrust::cli {
 namespace {
 
 struct RunArguments {
-  std::string upstream;
-  int listen = kDefaultIgtlPort;
+  std::vector<std::string> upstream;  // the device set's servers: tracking first, then video
+  std::vector<int> listen;  // the results, then (optionally) the Overlay on a port of its own
   std::string calibration;
   std::string record;
   std::string address = "127.0.0.1";
@@ -116,10 +117,16 @@ UpstreamTiming SettleUpstreamTiming(const RunArguments& arguments,
 void Run(const RunArguments& arguments) {
   UpstreamSpec upstream;
   upstream.kind = UpstreamSpec::Kind::kIgtl;
-  IgtlClientOptions parsed;
-  ParseHostPort(arguments.upstream, "--upstream", &parsed);
-  upstream.host = parsed.host;
-  upstream.port = parsed.port;
+  for (std::size_t i = 0; i < arguments.upstream.size(); ++i) {
+    IgtlClientOptions parsed;
+    ParseHostPort(arguments.upstream[i], "--upstream", &parsed);
+    if (i == 0) {
+      upstream.host = parsed.host;
+      upstream.port = parsed.port;
+    } else {
+      upstream.moreServers.push_back({parsed.host, parsed.port});
+    }
+  }
   SessionOptions options;
   options.staleLimit_s = arguments.staleLimit_s;
   options.ultrasoundImageName = arguments.ultrasoundName;
@@ -132,10 +139,21 @@ void Run(const RunArguments& arguments) {
   if (!arguments.record.empty()) session.StartRecording(arguments.record);
 
   InstallStopHandlers();
-  session.Listen(static_cast<std::uint16_t>(arguments.listen), arguments.address);
-  std::fprintf(stderr, "emtrust run: listening on %s:%u, upstream %s:%u\n",
-               arguments.address.c_str(), unsigned(session.status().listenPort),
-               upstream.host.c_str(), unsigned(upstream.port));
+  if (arguments.listen.size() > 2) {
+    throw InputError("--listen", "", "one port, or two (the results, then the Overlay)",
+                     std::to_string(arguments.listen.size()) + " ports");
+  }
+  std::optional<std::uint16_t> videoPort;
+  if (arguments.listen.size() > 1) videoPort = static_cast<std::uint16_t>(arguments.listen[1]);
+  session.Listen(static_cast<std::uint16_t>(arguments.listen.front()), arguments.address,
+                 videoPort);
+  const SessionStatus listening = session.status();
+  std::fprintf(stderr, "emtrust run: listening on %s:%u, upstream %s\n", arguments.address.c_str(),
+               unsigned(listening.listenPort), upstream.Describe().c_str());
+  if (videoPort) {
+    std::fprintf(stderr, "emtrust run: listening on %s:%u for the Overlay\n",
+                 arguments.address.c_str(), unsigned(listening.videoListenPort));
+  }
   session.Connect(upstream);
   LinkReport report;
   while (!stopRequested) {
@@ -167,10 +185,18 @@ void AddRunCommand(CLI::App& app) {
       "`emtrust devices`), evaluates every EM sample and serves ShaftToTracker, TipToTracker, "
       "TipRedundToTracker, ImageToTracker, the Ultrasound and Overlay images and the "
       "EMTrustStatus string on its own OpenIGTLink server. Stops on Ctrl-C or SIGTERM.");
-  run->add_option("--upstream", arguments->upstream, "Device server to connect to, HOST:PORT")
-      ->required();
-  run->add_option("--listen", arguments->listen, "Port of our server; 0 lets the system choose")
+  run->add_option("--upstream", arguments->upstream,
+                  "Device server to connect to, HOST:PORT; once per server of the device set "
+                  "(PlusServer serves the laparoscope's video on a port of its own: the "
+                  "simulator's set on 18944 and 18945), their messages merged")
       ->required()
+      ->take_all();
+  run->add_option("--listen", arguments->listen,
+                  "Port of our server; 0 lets the system choose. Given twice, the Overlay video "
+                  "goes out on the second port, apart from the results (as the device set serves "
+                  "the laparoscope's video apart)")
+      ->required()
+      ->take_all()
       ->check(CLI::Range(0, 65535));
   run->add_option("--calibration", arguments->calibration,
                   "PLUS configuration with EMTrust's calibration and device time offsets")

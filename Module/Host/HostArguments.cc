@@ -15,13 +15,16 @@ std::optional<HostArguments> ParseHostArguments(int argc, char** argv, int* exit
       "PlusServer or `emtrust devices` (--upstream) or by the built-in simulator in this process "
       "(--simulator). Needs a display; the headless route is `emtrust run`.",
       "EMTrustHost");
-  std::string upstream;
+  std::vector<std::string> upstream;
   bool simulator = false;
   UpstreamSpec simulated;
   simulated.kind = UpstreamSpec::Kind::kSimulator;
   HostArguments arguments;
   CLI::Option* upstreamOption =
-      app.add_option("--upstream", upstream, "Device server to connect to, HOST:PORT");
+      app.add_option("--upstream", upstream,
+                     "Device server to connect to, HOST:PORT; once per server of the device set "
+                     "(the laparoscope's video on a port of its own), their messages merged")
+          ->take_all();
   CLI::Option* simulatorOption =
       app.add_flag("--simulator", simulator, "Run the built-in simulator in this process");
   upstreamOption->excludes(simulatorOption);
@@ -60,11 +63,17 @@ std::optional<HostArguments> ParseHostArguments(int argc, char** argv, int* exit
   try {
     app.parse(argc, argv);
     if (!upstream.empty()) {
-      IgtlClientOptions parsed;
-      ParseHostPort(upstream, "--upstream", &parsed);
       UpstreamSpec spec;
-      spec.host = parsed.host;
-      spec.port = parsed.port;
+      for (std::size_t i = 0; i < upstream.size(); ++i) {
+        IgtlClientOptions parsed;
+        ParseHostPort(upstream[i], "--upstream", &parsed);
+        if (i == 0) {
+          spec.host = parsed.host;
+          spec.port = parsed.port;
+        } else {
+          spec.moreServers.push_back({parsed.host, parsed.port});
+        }
+      }
       arguments.upstream = spec;
     } else if (simulator) {
       arguments.upstream = simulated;

@@ -8,7 +8,8 @@
 namespace emtrust::host {
 
 // EMTrustHost's command line (contract, README "EMTrustHost"):
-//   EMTrustHost [--upstream HOST:PORT | --simulator [--scenario NAME] [--seed N]]
+//   EMTrustHost [--upstream HOST:PORT [--upstream HOST:PORT ...] | --simulator [--scenario NAME]
+//               [--seed N]]
 //               [--calibration FILE] [--listen PORT] [--screenshot FILE.png --quit-after SECONDS]
 //               [--upstream-timing raw|corrected] [--upstream-config DEVICE_SET.xml]
 struct HostArguments {

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <fstream>
@@ -45,8 +46,10 @@ int ChildProcess::Wait() {
   const auto deadline = std::chrono::steady_clock::now() + wait_;
   while (pid_ > 0 && std::chrono::steady_clock::now() < deadline) {
     int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+    struct rusage usage {};
+    if (::wait4(pid_, &status, WNOHANG, &usage) == pid_) {
       pid_ = -1;
+      peakResident_kB_ = static_cast<std::size_t>(usage.ru_maxrss);
       return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -64,6 +67,23 @@ std::uint16_t ChildProcess::Port() const {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return 0;
+}
+
+std::vector<std::uint16_t> ChildProcess::Ports(std::size_t count) const {
+  const std::regex listening(R"(listening on 127\.0\.0\.1:(\d+))");
+  const auto deadline = std::chrono::steady_clock::now() + wait_;
+  std::vector<std::uint16_t> ports;
+  while (std::chrono::steady_clock::now() < deadline) {
+    ports.clear();
+    const std::string text = Errors();
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), listening);
+         it != std::sregex_iterator() && ports.size() < count; ++it) {
+      ports.push_back(std::uint16_t(std::stoi((*it)[1])));
+    }
+    if (ports.size() == count) return ports;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return ports;
 }
 
 std::string ChildProcess::Errors() const {

@@ -36,14 +36,20 @@ class ChildProcess {
   bool Signal(int signal) const;
   // Exit status, −1 when it does not exit within the bound or dies of a signal.
   int Wait();
+  // After Wait() saw it exit: its peak resident memory (getrusage's ru_maxrss), in kB.
+  std::size_t peakResident_kB() const { return peakResident_kB_; }
   // The port of "listening on 127.0.0.1:PORT" on standard error, 0 after the bound.
   std::uint16_t Port() const;
+  // The ports of the first `count` such lines (a device set with servers on several ports), in
+  // order; fewer after the bound.
+  std::vector<std::uint16_t> Ports(std::size_t count) const;
   std::string Errors() const;
 
  private:
   std::filesystem::path errors_;
   std::chrono::milliseconds wait_;
   pid_t pid_ = -1;
+  std::size_t peakResident_kB_ = 0;
 };
 
 }  // namespace emtrust::testing

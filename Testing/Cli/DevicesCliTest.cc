@@ -191,14 +191,30 @@ TEST_F(DevicesCli, ServesTheLiveSimulatorEveryDeviceAtItsRate) {
   ASSERT_TRUE(
       ServeAndConnect({"--config", EMTRUST_SIMULATOR_CONFIG, "--port", "0", "--seed", "3"}));
   IgtlClient& client = *client_;
+  // The device set's second PlusOpenIGTLinkServer: the laparoscope's video alone.
+  const std::vector<std::uint16_t> ports = process_->Ports(2);
+  ASSERT_EQ(ports.size(), 2u) << Errors();
+  EXPECT_EQ(ports[0], port_);
+  IgtlClientOptions videoOptions;
+  videoOptions.port = ports[1];
+  IgtlClient video(videoOptions);
+  video.Start();
+  ASSERT_TRUE(video.WaitConnected(kWait));
   // Rates from the timestamps the server stamps (each sample's own), not from arrival times.
   const std::map<std::string, double> rates_Hz = {
       {"ShaftBodyToTracker", 60.0}, {"EmBodyToTracker", 60.0},  {"LapBodyToTracker", 60.0},
       {"TelescopeToTracker", 60.0}, {"TipBodyToTracker", 60.0}, {"ShaftToEmTracker", 40.0},
       {"TipToEmTracker", 40.0},     {"Image_Image", 30.0},      {"Video_Video", 25.0}};
   std::vector<std::string> names;
-  for (const auto& [name, rate] : rates_Hz) names.push_back(name);
+  for (const auto& [name, rate] : rates_Hz) {
+    if (name != "Video_Video") names.push_back(name);
+  }
   std::map<std::string, Arrivals> arrivals = ReceiveAtLeast(client, names, 30);
+  EXPECT_EQ(arrivals.count("Video_Video"), 0u) << "the video has a port of its own";
+  std::map<std::string, Arrivals> frames = ReceiveAtLeast(video, {"Video_Video"}, 30);
+  EXPECT_EQ(frames.size(), 1u) << "nothing but the video on its port";
+  arrivals["Video_Video"] = frames["Video_Video"];
+  video.Stop();
   for (const auto& [name, rate_Hz] : rates_Hz) {
     const Arrivals& a = arrivals[name];
     ASSERT_GE(a.timestamps_s.size(), 30u) << name << "\n" << Errors();

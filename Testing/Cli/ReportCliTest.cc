@@ -43,10 +43,13 @@ TEST_F(ReportCli, TheChainOnTheSimulatorGivesAReportFolderJudgedAgainstTheTruth)
   Process devices({"devices", "--config", EMTRUST_SIMULATOR_CONFIG, "--scenario", "paper-protocol",
                    "--seed", "2", "--port", "0", "--truth", File("truth.igs.mha")},
                   folder_ / "devices.txt");
-  ASSERT_NE(devices.Port(), 0) << devices.Errors();
-  Process run({"run", "--upstream", "127.0.0.1:" + std::to_string(devices.Port()), "--listen", "0",
-               "--calibration", File("t.xml")},
-              folder_ / "run.txt");
+  // The device set's two servers: tracking and B-scans, and the laparoscope's video.
+  const std::vector<std::uint16_t> ports = devices.Ports(2);
+  ASSERT_EQ(ports.size(), 2u) << devices.Errors();
+  Process run(
+      {"run", "--upstream", "127.0.0.1:" + std::to_string(ports[0]), "--upstream",
+       "127.0.0.1:" + std::to_string(ports[1]), "--listen", "0", "--calibration", File("t.xml")},
+      folder_ / "run.txt");
   ASSERT_NE(run.Port(), 0) << run.Errors();
   Process report({"report", "--connect", "127.0.0.1:" + std::to_string(run.Port()), "--calibration",
                   File("t.xml"), "--truth", File("truth.igs.mha"), "--duration", "10", "--output",

@@ -3,6 +3,7 @@
 emtrust_add_test(emtrust_host_test
   SOURCES
     OnlineSessionTest.cc
+    SessionUpstreamsTest.cc
   DEPENDS emtrust_host emtrust_online_rig emtrust_sequence)
 
 # The session's streams into the guided hand-eye capture, with the in-process simulator.

@@ -127,11 +127,13 @@ TEST_F(HostApp, OnARunningDeviceServerItShowsTheSame) {
   Process devices({"devices", "--config", DefaultSimulatorConfig(), "--scenario", "paper-protocol",
                    "--seed", "2", "--port", "0"},
                   File("devices.txt"), kWait);
-  const std::uint16_t port = devices.Port();
-  ASSERT_NE(port, 0) << devices.Errors();
+  // The device set's servers: tracking and B-scans on the first, the video on the second.
+  const std::vector<std::uint16_t> ports = devices.Ports(2);
+  ASSERT_EQ(ports.size(), 2u) << devices.Errors();
   const fs::path png = File("upstream.png");
   Process host(EMTRUST_HOST_EXECUTABLE,
-               {"--upstream", "127.0.0.1:" + std::to_string(port), "--calibration",
+               {"--upstream", "127.0.0.1:" + std::to_string(ports[0]), "--upstream",
+                "127.0.0.1:" + std::to_string(ports[1]), "--calibration",
                 File("truth.xml").string(), "--screenshot", png.string(), "--quit-after", "20"},
                File("host.txt"), kWait);
   ASSERT_EQ(host.Wait(), 0) << host.Errors();

@@ -120,12 +120,25 @@ void SceneRecord::SetImage(std::string_view name, const SceneImage& image) {
   kept.header.pixels = kept.pixels.data();
 }
 
-PlusConfiguration RigCalibrationFile(const OnlineRig& rig) {
+PlusConfiguration RigCalibrationFile(const OnlineRig& rig, bool withCamera) {
   EMTrustCalibration calibration;
   calibration.shaftToShaftBody = rig.settings.distrust.shaftToShaftBody;
   calibration.emTrackerToEmBody = rig.settings.distrust.emTrackerToEmBody;
   calibration.distrustThreshold = rig.settings.distrust.threshold;
   calibration.redundancyMethod = rig.settings.distrust.redundancyMethod;
+  if (withCamera) {
+    calibration.imageToTip = rig.settings.imageToTip->Matrix();
+    calibration.cameraToLapBody = rig.settings.cameraToLapBody;
+    const CameraModel& camera = *rig.settings.camera;
+    CameraIntrinsics intrinsics;
+    intrinsics.width_px = camera.width_px();
+    intrinsics.height_px = camera.height_px();
+    intrinsics.focalLength_px = {camera.fx_px(), camera.fy_px()};
+    intrinsics.principalPoint_px = {camera.cx_px(), camera.cy_px()};
+    const LensDistortion& d = camera.distortion();
+    intrinsics.distortion = {d.k1, d.k2, d.p1, d.p2, d.k3};
+    calibration.camera = intrinsics;
+  }
   PlusConfiguration configuration =
       PlusConfiguration::Parse("<PlusConfiguration version=\"2.1\"/>", "rig.xml");
   WriteCalibration(calibration, &configuration);

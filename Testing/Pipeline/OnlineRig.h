@@ -45,8 +45,9 @@ struct OnlineRig {
 };
 
 // The rig's calibration as a file holds it (X, Y, threshold, redundancy method), for the hosts'
-// sessions.
-PlusConfiguration RigCalibrationFile(const OnlineRig& rig);
+// sessions; `withCamera` adds ImageToTip, the camera and CameraToLapBody, so that its video
+// frames get the B-scan drawn into them (Overlay).
+PlusConfiguration RigCalibrationFile(const OnlineRig& rig, bool withCamera = false);
 
 // Keeps everything a pipeline publishes: the latest transform, scalar and image per name, and
 // every state in order.

@@ -51,11 +51,18 @@ void RigFeed::BScan(double time_s, std::uint8_t left, std::uint8_t right) {
 
 void RigFeed::Video(const ImageMessage& frame) { feed.Send(frame, frame.timestamp_s); }
 
+std::vector<ServePlan> SimulatorFeed::PlansOf(const world::SimulatorSource& source) {
+  std::vector<ServePlan> plans;
+  for (const PlusServerConfig& server : LoadPlusServerConfigs(DefaultSimulatorConfig())) {
+    plans.push_back(ServePlan::FromConfig(server, source, DefaultSimulatorConfig()));
+  }
+  return plans;
+}
+
 SimulatorFeed::SimulatorFeed(const std::string& scenario, std::uint64_t seed)
     : source_(world::ReadWorldConfig(PlusConfiguration::Load(DefaultSimulatorConfig())), scenario,
               seed),
-      plan_(ServePlan::FromConfig(LoadPlusServerConfig(DefaultSimulatorConfig()), source_,
-                                  DefaultSimulatorConfig())),
+      plans_(PlansOf(source_)),
       settings_(TrueSettings()),
       feed_(std::make_unique<PipelineFeed>(settings_)),
       truth_(feed_->model.NewWriter(NodeOrigin::kTruth)) {}
@@ -65,7 +72,10 @@ void SimulatorFeed::RunUntil(double until_s) {
     const std::optional<DeviceSample> sample = source_.Next();
     if (!sample) return;
     const double now_s = sample->timestamp_s;
-    for (const Message& m : plan_.Messages(*sample, now_s)) feed_->Send(m, now_s);
+    // Every server of the device set: the video comes from the second.
+    for (const ServePlan& plan : plans_) {
+      for (const Message& m : plan.Messages(*sample, now_s)) feed_->Send(m, now_s);
+    }
     for (const SequenceTransform& t : sample->truthTransforms) {
       if (t.name == scene::kTipTrueToTracker) truth_->SetTransform(t.name, Rigid3(t.matrix), now_s);
     }

@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "IGTL/Devices/ServePlan.h"
 #include "Pipeline/OnlinePipeline.h"
@@ -56,8 +57,10 @@ class SimulatorFeed {
   const OnlineSettings& settings() const { return settings_; }
 
  private:
+  static std::vector<ServePlan> PlansOf(const world::SimulatorSource& source);
+
   world::SimulatorSource source_;
-  ServePlan plan_;
+  std::vector<ServePlan> plans_;
   OnlineSettings settings_;
   std::unique_ptr<PipelineFeed> feed_;
   std::unique_ptr<SceneSink> truth_;

@@ -60,6 +60,12 @@ class DeviceSource {
   virtual std::vector<std::string> ImageFrames() const = 0;
   // The next sample, or nullopt when the source has ended for good.
   virtual std::optional<DeviceSample> Next() = 0;
+  // The source as devices that deliver on their own, which the streamer reads each on a thread of
+  // its own, as PlusServer's devices acquire (a video grabber that takes long delays no
+  // tracker); empty when the source is one device set read as a whole. Called once, before
+  // Next(), which gives nothing after it; each lane's samples are in time order, and all lanes
+  // are on one clock.
+  virtual std::vector<std::unique_ptr<DeviceSource>> TakeLanes() { return {}; }
 };
 
 }  // namespace emtrust

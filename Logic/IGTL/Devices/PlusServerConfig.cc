@@ -119,16 +119,9 @@ std::optional<SavedDataSource> ReadSavedDataSource(const XMLElement* root, const
   return std::nullopt;
 }
 
-}  // namespace
-
-PlusServerConfig ReadPlusServerConfig(const PlusConfiguration& configuration) {
-  const Locator where(configuration.sourceName());
-  const XMLElement* root = configuration.document().RootElement();
-  const XMLElement* server = root->FirstChildElement("PlusOpenIGTLinkServer");
-  if (server == nullptr) {
-    throw InputError(where(root), "PlusOpenIGTLinkServer", "a <PlusOpenIGTLinkServer> element",
-                     "none");
-  }
+// One <PlusOpenIGTLinkServer>.
+PlusServerConfig ReadServer(const PlusConfiguration& configuration, const XMLElement* server,
+                            const Locator& where) {
   const XMLElement* clientInfo = server->FirstChildElement("DefaultClientInfo");
   if (clientInfo == nullptr) {
     throw InputError(where(server), "DefaultClientInfo", "a <DefaultClientInfo> element", "none");
@@ -140,8 +133,41 @@ PlusServerConfig ReadPlusServerConfig(const PlusConfiguration& configuration) {
   ReadTransformNames(clientInfo, where, &config);
   ReadImageNames(clientInfo, where, &config);
   config.coordinateDefinitions = configuration.CoordinateDefinitions();
-  config.savedDataSource = ReadSavedDataSource(root, where);
+  config.savedDataSource = ReadSavedDataSource(configuration.document().RootElement(), where);
   return config;
+}
+
+}  // namespace
+
+std::vector<PlusServerConfig> ReadPlusServerConfigs(const PlusConfiguration& configuration) {
+  const Locator where(configuration.sourceName());
+  const XMLElement* root = configuration.document().RootElement();
+  std::vector<PlusServerConfig> configs;
+  for (const XMLElement* server = root->FirstChildElement("PlusOpenIGTLinkServer");
+       server != nullptr; server = server->NextSiblingElement("PlusOpenIGTLinkServer")) {
+    configs.push_back(ReadServer(configuration, server, where));
+    for (std::size_t i = 0; i + 1 < configs.size(); ++i) {
+      if (configs[i].listeningPort && configs[i].listeningPort == configs.back().listeningPort) {
+        throw InputError(where(server), "ListeningPort",
+                         "a port of its own for each PlusOpenIGTLinkServer",
+                         std::to_string(*configs.back().listeningPort) + ", as server " +
+                             std::to_string(i + 1) + " has");
+      }
+    }
+  }
+  if (configs.empty()) {
+    throw InputError(where(root), "PlusOpenIGTLinkServer", "a <PlusOpenIGTLinkServer> element",
+                     "none");
+  }
+  return configs;
+}
+
+PlusServerConfig ReadPlusServerConfig(const PlusConfiguration& configuration) {
+  return ReadPlusServerConfigs(configuration).front();
+}
+
+std::vector<PlusServerConfig> LoadPlusServerConfigs(const std::string& path) {
+  return ReadPlusServerConfigs(PlusConfiguration::Load(path));
 }
 
 PlusServerConfig LoadPlusServerConfig(const std::string& path) {

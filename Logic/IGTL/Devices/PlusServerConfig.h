@@ -43,4 +43,10 @@ struct PlusServerConfig {
 PlusServerConfig ReadPlusServerConfig(const PlusConfiguration& configuration);
 PlusServerConfig LoadPlusServerConfig(const std::string& path);
 
+// Every <PlusOpenIGTLinkServer> of the device set, in file order, each read as above: PlusServer
+// starts a server for each, on its own port (a set whose laparoscope video goes out apart from
+// the tracking has two). Also throws InputError for two servers on one ListeningPort.
+std::vector<PlusServerConfig> ReadPlusServerConfigs(const PlusConfiguration& configuration);
+std::vector<PlusServerConfig> LoadPlusServerConfigs(const std::string& path);
+
 }  // namespace emtrust

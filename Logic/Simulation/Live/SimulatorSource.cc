@@ -29,8 +29,8 @@ DeviceImage Shared(const char* frame, PixelFormat format, Image8<kChannels>&& im
 
 SimulatorSource::SimulatorSource(const WorldConfig& config, const std::string& scenario,
                                  std::uint64_t seed, std::optional<VideoSize> video)
-    : world_(config, MakeScenario(scenario, config, seed)),
-      imaging_(world_, seed, video),
+    : world_(std::make_shared<const World>(config, MakeScenario(scenario, config, seed))),
+      imaging_(std::make_shared<const WorldImaging>(*world_, seed, video)),
       opticalNoise_(MakeRandom(seed, RandomStream::kOpticalNoise)),
       emNoise_(MakeRandom(seed, RandomStream::kEmNoise)),
       streams_{
@@ -50,11 +50,35 @@ std::vector<std::string> SimulatorSource::TransformNames() const {
 
 std::vector<std::string> SimulatorSource::ImageFrames() const { return {"Image", "Video"}; }
 
-std::optional<DeviceSample> SimulatorSource::Next() {
-  int device = 0;
-  for (int d = 1; d < kDeviceCount; ++d) {
-    if (streams_[d].next.recorded_s < streams_[device].next.recorded_s) device = d;
+SimulatorSource::SimulatorSource(const SimulatorSource& whole, Device device)
+    : world_(whole.world_),
+      imaging_(whole.imaging_),
+      opticalNoise_(whole.opticalNoise_),
+      emNoise_(whole.emNoise_),
+      streams_(whole.streams_) {
+  serves_.fill(false);
+  serves_[device] = true;
+}
+
+std::vector<std::unique_ptr<DeviceSource>> SimulatorSource::TakeLanes() {
+  std::vector<std::unique_ptr<DeviceSource>> lanes;
+  for (int d = 0; d < kDeviceCount; ++d) {
+    if (serves_[d])
+      lanes.push_back(std::unique_ptr<DeviceSource>(new SimulatorSource(*this, Device(d))));
   }
+  serves_.fill(false);
+  return lanes;
+}
+
+std::optional<DeviceSample> SimulatorSource::Next() {
+  int device = -1;
+  for (int d = 0; d < kDeviceCount; ++d) {
+    if (serves_[d] &&
+        (device < 0 || streams_[d].next.recorded_s < streams_[device].next.recorded_s)) {
+      device = d;
+    }
+  }
+  if (device < 0) return std::nullopt;
   Stream& stream = streams_[device];
   const SampleTime live = stream.next;
   stream.next = NthSampleTime(stream.clock, ++stream.index, stream.jitter);
@@ -71,11 +95,11 @@ std::optional<DeviceSample> SimulatorSource::Next() {
 }
 
 SampleTime SimulatorSource::InLoop(const SampleTime& live) const {
-  return SampleTime{std::fmod(live.true_s, world_.duration_s()), live.recorded_s};
+  return SampleTime{std::fmod(live.true_s, world_->duration_s()), live.recorded_s};
 }
 
 DeviceSample SimulatorSource::TakeOptical(const SampleTime& live) {
-  const OpticalSample measured = MeasureOptical(world_, InLoop(live), opticalNoise_);
+  const OpticalSample measured = MeasureOptical(*world_, InLoop(live), opticalNoise_);
   DeviceSample sample;
   sample.timestamp_s = live.recorded_s;
   for (int body = 0; body < kOpticalBodyCount; ++body) {
@@ -86,7 +110,7 @@ DeviceSample SimulatorSource::TakeOptical(const SampleTime& live) {
 }
 
 DeviceSample SimulatorSource::TakeEm(const SampleTime& live) {
-  const EmSample measured = MeasureEmSample(world_, InLoop(live), emNoise_);
+  const EmSample measured = MeasureEmSample(*world_, InLoop(live), emNoise_);
   DeviceSample sample;
   sample.timestamp_s = live.recorded_s;
   sample.transforms.push_back(Transform("ShaftToEmTracker", measured.shaft));
@@ -107,7 +131,7 @@ DeviceSample SimulatorSource::TakeEm(const SampleTime& live) {
 
 DeviceSample SimulatorSource::TakeBScan(const SampleTime& live) const {
   Gray8Image bscan;
-  imaging_.RenderBScan(world_.Truth(InLoop(live).true_s), bscan);
+  imaging_->RenderBScan(world_->Truth(InLoop(live).true_s), bscan);
   DeviceSample sample;
   sample.timestamp_s = live.recorded_s;
   sample.images.push_back(Shared("Image", PixelFormat::kGray8, std::move(bscan)));
@@ -116,7 +140,7 @@ DeviceSample SimulatorSource::TakeBScan(const SampleTime& live) const {
 
 DeviceSample SimulatorSource::TakeVideo(const SampleTime& live) const {
   Rgb8Image frame;
-  imaging_.RenderVideo(world_.Truth(InLoop(live).true_s), frame);
+  imaging_->RenderVideo(world_->Truth(InLoop(live).true_s), frame);
   DeviceSample sample;
   sample.timestamp_s = live.recorded_s;
   sample.images.push_back(Shared("Video", PixelFormat::kRgb8, std::move(frame)));

@@ -21,6 +21,9 @@ namespace emtrust::world {
 // body or an EM sensor the tracker cannot solve comes as an invalid transform, which a
 // SendValidTransformsOnly server leaves out. Images are rendered when their sample is taken,
 // into fresh buffers that the messages then share.
+//
+// Served, its devices are lanes of their own (TakeLanes), as a PlusServer's devices acquire on
+// threads of their own: a frame being rendered holds up no tracker's sample.
 class SimulatorSource : public DeviceSource {
  public:
   // Throws InputError for an unknown scenario.
@@ -30,8 +33,11 @@ class SimulatorSource : public DeviceSource {
   std::vector<std::string> TransformNames() const override;
   std::vector<std::string> ImageFrames() const override;
   std::optional<DeviceSample> Next() override;
+  // The optical tracker, the EM tracker, the ultrasound scanner and the laparoscope, each a
+  // source of its own samples only, sharing this one's world; this one then gives none.
+  std::vector<std::unique_ptr<DeviceSource>> TakeLanes() override;
 
-  const World& world() const { return world_; }
+  const World& world() const { return *world_; }
 
  private:
   enum Device { kOptical, kEm, kUltrasound, kLaparoscope, kDeviceCount };
@@ -44,6 +50,9 @@ class SimulatorSource : public DeviceSource {
     SampleTime next;  // live clock: true time keeps counting over the loops
   };
 
+  // One device's lane of `whole`.
+  SimulatorSource(const SimulatorSource& whole, Device device);
+
   // The sample time inside the scenario's loop, as the world takes it.
   SampleTime InLoop(const SampleTime& live) const;
   DeviceSample TakeOptical(const SampleTime& live);
@@ -51,11 +60,13 @@ class SimulatorSource : public DeviceSource {
   DeviceSample TakeBScan(const SampleTime& live) const;
   DeviceSample TakeVideo(const SampleTime& live) const;
 
-  World world_;
-  WorldImaging imaging_;
+  // Shared by the lanes, which only read them (Truth and rendering are const).
+  std::shared_ptr<const World> world_;
+  std::shared_ptr<const WorldImaging> imaging_;
   Random opticalNoise_;
   Random emNoise_;
   std::array<Stream, kDeviceCount> streams_;
+  std::array<bool, kDeviceCount> serves_{true, true, true, true};
 };
 
 }  // namespace emtrust::world

@@ -8,6 +8,7 @@ emtrust_add_test(emtrust_devices_test
     DeviceListTest.cc
     DevicesReplayTest.cc
     PlusServerConfigTest.cc
+    StreamerLanesTest.cc
     TransformResolverTest.cc
   DEPENDS emtrust_devices emtrust_devices_testdata emtrust::OpenIGTLink)
 target_compile_definitions(emtrust_devices_test PRIVATE

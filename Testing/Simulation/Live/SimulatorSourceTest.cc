@@ -44,6 +44,40 @@ TEST(SimulatorSource, MergesTheDevicesInTimestampOrderEachAtItsRate) {
   EXPECT_NEAR(counts["Video"], 25 * (2.0 - 0.060), 2);
 }
 
+// Served, each device is a lane of its own (rendering a frame holds up no tracker's sample): the
+// lanes give every device's samples, bit for bit, as the merged source gives them.
+TEST(SimulatorSource, ItsLanesGiveEachDevicesSamplesAsTheMergedSourceDoes) {
+  const WorldConfig config = DefaultWorldConfig();
+  SimulatorSource merged(config, "paper-protocol", 5, VideoSize{64, 48});
+  SimulatorSource served(config, "paper-protocol", 5, VideoSize{64, 48});
+  std::vector<std::unique_ptr<DeviceSource>> lanes = served.TakeLanes();
+  ASSERT_EQ(lanes.size(), 4u);
+  EXPECT_FALSE(served.Next()) << "a source split into lanes gives nothing itself";
+  std::vector<std::optional<DeviceSample>> next(lanes.size());
+  for (std::size_t i = 0; i < lanes.size(); ++i) next[i] = lanes[i]->Next();
+  for (int k = 0; k < 400; ++k) {
+    const DeviceSample expected = *merged.Next();
+    // The lane whose next sample it is: the one with that timestamp.
+    std::size_t lane = lanes.size();
+    for (std::size_t i = 0; i < lanes.size(); ++i) {
+      if (next[i] && next[i]->timestamp_s == expected.timestamp_s) lane = i;
+    }
+    ASSERT_LT(lane, lanes.size()) << "sample " << k << " at " << expected.timestamp_s;
+    const DeviceSample& got = *next[lane];
+    ASSERT_EQ(got.transforms.size(), expected.transforms.size()) << k;
+    for (std::size_t t = 0; t < got.transforms.size(); ++t) {
+      EXPECT_EQ(got.transforms[t].name, expected.transforms[t].name);
+      EXPECT_EQ(got.transforms[t].matrix, expected.transforms[t].matrix) << k;
+      EXPECT_EQ(got.transforms[t].status, expected.transforms[t].status);
+    }
+    ASSERT_EQ(got.images.size(), expected.images.size()) << k;
+    for (std::size_t i = 0; i < got.images.size(); ++i) {
+      EXPECT_EQ(*got.images[i].pixels, *expected.images[i].pixels) << k;
+    }
+    next[lane] = lanes[lane]->Next();
+  }
+}
+
 TEST(SimulatorSource, MeasuresWhatTheBatchSimulationOfTheSameSeedRecords) {
   const WorldConfig config = DefaultWorldConfig();
   SimulatorSource source(config, "freehand", 4, VideoSize{64, 48});
