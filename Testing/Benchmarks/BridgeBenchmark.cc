@@ -39,24 +39,39 @@ void RequireBridgeServes(const ResultCollector& collector) {
   }
 }
 
+// How the traffic goes: on one socket each way, or, as the project's device sets serve it, the
+// laparoscope's video from a PlusServer port of its own into `run`, and the Overlay out of a
+// `run` port of its own (`run --upstream A --upstream B --listen 0 --listen 0`).
+enum class Arrangement { kOneSocket, kVideoApart };
+
 // The schedule sent at its pace; its results from the bridge or, without one, the upstream
-// messages themselves straight from the upstream server.
-Measurement Measure(const Schedule& schedule, bool throughBridge) {
+// messages themselves straight from the upstream servers.
+Measurement Measure(const Schedule& schedule, bool throughBridge,
+                    Arrangement arrangement = Arrangement::kVideoApart) {
   auto upstream = StartUpstream(0);
+  std::unique_ptr<IgtlServer> videoUpstream;
+  std::vector<std::uint16_t> ports{upstream->port()};
+  if (arrangement == Arrangement::kVideoApart) {
+    videoUpstream = StartUpstream(0);
+    ports.push_back(videoUpstream->port());
+  }
   std::unique_ptr<Process> bridge;
-  std::uint16_t port = upstream->port();
   ResultNames names{"TipToEmTracker", "Video_Video"};
   if (throughBridge) {
-    bridge = BridgeSetup::Get().StartBridge(upstream->port());
-    port = bridge->Port();
-    Require(port != 0, "emtrust run did not listen: " + bridge->Errors());
+    bridge = BridgeSetup::Get().StartBridge(ports, int(ports.size()));
+    ports = bridge->Ports(ports.size());
+    Require(!ports.empty() && ports.front() != 0,
+            "emtrust run did not listen: " + bridge->Errors());
     names = {kStatusDeviceName, outputs::kOverlay};
   }
-  ResultCollector collector(port, names, schedule);
-  Require(collector.WaitConnected() && ConnectedOnce(*upstream), "no connection");
+  ResultCollector collector(ports, names, schedule);
+  Require(collector.WaitConnected() && ConnectedOnce(*upstream) &&
+              (!videoUpstream || ConnectedOnce(*videoUpstream)),
+          "no connection");
   if (bridge) RequireBridgeServes(collector);
   UpstreamSender sender(BridgeSetup::Get().rig(), schedule);
-  const std::vector<Clock::time_point> sent = SendPaced(schedule, sender, *upstream);
+  const std::vector<Clock::time_point> sent =
+      SendPaced(schedule, sender, {upstream.get(), videoUpstream.get()});
   collector.WaitAnswered(
       CountedEvents(schedule, EventKind::kTracking) + CountedEvents(schedule, EventKind::kVideo),
       std::chrono::seconds(5));
@@ -85,11 +100,11 @@ void ReportLatency(benchmark::State& state, const std::string& what, const Perce
 // Both measurements of `schedule`, the direct one first; false (the case skipped) on a failed
 // set-up.
 bool MeasureBoth(benchmark::State& state, const Schedule& schedule, Measurement* direct,
-                 Measurement* bridge) {
+                 Measurement* bridge, Arrangement arrangement = Arrangement::kVideoApart) {
   try {
     for (auto _ : state) {
-      *direct = Measure(schedule, false);
-      *bridge = Measure(schedule, true);
+      *direct = Measure(schedule, false, arrangement);
+      *bridge = Measure(schedule, true, arrangement);
     }
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
@@ -103,7 +118,7 @@ bool MeasureBoth(benchmark::State& state, const Schedule& schedule, Measurement*
 void BM_TrackingLatency(benchmark::State& state) {
   const Schedule schedule = RealTimeSchedule(8.4);  // 2000 samples after the warm-up
   Measurement direct, bridge;
-  if (!MeasureBoth(state, schedule, &direct, &bridge)) return;
+  if (!MeasureBoth(state, schedule, &direct, &bridge, Arrangement::kOneSocket)) return;
   ReportLatency(state, "tracking", bridge.tracking, direct.tracking);
 }
 BENCHMARK(BM_TrackingLatency)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -112,16 +127,18 @@ BENCHMARK(BM_TrackingLatency)->Iterations(1)->Unit(benchmark::kMillisecond)->Use
 // latency, and the tracking's among the frames. 1080p at 10 fps as well, a rate below
 // saturation for machines slower than this one. The tracking's second baseline, in the same
 // run: the same samples through the bridge without the images (`tracking_vs_alone_*`), which the
-// video should not slow.
-void BM_VideoLatency(benchmark::State& state) {
+// video should not slow. In the arrangement of the project's device sets (the video on ports of
+// its own, Arrangement::kVideoApart); BM_VideoLatencyOneSocket has everything on one socket
+// each way, where a sample sent behind a frame waits for it on the wire.
+void VideoLatency(benchmark::State& state, Arrangement arrangement) {
   const VideoStream video{int(state.range(0)), int(state.range(1)), double(state.range(2))};
   // 250 frames after the warm-up
   const double duration_s = 0.4 + 250 / video.framesPerSecond;
   const Schedule schedule = RealTimeSchedule(duration_s, video);
   Measurement direct, bridge, alone;
-  if (!MeasureBoth(state, schedule, &direct, &bridge)) return;
+  if (!MeasureBoth(state, schedule, &direct, &bridge, arrangement)) return;
   try {
-    alone = Measure(RealTimeSchedule(duration_s), true);
+    alone = Measure(RealTimeSchedule(duration_s), true, arrangement);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return;
@@ -135,10 +152,21 @@ void BM_VideoLatency(benchmark::State& state) {
   c["tracking_alone_p99_us"] = alone.tracking.p99_us;
   c["video_bridge_superseded"] = double(bridge.superseded);
 }
+
+void BM_VideoLatency(benchmark::State& state) { VideoLatency(state, Arrangement::kVideoApart); }
 BENCHMARK(BM_VideoLatency)
     ->Args({720, 576, 25})
     ->Args({1920, 1080, 25})
     ->Args({1920, 1080, 10})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_VideoLatencyOneSocket(benchmark::State& state) {
+  VideoLatency(state, Arrangement::kOneSocket);
+}
+BENCHMARK(BM_VideoLatencyOneSocket)
+    ->Args({1920, 1080, 25})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

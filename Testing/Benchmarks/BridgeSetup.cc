@@ -51,12 +51,15 @@ const BridgeSetup& BridgeSetup::Get() {
   return setup;
 }
 
-std::unique_ptr<testing::ChildProcess> BridgeSetup::StartBridge(std::uint16_t upstreamPort) const {
-  return std::make_unique<testing::ChildProcess>(
-      std::vector<std::string>{"run", "--upstream", "127.0.0.1:" + std::to_string(upstreamPort),
-                               "--listen", "0", "--calibration",
-                               (folder_ / "calibration.xml").string()},
-      folder_ / "run.txt");
+std::unique_ptr<testing::ChildProcess> BridgeSetup::StartBridge(
+    const std::vector<std::uint16_t>& upstreamPorts, int listens) const {
+  std::vector<std::string> arguments{"run"};
+  for (const std::uint16_t port : upstreamPorts) {
+    arguments.insert(arguments.end(), {"--upstream", "127.0.0.1:" + std::to_string(port)});
+  }
+  for (int i = 0; i < listens; ++i) arguments.insert(arguments.end(), {"--listen", "0"});
+  arguments.insert(arguments.end(), {"--calibration", (folder_ / "calibration.xml").string()});
+  return std::make_unique<testing::ChildProcess>(arguments, folder_ / "run.txt");
 }
 
 std::unique_ptr<IgtlServer> StartUpstream(std::uint16_t port) {

@@ -23,7 +23,12 @@ class BridgeSetup {
   const testing::OnlineRig& rig() const { return rig_; }
   // `emtrust run --upstream 127.0.0.1:PORT --listen 0 --calibration …`, its standard error in
   // the folder.
-  std::unique_ptr<testing::ChildProcess> StartBridge(std::uint16_t upstreamPort) const;
+  std::unique_ptr<testing::ChildProcess> StartBridge(std::uint16_t upstreamPort) const {
+    return StartBridge(std::vector<std::uint16_t>{upstreamPort}, 1);
+  }
+  // With an `--upstream` per port, and `listens` downstream ports (two: the Overlay apart).
+  std::unique_ptr<testing::ChildProcess> StartBridge(
+      const std::vector<std::uint16_t>& upstreamPorts, int listens) const;
 
  private:
   BridgeSetup();

@@ -75,13 +75,16 @@ std::shared_ptr<const Bytes> UpstreamSender::Restamped(const Bytes& encoded, dou
   return restamped;
 }
 
-Clock::time_point UpstreamSender::Send(std::size_t index, IgtlServer& server) {
+Clock::time_point UpstreamSender::Send(std::size_t index, const Upstreams& servers) {
   const Event& event = schedule_.events[index];
   const double stamp_s = kEpoch_s + event.time_s;
+  IgtlServer& server = *servers.tracking;
   if (event.kind != EventKind::kTracking) {
     auto encoded = Restamped(event.kind == EventKind::kBScan ? bscan_ : frame_, stamp_s);
+    IgtlServer& to =
+        event.kind == EventKind::kVideo && servers.video != nullptr ? *servers.video : server;
     const Clock::time_point sent = Clock::now();
-    server.Broadcast(std::move(encoded));
+    to.Broadcast(std::move(encoded));
     return sent;
   }
   // The shaft sweeps 200 mm and starts over every 2 s: stamps grow, poses stay in range.
@@ -97,22 +100,34 @@ Clock::time_point UpstreamSender::Send(std::size_t index, IgtlServer& server) {
   return sent;
 }
 
-ResultCollector::ResultCollector(std::uint16_t port, ResultNames names, const Schedule& schedule)
-    : names_(std::move(names)),
-      arrivals_(schedule.events.size()),
-      client_(DownstreamOptions(port)) {
+ResultCollector::ResultCollector(const std::vector<std::uint16_t>& ports, ResultNames names,
+                                 const Schedule& schedule)
+    : names_(std::move(names)), arrivals_(schedule.events.size()) {
   for (std::size_t i = 0; i < schedule.events.size(); ++i) {
     if (!Counted(schedule, i)) continue;
     eventOfStamp_us_[StampKey_us(kEpoch_s + schedule.events[i].time_s)] = i;
     if (schedule.events[i].kind == EventKind::kVideo) frameEvents_.push_back(i);
   }
-  client_.Start();
-  thread_ = std::thread([this] { Run(); });
+  for (const std::uint16_t port : ports) {
+    clients_.push_back(std::make_unique<IgtlClient>(DownstreamOptions(port)));
+    clients_.back()->Start();
+  }
+  // A thread per connection, each noting events of its own kinds only (results or frames).
+  for (const auto& client : clients_) {
+    threads_.emplace_back([this, c = client.get()] { Run(*c); });
+  }
 }
 
-void ResultCollector::Run() {
+bool ResultCollector::WaitConnected() const {
+  for (const auto& client : clients_) {
+    if (!client->WaitConnected(std::chrono::seconds(20))) return false;
+  }
+  return true;
+}
+
+void ResultCollector::Run(IgtlClient& client) {
   while (!stopping_) {
-    std::optional<Message> message = client_.Pop(std::chrono::milliseconds(20));
+    std::optional<Message> message = client.Pop(std::chrono::milliseconds(20));
     if (message) Note(*message, Clock::now());
   }
 }
@@ -149,18 +164,20 @@ bool ResultCollector::WaitAnswered(std::size_t count, Clock::duration timeout) c
 
 void ResultCollector::Stop() {
   stopping_ = true;
-  if (thread_.joinable()) thread_.join();
-  client_.Stop();
+  for (std::thread& thread : threads_) {
+    if (thread.joinable()) thread.join();
+  }
+  for (const auto& client : clients_) client->Stop();
 }
 
 std::vector<Clock::time_point> SendPaced(const Schedule& schedule, UpstreamSender& sender,
-                                         IgtlServer& server) {
+                                         const Upstreams& servers) {
   std::vector<Clock::time_point> sent(schedule.events.size());
   const Clock::time_point start = Clock::now();
   for (std::size_t i = 0; i < schedule.events.size(); ++i) {
     const std::chrono::duration<double> offset(schedule.events[i].time_s);
     std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(offset));
-    sent[i] = sender.Send(i, server);
+    sent[i] = sender.Send(i, servers);
   }
   return sent;
 }

@@ -61,13 +61,21 @@ struct ResultNames {
   std::string video;     // IMAGE Overlay (bridge) or Video_Video (direct)
 };
 
+// The upstream servers of a device set: everything on one, or the laparoscope's video on a
+// second (`video`), as the project's device sets serve it.
+struct Upstreams {
+  IgtlServer* tracking = nullptr;  // the tracking and the B-scans
+  IgtlServer* video = nullptr;     // the video frames; the tracking's server when null
+};
+
 // Encodes and broadcasts the schedule's events, poses from the rig the calibration was made of.
 class UpstreamSender {
  public:
   UpstreamSender(const testing::OnlineRig& rig, const Schedule& schedule);
   // Sends event `index`; returns the time just before the broadcast of the message that
   // completes it (for tracking: TipToEmTracker, the last of the sample's five).
-  Clock::time_point Send(std::size_t index, IgtlServer& server);
+  Clock::time_point Send(std::size_t index, const Upstreams& servers);
+  Clock::time_point Send(std::size_t index, IgtlServer& server) { return Send(index, {&server}); }
 
  private:
   static std::shared_ptr<const Bytes> Restamped(const Bytes& encoded, double stamp_s);
@@ -81,15 +89,19 @@ class UpstreamSender {
   Bytes frame_;
 };
 
-// A downstream client whose thread notes, per event, when its result was popped.
+// A downstream client, one connection per port (the results, and the video where it has a port
+// of its own), whose threads note, per event, when its result was popped.
 class ResultCollector {
  public:
-  ResultCollector(std::uint16_t port, ResultNames names, const Schedule& schedule);
+  ResultCollector(std::uint16_t port, ResultNames names, const Schedule& schedule)
+      : ResultCollector(std::vector<std::uint16_t>{port}, std::move(names), schedule) {}
+  ResultCollector(const std::vector<std::uint16_t>& ports, ResultNames names,
+                  const Schedule& schedule);
   ~ResultCollector() { Stop(); }
   ResultCollector(const ResultCollector&) = delete;
   ResultCollector& operator=(const ResultCollector&) = delete;
 
-  bool WaitConnected() const { return client_.WaitConnected(std::chrono::seconds(20)); }
+  bool WaitConnected() const;
   std::size_t matched() const { return matched_; }
   // Video frames whose Overlay will never come: a later frame's came first. The bridge draws only
   // the newest of the frames queued while it drew the last one, and keeps their order.
@@ -102,10 +114,11 @@ class ResultCollector {
   void Stop();
   // Per event; Clock::time_point{} for a result that never arrived.
   const std::vector<Clock::time_point>& arrivals() const { return arrivals_; }
-  IgtlClientStats stats() const { return client_.stats(); }
+  // Of the first connection (the results').
+  IgtlClientStats stats() const { return clients_.front()->stats(); }
 
  private:
-  void Run();
+  void Run(IgtlClient& client);
   void Note(const Message& message, Clock::time_point at);
   void PassOverFramesBefore(std::size_t event);
 
@@ -114,16 +127,16 @@ class ResultCollector {
   std::vector<Clock::time_point> arrivals_;
   std::vector<std::size_t> frameEvents_;  // the counted video events, in order
   std::size_t nextFrame_ = 0;             // in frameEvents_: the first not yet passed over
-  IgtlClient client_;
+  std::vector<std::unique_ptr<IgtlClient>> clients_;
   std::atomic<std::size_t> matched_{0};
   std::atomic<std::size_t> superseded_{0};
   std::atomic<bool> stopping_{false};
-  std::thread thread_;
+  std::vector<std::thread> threads_;
 };
 
 // Sends every event at its time after now; the send times.
 std::vector<Clock::time_point> SendPaced(const Schedule& schedule, UpstreamSender& sender,
-                                         IgtlServer& server);
+                                         const Upstreams& servers);
 
 struct Percentiles {
   double p50_us = 0.0;
