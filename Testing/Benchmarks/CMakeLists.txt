@@ -112,6 +112,18 @@ target_compile_definitions(emtrust_bridge_benchmark PRIVATE
   EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
 add_dependencies(emtrust_bridge_benchmark emtrust)
 
+# evaluate's and detect's peak memory by the recording's length (20 s against 60 s and 10 min),
+# evaluate --jobs 2 against --jobs 1 on 4 recordings; each command a process of its own.
+emtrust_add_benchmark(emtrust_evaluate_scale_benchmark
+  SOURCES
+    EvaluateScaleBenchmark.cc
+    ../Cli/ChildProcess.cc)
+target_include_directories(emtrust_evaluate_scale_benchmark PRIVATE
+  "${PROJECT_SOURCE_DIR}/Testing/Cli")
+target_compile_definitions(emtrust_evaluate_scale_benchmark PRIVATE
+  EMTRUST_EXECUTABLE="$<TARGET_FILE:emtrust>")
+add_dependencies(emtrust_evaluate_scale_benchmark emtrust)
+
 # The distrust plot widget per appended 40 Hz sample and per repaint; baseline: a full redraw of
 # the 30 s window's history in the same run (offscreen, no display needed).
 if(EMTRUST_BUILD_HOST)
