@@ -40,10 +40,13 @@ void BM_Soak(benchmark::State& state) {
     return r.delivered.count(name) ? double(r.delivered.at(name)) : 0.0;
   };
   benchmark::UserCounters& c = state.counters;
-  c["run_rss_end_to_warm_ratio"] = r.runEnd_kB / r.runWarm_kB;
-  c["run_rss_warm_kB"] = r.runWarm_kB;
-  c["run_rss_end_kB"] = r.runEnd_kB;
-  c["devices_rss_end_to_warm_ratio"] = r.devicesEnd_kB / r.devicesWarm_kB;
+  c["run_rss_end_to_warm_ratio"] = r.runEnd.resident_kB / r.runWarm.resident_kB;
+  c["run_rss_warm_kB"] = r.runWarm.resident_kB;
+  c["run_rss_end_kB"] = r.runEnd.resident_kB;
+  c["run_anon_end_to_warm_ratio"] = r.runEnd.anonymous_kB / r.runWarm.anonymous_kB;
+  c["run_anon_warm_kB"] = r.runWarm.anonymous_kB;
+  c["devices_rss_end_to_warm_ratio"] = r.devicesEnd.resident_kB / r.devicesWarm.resident_kB;
+  c["devices_anon_end_to_warm_ratio"] = r.devicesEnd.anonymous_kB / r.devicesWarm.anonymous_kB;
   c["em_sent"] = sent("ShaftToEmTracker");
   c["em_dropped"] = double(r.emDropped);
   c["em_recorded_missing"] = sent("ShaftToEmTracker") - double(r.emRecorded);

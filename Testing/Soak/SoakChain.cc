@@ -89,14 +89,19 @@ double WriteCalibration(const std::string& deviceSet, double speed, const fs::pa
   return em_s;
 }
 
-double ResidentKilobytes(pid_t pid) {
+// A field of /proc/PID/status in kB ("VmRSS:", "RssAnon:"), 0 when it cannot be read.
+double StatusKilobytes(pid_t pid, const std::string& field) {
   std::ifstream status("/proc/" + std::to_string(pid) + "/status");
   std::string word;
   while (status >> word) {
     double kB = 0.0;
-    if (word == "VmRSS:" && status >> kB) return kB;
+    if (word == field && status >> kB) return kB;
   }
   return 0.0;
+}
+
+Memory MemoryOf(pid_t pid) {
+  return {StatusKilobytes(pid, "VmRSS:"), StatusKilobytes(pid, "RssAnon:")};
 }
 
 double Now_s() { return std::chrono::duration<double>(Wall::now().time_since_epoch()).count(); }
@@ -257,11 +262,11 @@ SoakResult RunSoak(const SoakOptions& options) {
                        std::chrono::duration<double>(simulated_s / options.speed));
   };
   std::this_thread::sleep_until(at(options.warmup_s));
-  result.runWarm_kB = ResidentKilobytes(run.pid());
-  result.devicesWarm_kB = ResidentKilobytes(devices.pid());
+  result.runWarm = MemoryOf(run.pid());
+  result.devicesWarm = MemoryOf(devices.pid());
   std::this_thread::sleep_until(at(options.simulated_s));
-  result.runEnd_kB = ResidentKilobytes(run.pid());
-  result.devicesEnd_kB = ResidentKilobytes(devices.pid());
+  result.runEnd = MemoryOf(run.pid());
+  result.devicesEnd = MemoryOf(devices.pid());
 
   // The devices first, then what is on its way, then the bridge (which closes its files).
   devices.Signal(SIGTERM);

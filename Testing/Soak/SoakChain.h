@@ -22,7 +22,10 @@ struct SoakOptions {
   int seed = 1;
   double simulated_s = 1200.0;
   double speed = 2.0;
-  double warmup_s = 60.0;  // simulated; memory is judged after it
+  // Simulated; memory is judged after it: one loop of the paper protocol, so that every phase
+  // of it (the plate, the rod, the vision correction of distorted frames) has run once and the
+  // code of each is in memory.
+  double warmup_s = 210.0;
   int videoWidth = 360, videoHeight = 288;
   int bscanWidth = 410, bscanHeight = 308;
 };
@@ -33,10 +36,17 @@ struct LatencyWindow {
   double p99_ms = 0.0;
 };
 
+// Resident memory, kB: all of it (VmRSS), and the process's own allocations (RssAnon: without
+// the pages of its program and libraries, which come in as their code is first run).
+struct Memory {
+  double resident_kB = 0.0;
+  double anonymous_kB = 0.0;
+};
+
 struct SoakResult {
-  // Resident memory (VmRSS) of `run` and `devices` once warm and at the end, kB.
-  double runWarm_kB = 0.0, runEnd_kB = 0.0;
-  double devicesWarm_kB = 0.0, devicesEnd_kB = 0.0;
+  // Of `run` and `devices` once warm and at the end.
+  Memory runWarm, runEnd;
+  Memory devicesWarm, devicesEnd;
   // What devices sent, by device name (its "sent" line), what of it went to a client (its "to a
   // client" line: run, once connected), and what run recorded of that.
   std::map<std::string, std::uint64_t> sent;

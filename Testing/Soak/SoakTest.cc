@@ -41,9 +41,9 @@ TEST(Soak, TheWholeChainLosesNothingAndKeepsItsMemory) {
   EXPECT_EQ(r.bscansRecorded, count(r.delivered, "Image_Image"));
   EXPECT_GT(r.videoRecorded, 2500u);
   EXPECT_GT(r.overlays, 100u) << "the Overlay of the frames of flagged and unflagged samples";
-  // After the warm-up nothing is to grow; a quarter covers the allocator's own slack.
-  EXPECT_LT(r.runEnd_kB, 1.25 * r.runWarm_kB);
-  EXPECT_LT(r.devicesEnd_kB, 1.25 * r.devicesWarm_kB);
+  // After the warm-up nothing of its own is to grow; a quarter covers the allocator's slack.
+  EXPECT_LT(r.runEnd.anonymous_kB, 1.25 * r.runWarm.anonymous_kB);
+  EXPECT_LT(r.devicesEnd.anonymous_kB, 1.25 * r.devicesWarm.anonymous_kB);
   EXPECT_GT(r.first.samples, 1000u);
   EXPECT_GT(r.last.samples, 1000u);
 }
