@@ -49,15 +49,17 @@ Finished RunEmtrust(const std::vector<std::string>& arguments, const std::string
   return {double(process.peakResident_kB()) / 1024.0, took.count()};
 }
 
-// The paper protocol of `seconds`, seed `seed`, with its video (no B-scans: the commands here do
-// not read them, and an hour of them would fill a disk); its true calibration in t.xml.
-std::string Simulate(int seconds, int seed) {
-  const std::string name = "p" + std::to_string(seconds) + "s" + std::to_string(seed) + ".igs.mha";
+// The paper protocol of `seconds`, seed `seed`, with its video of `videoSize` ("720x576", the
+// device set's) and no B-scans (the commands here do not read them); its true calibration in
+// t.xml.
+std::string Simulate(int seconds, int seed, const std::string& videoSize = "720x576") {
+  const std::string name =
+      "p" + std::to_string(seconds) + "s" + std::to_string(seed) + "v" + videoSize + ".igs.mha";
   const fs::path path = Folder() / name;
   if (!fs::exists(path)) {
     RunEmtrust({"simulate", "--scenario", "paper-protocol", "--seed", std::to_string(seed),
-                "--duration", std::to_string(seconds), "--no-bscans", "--output", path.string(),
-                "--truth-calibration", (Folder() / "t.xml").string()},
+                "--duration", std::to_string(seconds), "--no-bscans", "--video-size", videoSize,
+                "--output", path.string(), "--truth-calibration", (Folder() / "t.xml").string()},
                "simulate.txt");
   }
   return path.string();
@@ -84,11 +86,15 @@ Peaks PeaksOf(const std::string& recording) {
 
 void BM_PeakMemoryByLength(benchmark::State& state) {
   const int seconds = int(state.range(0));
+  // 10 minutes of PAL video are 9.4 GB, and twice that while the simulator joins the file: half
+  // the size there, against 20 s of the same size.
+  const std::string videoSize = state.range(1) != 0 ? "720x576" : "360x288";
+  state.SetLabel(videoSize);
   Peaks shorter, longer;
   try {
     fs::create_directories(Folder());
-    const std::string base = Simulate(20, 1);
-    const std::string recording = Simulate(seconds, 1);
+    const std::string base = Simulate(20, 1, videoSize);
+    const std::string recording = Simulate(seconds, 1, videoSize);
     for (auto _ : state) {
       shorter = PeaksOf(base);
       longer = PeaksOf(recording);
@@ -106,10 +112,11 @@ void BM_PeakMemoryByLength(benchmark::State& state) {
   c["detect_peak_20s_MB"] = shorter.detect_MB;
   c["detect_peak_ratio"] = longer.detect_MB / shorter.detect_MB;
 }
-// 60 s (the goal: ≤ 1.2× the 20 s peak + 50 MB, ≤ 400 MB) and 10 minutes (flat).
+// 60 s of PAL video (the goal: ≤ 1.2× the 20 s peak + 50 MB, ≤ 400 MB) and 10 minutes of half
+// its size (flat). Args: seconds, full size.
 BENCHMARK(BM_PeakMemoryByLength)
-    ->Arg(60)
-    ->Arg(600)
+    ->Args({60, 1})
+    ->Args({600, 0})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
