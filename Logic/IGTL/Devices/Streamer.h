@@ -32,7 +32,7 @@ struct StreamStats {
   std::uint64_t samples = 0;
   std::uint64_t messages = 0;
   std::map<std::string, std::uint64_t> messagesOf;  // by device name, over every output
-  bool sourceEnded = false;  // false: stopped on request
+  bool sourceEnded = false;                         // false: stopped on request
 };
 
 // Sends a source's samples at their recorded pace, like PLUS's SavedDataSource: sample k goes
