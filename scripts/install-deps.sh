@@ -18,6 +18,9 @@ packages=(
   xvfb xauth libgl1-mesa-dri             # the host's tests: a virtual display, Mesa's software GL
   libvtk9-dev libteem-dev libarchive-dev # Slicer's MRML core (../shared/slicer) for Logic/MRML
   chromium                               # renders report.html headless in the evaluate test
+  qttools5-dev libqt5svg5-dev libqt5xmlpatterns5-dev libqt5x11extras5-dev qtmultimedia5-dev
+  rapidjson-dev libfftw3-dev libjsoncpp-dev libcurl4-openssl-dev ccache
+                                         # Slicer's application, CTK, SlicerOpenIGTLink (build-slicer.sh)
 )
 
 missing=()
