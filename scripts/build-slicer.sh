@@ -109,7 +109,9 @@ stage OpenIGTLink "$src/OpenIGTLink" -DBUILD_SHARED_LIBS=ON -DBUILD_EXAMPLES=OFF
   -DOpenIGTLink_USE_VP9=OFF -DITK_DIR=$itk
 stage OpenIGTLinkIO "$src/OpenIGTLinkIO" -DBUILD_SHARED_LIBS=ON -DIGTLIO_USE_GUI=OFF \
   -DIGTLIO_USE_EXAMPLES=OFF -DOpenIGTLink_DIR="$out/OpenIGTLink-build" -DVTK_DIR=$vtk
+# An extension needs CTKAppLauncher_DIR too: Slicer's extension packaging uses the launcher.
 stage SlicerOpenIGTLink "$src/SlicerOpenIGTLink" -DSlicer_DIR="$out/Slicer-build" \
+  -DCTKAppLauncher_DIR="$out/CTKAppLauncher-build" \
   -DSlicerOpenIGTLink_SUPERBUILD=OFF -DOpenIGTLink_DIR="$out/OpenIGTLink-build" \
   -DOpenIGTLinkIO_DIR="$out/OpenIGTLinkIO-build"
 
