@@ -35,9 +35,13 @@ endif()
 # build.sh; scripts/build.sh passes the folder it prints): Logic/MRML and its tests are built with
 # it, and left out, saying so, without it. Slicer itself (Slicer_DIR, a Slicer build tree) is
 # needed only for the loadable module's glue classes (Logic/Slicer, Module/Slicer).
+# As a Slicer extension (Slicer_DIR), the MRML core inside that Slicer build is used instead.
 set(SlicerMRMLCore_DIR "" CACHE PATH "Slicer's MRML core build folder (../shared/slicer/build.sh)")
 set(EMTRUST_HAVE_MRML OFF)
-if(SlicerMRMLCore_DIR)
+if(Slicer_FOUND)
+  set(SlicerMRMLCore_INCLUDE_DIRS ${EMTRUST_SLICER_MRML_INCLUDE_DIRS})
+  set(EMTRUST_HAVE_MRML ON)
+elseif(SlicerMRMLCore_DIR)
   find_package(SlicerMRMLCore CONFIG REQUIRED PATHS "${SlicerMRMLCore_DIR}" NO_DEFAULT_PATH)
   set(EMTRUST_HAVE_MRML ON)
 else()

@@ -6,6 +6,7 @@
 #include "Core/Geometry/InputError.h"
 #include "IGTL/CodecDetail.h"
 #include "IGTL/Crc64.h"
+#include "IGTL/IgtlCompat.h"
 
 // Origin convention. The IMAGE header's matrix holds the unit direction vectors of the i, j, k
 // pixel axes scaled by the pixel size, and an origin (igtl_image_set_matrix / get_matrix take
@@ -141,7 +142,7 @@ void EncodeImageInto(const ImageMessage& image, const std::uint8_t* pixels, std:
                      Bytes* message) {
   RequireEncodable(image, pixelBytes);
   igtl_image_header header{};
-  header.version = IGTL_IMAGE_HEADER_VERSION;
+  VersionField(header) = IGTL_IMAGE_HEADER_VERSION;
   header.num_components = static_cast<igtl_uint8>(ComponentCount(image.format));
   header.scalar_type = IGTL_IMAGE_STYPE_TYPE_UINT8;
   header.endian = IGTL_IMAGE_ENDIAN_BIG;

@@ -10,6 +10,7 @@
 #include "Core/Geometry/TransformName.h"
 #include "IGTL/CodecDetail.h"
 #include "IGTL/Crc64.h"
+#include "IGTL/IgtlCompat.h"
 
 namespace emtrust {
 namespace codec_detail {
@@ -40,7 +41,7 @@ Bytes PackToBytes(igtl::MessageBase* message, const std::string& deviceName, dou
 void WriteMessageHeader(const char* type, const std::string& deviceName, double timestamp_s,
                         Bytes* message) {
   igtl_header header{};
-  header.version = IGTL_HEADER_VERSION;
+  VersionField(header) = IGTL_HEADER_VERSION;
   // NUL-padded, and not NUL-terminated when the name fills its field.
   std::memcpy(header.name, type, std::min(std::strlen(type), sizeof header.name));
   std::memcpy(header.device_name, deviceName.data(),
@@ -94,7 +95,7 @@ std::variant<MessageHeaderInfo, DecodeError> DecodeHeader(const std::uint8_t* by
   std::memcpy(&raw, bytes, sizeof raw);
   igtl_header_convert_byte_order(&raw);
   MessageHeaderInfo info;
-  info.version = raw.version;
+  info.version = VersionField(raw);
   info.deviceType = FixedField(raw.name, IGTL_HEADER_TYPE_SIZE);
   info.deviceName = FixedField(raw.device_name, IGTL_HEADER_NAME_SIZE);
   info.bodyBytes = raw.body_size;
@@ -141,7 +142,7 @@ DecodeResult DecodeContent(const std::uint8_t* headerBytes, const MessageHeaderI
   igtl_header raw;
   std::memcpy(&raw, headerBytes, sizeof raw);
   igtl_header_convert_byte_order(&raw);
-  raw.version = IGTL_HEADER_VERSION;
+  VersionField(raw) = IGTL_HEADER_VERSION;
   raw.body_size = contentSize;
   igtl_header_convert_byte_order(&raw);
   igtl::MessageHeader::Pointer header = igtl::MessageHeader::New();

@@ -20,6 +20,7 @@
 #include "Core/Geometry/InputError.h"
 #include "IGTL/CodecDetail.h"
 #include "IGTL/Crc64.h"
+#include "IGTL/IgtlCompat.h"
 
 namespace emtrust::codec_detail {
 
@@ -207,7 +208,7 @@ Bytes WrapVersion2(const Bytes& version1, const Metadata& metadata, const std::s
   igtl_header header;
   std::memcpy(&header, message.data(), kIgtlHeaderSize);
   igtl_header_convert_byte_order(&header);
-  header.version = 2;
+  VersionField(header) = 2;
   header.body_size = message.size() - kIgtlHeaderSize;
   header.crc = Crc64(message.data() + kIgtlHeaderSize, header.body_size);
   igtl_header_convert_byte_order(&header);

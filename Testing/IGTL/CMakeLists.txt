@@ -38,7 +38,13 @@ if(receiveClientSource)
   add_executable(emtrust_igtl_receive_client "${receiveClientSource}")
   # Not our code: its warnings are not ours to fix.
   target_compile_options(emtrust_igtl_receive_client PRIVATE -w)
-  target_link_libraries(emtrust_igtl_receive_client PRIVATE emtrust::OpenIGTLink)
+  # OpenIGTLink 1.11's own example (Debian's), built on that library whichever one EMTrust links
+  # (SlicerOpenIGTLink's 3.1 as a Slicer extension): a peer of another make, as users meet.
+  find_library(EMTRUST_DEBIAN_OPENIGTLINK_LIBRARY OpenIGTLink PATHS /usr/lib NO_DEFAULT_PATH
+               REQUIRED)
+  target_include_directories(emtrust_igtl_receive_client BEFORE PRIVATE /usr/include/openigtlink)
+  target_link_libraries(emtrust_igtl_receive_client PRIVATE "${EMTRUST_DEBIAN_OPENIGTLINK_LIBRARY}"
+                                                            Threads::Threads)
   add_dependencies(emtrust_igtl_real_peer_test emtrust_igtl_receive_client)
   target_compile_definitions(emtrust_igtl_real_peer_test
     PRIVATE EMTRUST_RECEIVE_CLIENT="$<TARGET_FILE:emtrust_igtl_receive_client>")
