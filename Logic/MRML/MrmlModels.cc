@@ -1,11 +1,14 @@
 #include "MRML/MrmlModels.h"
 
 #include <vtkCellArray.h>
+#include <vtkFloatArray.h>
 #include <vtkMRMLLinearTransformNode.h>
 #include <vtkMRMLModelDisplayNode.h>
 #include <vtkMRMLModelNode.h>
+#include <vtkMRMLScalarVolumeNode.h>
 #include <vtkMRMLScene.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
@@ -25,6 +28,7 @@ namespace {
 constexpr const char* kShaftModel = "EMTrustShaft";
 constexpr const char* kTipModel = "EMTrustTip";
 constexpr const char* kFrameModel = "EMTrustBScanFrame";
+constexpr const char* kBScanModel = "EMTrustBScan";
 constexpr int kTubeSides = 16;
 
 // A tube of the transducer's diameter from `from` to `to` (the frame's coordinates).
@@ -61,6 +65,31 @@ vtkNew<vtkPolyData> Outline(const Box& rectangle) {
   outline->SetPoints(points);
   outline->SetLines(lines);
   return outline;
+}
+
+// The B-scan's rectangle as one quad whose texture coordinates put the image's first voxel at
+// (0, 0): textured with the Ultrasound volume's voxels, it is the picture in place.
+vtkNew<vtkPolyData> TexturedRectangle(const Box& rectangle) {
+  const Eigen::Vector3d& a = rectangle.min_mm;
+  const Eigen::Vector3d& c = rectangle.max_mm;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(a.x(), a.y(), 0.0);
+  points->InsertNextPoint(c.x(), a.y(), 0.0);
+  points->InsertNextPoint(c.x(), c.y(), 0.0);
+  points->InsertNextPoint(a.x(), c.y(), 0.0);
+  vtkNew<vtkFloatArray> texture;
+  texture->SetName("TextureCoordinates");
+  texture->SetNumberOfComponents(2);
+  const float uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (const float* corner : uv) texture->InsertNextTuple(corner);
+  vtkNew<vtkCellArray> quad;
+  const vtkIdType corners[4] = {0, 1, 2, 3};
+  quad->InsertNextCell(4, corners);
+  vtkNew<vtkPolyData> plane;
+  plane->SetPoints(points);
+  plane->SetPolys(quad);
+  plane->GetPointData()->SetTCoords(texture);
+  return plane;
 }
 
 // The output transform node of `name`, made as the scene writer makes its own when it is not
@@ -112,10 +141,26 @@ void CreateTransducerAndFrameModels(vtkMRMLScene* scene, const SceneModel* model
                   shape.tipAxisBase_mm + shape.tipLength_mm * shape.tipAxisDirection, radius_mm),
              outputs::kTipToTracker);
   PlaceModel(scene, kFrameModel, Outline(BScanRectangle(model)), outputs::kImageToTracker);
+  PlaceModel(scene, kBScanModel, TexturedRectangle(BScanRectangle(model)),
+             outputs::kImageToTracker);
   if (auto* frame =
           vtkMRMLModelNode::SafeDownCast(scene->GetFirstNode(kFrameModel, "vtkMRMLModelNode"))) {
     if (vtkMRMLModelDisplayNode* display = frame->GetModelDisplayNode()) display->SetLineWidth(3);
   }
+}
+
+void UpdateBScanTexture(vtkMRMLScene* scene) {
+  auto* plane =
+      vtkMRMLModelNode::SafeDownCast(scene->GetFirstNode(kBScanModel, "vtkMRMLModelNode"));
+  vtkMRMLModelDisplayNode* display = plane ? plane->GetModelDisplayNode() : nullptr;
+  if (!display || display->GetTextureImageDataConnection()) return;
+  auto* bscan = vtkMRMLScalarVolumeNode::SafeDownCast(
+      scene->GetFirstNode(outputs::kUltrasound, "vtkMRMLScalarVolumeNode"));
+  if (!bscan || !bscan->GetImageData()) return;
+  display->SetTextureImageDataConnection(bscan->GetImageDataConnection());
+  display->SetBackfaceCulling(0);
+  display->SetAmbient(1.0);  // the picture as it is, whatever the light
+  display->SetDiffuse(0.0);
 }
 
 void UpdateModelColours(vtkMRMLScene* scene, const SceneModel& model) {

@@ -10,10 +10,15 @@ class SceneModel;
 // nodes so that Slicer moves them with every pose: `EMTrustShaft` (the rigid shaft behind the
 // shaft sensor) under ShaftToTracker, `EMTrustTip` (the rigid tip along the tip axis) under
 // TipToTracker, `EMTrustBScanFrame` (the outline of the B-scan, of the latest Ultrasound frame's
-// size, else the simulator's 820 × 616 at 0.08 mm) under ImageToTracker. Shapes from
-// Scene/SceneShapes.h (the simulator's transducer). Made once; calling again replaces their
-// geometry. Transform nodes not made yet are made, as the scene writer will fill them.
+// size, else the simulator's 820 × 616 at 0.08 mm) and `EMTrustBScan` (that rectangle, to show
+// the picture on) under ImageToTracker. Shapes from Scene/SceneShapes.h (the simulator's
+// transducer). Made once; calling again replaces their geometry. Transform nodes not made yet
+// are made, as the scene writer will fill them.
 void CreateTransducerAndFrameModels(vtkMRMLScene* scene, const SceneModel* model);
+
+// Once both are there: `EMTrustBScan` textured with the Ultrasound volume's voxels (the volume's
+// image data itself, so that each new frame shows without a copy): the B-scan in place in 3D.
+void UpdateBScanTexture(vtkMRMLScene* scene);
 
 // The B-scan frame in the colour of the state shown (OutlineStyleOf: green OK, red DISTORTED,
 // yellow CORRECTED, grey UNKNOWN), as the overlay outlines it.

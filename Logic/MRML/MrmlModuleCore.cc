@@ -37,7 +37,8 @@ UpstreamSpec SpecOf(const ModuleParameters& parameters) {
 
 class MrmlModuleCore::Impl {
  public:
-  explicit Impl(vtkMRMLScene* scene) : scene_(scene) {}
+  Impl(vtkMRMLScene* scene, MrmlNodeInput::MessageTime messageTime)
+      : scene_(scene), messageTime_(std::move(messageTime)) {}
 
   vtkMRMLScriptedModuleNode* parameterNode() const { return EMTrustParameterNode(scene_); }
 
@@ -63,7 +64,7 @@ class MrmlModuleCore::Impl {
               InputTransformNames(),
               {SessionOptions{}.ultrasoundImageName, SessionOptions{}.videoImageName}},
           [target](Message message) { target->PushUpstream(std::move(message)); },
-          [this] { return clock_.Now(); });
+          [this] { return clock_.Now(); }, messageTime_);
     }
     model_ = std::move(model);
     session_ = std::move(session);
@@ -81,6 +82,7 @@ class MrmlModuleCore::Impl {
     if (!model_) return;
     model_->DispatchChanges();
     UpdateModelColours(scene_, *model_);
+    UpdateBScanTexture(scene_);
   }
 
   void CreateModels() {
@@ -89,6 +91,7 @@ class MrmlModuleCore::Impl {
   }
 
   vtkMRMLScene* scene_;
+  const MrmlNodeInput::MessageTime messageTime_;
   HostClock clock_;
   std::unique_ptr<SceneModel> model_;
   std::unique_ptr<OnlineSession> session_;
@@ -96,7 +99,8 @@ class MrmlModuleCore::Impl {
   std::unique_ptr<MrmlNodeInput> input_;
 };
 
-MrmlModuleCore::MrmlModuleCore(vtkMRMLScene* scene) : impl_(std::make_unique<Impl>(scene)) {}
+MrmlModuleCore::MrmlModuleCore(vtkMRMLScene* scene, MrmlNodeInput::MessageTime messageTime)
+    : impl_(std::make_unique<Impl>(scene, std::move(messageTime))) {}
 MrmlModuleCore::~MrmlModuleCore() { impl_->Stop(); }
 
 vtkMRMLScriptedModuleNode* MrmlModuleCore::parameterNode() const { return impl_->parameterNode(); }
@@ -107,6 +111,7 @@ void MrmlModuleCore::Update() { impl_->Update(); }
 void MrmlModuleCore::CreateModels() { impl_->CreateModels(); }
 OnlineSession* MrmlModuleCore::session() const { return impl_->session_.get(); }
 SceneModel* MrmlModuleCore::model() const { return impl_->model_.get(); }
+const MrmlNodeInput* MrmlModuleCore::nodeInput() const { return impl_->input_.get(); }
 
 std::vector<std::string> MrmlModuleCore::InputTransformNames() {
   return {names::kShaftBodyToTracker, names::kEmBodyToTracker, names::kShaftToEmTracker,

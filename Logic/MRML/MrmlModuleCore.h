@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "MRML/MrmlNodeInput.h"
+
 class vtkMRMLScene;
 class vtkMRMLScriptedModuleNode;
 
@@ -25,7 +27,9 @@ class SceneModel;
 //    ShaftToTracker, TipToTracker and ImageToTracker.
 class MrmlModuleCore {
  public:
-  explicit MrmlModuleCore(vtkMRMLScene* scene);  // the scene must outlive the core
+  // The scene must outlive the core. `messageTime`: where the input nodes' producer keeps the
+  // time stamps of their messages (MrmlNodeInput; none: stamped on arrival).
+  explicit MrmlModuleCore(vtkMRMLScene* scene, MrmlNodeInput::MessageTime messageTime = {});
   ~MrmlModuleCore();
   MrmlModuleCore(const MrmlModuleCore&) = delete;
   MrmlModuleCore& operator=(const MrmlModuleCore&) = delete;
@@ -44,6 +48,8 @@ class MrmlModuleCore {
   // While running; null otherwise. The panel's widgets use them (connection, plot, settings).
   OnlineSession* session() const;
   SceneModel* model() const;
+  // While running on the nodes; null otherwise.
+  const MrmlNodeInput* nodeInput() const;
 
   // The OpenIGTLinkIF nodes the input reads: the PLUS device names of the optical bodies, the EM
   // sensors, the laparoscope's telescope, and the B-scan and video streams.

@@ -37,8 +37,12 @@ bool Contains(const std::vector<std::string>& names, const char* name) {
 
 class MrmlNodeInput::Impl {
  public:
-  Impl(vtkMRMLScene* scene, Names names, Sink sink, Clock clock)
-      : scene_(scene), names_(std::move(names)), sink_(std::move(sink)), clock_(std::move(clock)) {
+  Impl(vtkMRMLScene* scene, Names names, Sink sink, Clock clock, MessageTime messageTime)
+      : scene_(scene),
+        names_(std::move(names)),
+        sink_(std::move(sink)),
+        clock_(std::move(clock)),
+        messageTime_(std::move(messageTime)) {
     callback_->SetClientData(this);
     callback_->SetCallback(&Impl::OnEvent);
     scene_->AddObserver(vtkMRMLScene::NodeAddedEvent, callback_);
@@ -51,6 +55,7 @@ class MrmlNodeInput::Impl {
   }
 
   std::uint64_t forwarded = 0;
+  std::uint64_t messageStamped = 0;
   std::uint64_t skipped = 0;
   std::string lastError;
 
@@ -87,8 +92,15 @@ class MrmlNodeInput::Impl {
     watched_.erase(found);
   }
 
-  // The stamp of a modification: its burst's first time (see MrmlNodeInput).
+  // The stamp of a modification: its message's own time, else its burst's first time (see
+  // MrmlNodeInput).
   double Stamp(vtkMRMLNode* node) {
+    if (messageTime_) {
+      if (const std::optional<double> sent_s = messageTime_(node)) {
+        ++messageStamped;
+        return *sent_s;
+      }
+    }
     const double now_s = clock_();
     if (now_s - burstStart_s_ > kBurst_s || burstNodes_.count(node) > 0) {
       burstStart_s_ = now_s;
@@ -169,17 +181,21 @@ class MrmlNodeInput::Impl {
   const Names names_;
   const Sink sink_;
   const Clock clock_;
+  const MessageTime messageTime_;
   vtkNew<vtkCallbackCommand> callback_;
   std::map<vtkSmartPointer<vtkMRMLNode>, unsigned long> watched_;
   double burstStart_s_ = -std::numeric_limits<double>::infinity();
   std::set<vtkMRMLNode*> burstNodes_;
 };
 
-MrmlNodeInput::MrmlNodeInput(vtkMRMLScene* scene, Names names, Sink sink, Clock clock)
-    : impl_(std::make_unique<Impl>(scene, std::move(names), std::move(sink), std::move(clock))) {}
+MrmlNodeInput::MrmlNodeInput(vtkMRMLScene* scene, Names names, Sink sink, Clock clock,
+                             MessageTime messageTime)
+    : impl_(std::make_unique<Impl>(scene, std::move(names), std::move(sink), std::move(clock),
+                                   std::move(messageTime))) {}
 MrmlNodeInput::~MrmlNodeInput() = default;
 
 std::uint64_t MrmlNodeInput::forwarded() const { return impl_->forwarded; }
+std::uint64_t MrmlNodeInput::messageStamped() const { return impl_->messageStamped; }
 std::uint64_t MrmlNodeInput::skipped() const { return impl_->skipped; }
 std::string MrmlNodeInput::lastError() const { return impl_->lastError; }
 

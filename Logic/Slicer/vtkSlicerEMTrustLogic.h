@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vtkCommand.h>
+
 #include <memory>
 
 #include "vtkSlicerEMTrustModuleLogicExport.h"
@@ -11,10 +13,18 @@ class MrmlModuleCore;
 
 // EMTrust's module logic in Slicer's application: it only holds the module's core
 // (Logic/MRML/MrmlModuleCore.h, built and tested with Slicer's MRML core alone) for the
-// application's scene, and stops the session when the scene is closed. Everything it does is
-// the core's; this class decides nothing.
+// application's scene, with the message time stamps of OpenIGTLinkIF's nodes
+// (OpenIgtLinkIfMessageTime), and stops the session when the scene is closed. Everything it does
+// is the core's; this class decides nothing.
 class VTK_SLICER_EMTRUST_MODULE_LOGIC_EXPORT vtkSlicerEMTrustLogic : public vtkSlicerModuleLogic {
  public:
+  enum {
+    // Before the session stops because the scene closes or is replaced: whoever holds the
+    // session or its scene model lets go of them.
+    SessionStoppingEvent = vtkCommand::UserEvent + 2201,
+    // A scene was loaded or closed: the parameter node may be another one.
+    ParametersChangedEvent,
+  };
   static vtkSlicerEMTrustLogic* New();
   vtkTypeMacro(vtkSlicerEMTrustLogic, vtkSlicerModuleLogic);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -28,6 +38,8 @@ class VTK_SLICER_EMTRUST_MODULE_LOGIC_EXPORT vtkSlicerEMTrustLogic : public vtkS
 
   void SetMRMLSceneInternal(vtkMRMLScene* newScene) override;
   void OnMRMLSceneStartClose() override;
+  void OnMRMLSceneEndClose() override;
+  void OnMRMLSceneEndImport() override;
 
  private:
   vtkSlicerEMTrustLogic(const vtkSlicerEMTrustLogic&) = delete;

@@ -1,6 +1,7 @@
 #include "qSlicerEMTrustModule.h"
 
 #include "qSlicerEMTrustModuleWidget.h"
+#include "qSlicerEMTrustStartup.h"
 #include "vtkSlicerEMTrustLogic.h"
 
 class qSlicerEMTrustModulePrivate {};
@@ -35,9 +36,14 @@ QIcon qSlicerEMTrustModule::icon() const { return QIcon(":/Icons/EMTrust.png"); 
 
 QStringList qSlicerEMTrustModule::categories() const { return {"IGT"}; }
 
-QStringList qSlicerEMTrustModule::dependencies() const { return {}; }
+// Its logic reads the message time stamps of OpenIGTLinkIF's connectors (OpenIgtLinkIfMessageTime).
+QStringList qSlicerEMTrustModule::dependencies() const { return {"OpenIGTLinkIF"}; }
 
-void qSlicerEMTrustModule::setup() { this->Superclass::setup(); }
+void qSlicerEMTrustModule::setup() {
+  this->Superclass::setup();
+  // Start-up work asked for by environment variables (scripts/slicer-demo.sh, the tests).
+  qSlicerEMTrustStartup::InstallFromEnvironment(this);
+}
 
 qSlicerAbstractModuleRepresentation* qSlicerEMTrustModule::createWidgetRepresentation() {
   return new qSlicerEMTrustModuleWidget;

@@ -6,7 +6,7 @@
 class qSlicerEMTrustModulePrivate;
 
 // EMTrust in Slicer's module list (category IGT): the factory of its logic and panel. Built only
-// with a Slicer build tree (Slicer_DIR); never compiled on our machines.
+// with a Slicer build tree (Slicer_DIR) and SlicerOpenIGTLink.
 class Q_SLICER_QTMODULES_EMTRUST_EXPORT qSlicerEMTrustModule : public qSlicerLoadableModule {
   Q_OBJECT
   Q_PLUGIN_METADATA(IID "org.slicer.modules.loadable.qSlicerLoadableModule/1.0");

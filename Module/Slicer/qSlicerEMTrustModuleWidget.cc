@@ -1,5 +1,8 @@
 #include "qSlicerEMTrustModuleWidget.h"
 
+#include <vtkMRMLScene.h>
+#include <vtkMRMLScriptedModuleNode.h>
+
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QTimer>
@@ -17,9 +20,24 @@
 
 class qSlicerEMTrustModuleWidgetPrivate : public Ui_qSlicerEMTrustModuleWidget {
  public:
-  emtrust::MrmlModuleCore* core(qSlicerEMTrustModuleWidget* q) const {
+  emtrust::MrmlModuleCore* core(const qSlicerEMTrustModuleWidget* q) const {
     auto* logic = vtkSlicerEMTrustLogic::SafeDownCast(q->logic());
     return logic ? logic->GetCore() : nullptr;
+  }
+  void attach(emtrust::MrmlModuleCore* core) {
+    emtrust::SceneModel* model = core ? core->model() : nullptr;
+    emtrust::OnlineSession* session = core ? core->session() : nullptr;
+    state->setSceneModel(model);
+    plot->setSceneModel(model);
+    connection->setSession(session);
+    settings->setSession(session);
+    calibration->setSession(session);
+    if (session) {
+      const double threshold = session->tuning().threshold;
+      state->setThreshold(threshold);
+      plot->setThreshold(threshold);
+    }
+    StartButton->setText(session ? "Stop" : "Start");
   }
   qSlicerEMTrustConnectionWidget* connection = nullptr;
   qSlicerEMTrustStateWidget* state = nullptr;
@@ -64,7 +82,38 @@ void qSlicerEMTrustModuleWidget::setup() {
             d->state->setThreshold(tuning.threshold);
             d->plot->setThreshold(tuning.threshold);
           });
+  qvtkConnect(this->logic(), vtkSlicerEMTrustLogic::SessionStoppingEvent, this,
+              SLOT(detachSession()));
+  // A scene loaded or closed brings its own parameter node.
+  qvtkConnect(this->logic(), vtkSlicerEMTrustLogic::ParametersChangedEvent, this,
+              SLOT(updateFromParameterNode()));
   d->timer.start(16);  // about the display's rate: the scene is written once per frame at most
+  this->updateFromParameterNode();
+}
+
+void qSlicerEMTrustModuleWidget::enter() {
+  this->Superclass::enter();
+  this->updateFromParameterNode();
+}
+
+void qSlicerEMTrustModuleWidget::updateFromParameterNode() {
+  Q_D(qSlicerEMTrustModuleWidget);
+  emtrust::MrmlModuleCore* core = d->core(this);
+  if (!core) return;
+  emtrust::ModuleParameters parameters;
+  try {
+    parameters = emtrust::ReadParameters(core->parameterNode());
+  } catch (const std::exception& error) {
+    d->CalibrationPathLabel->setText(QString::fromStdString(error.what()));
+    return;
+  }
+  const bool nodes = parameters.input == emtrust::ModuleParameters::Input::kNodes;
+  d->NodesInputRadio->setChecked(nodes);
+  d->UpstreamInputRadio->setChecked(!nodes);
+  d->UpstreamEdit->setText(QString::fromStdString(parameters.upstream));
+  d->CalibrationPathLabel->setText(parameters.calibrationPath.empty()
+                                       ? QString("no calibration file")
+                                       : QString::fromStdString(parameters.calibrationPath));
 }
 
 void qSlicerEMTrustModuleWidget::loadCalibration() {
@@ -80,40 +129,53 @@ void qSlicerEMTrustModuleWidget::loadCalibration() {
   d->CalibrationPathLabel->setText(path);
 }
 
-void qSlicerEMTrustModuleWidget::startOrStop() {
+bool qSlicerEMTrustModuleWidget::start(QString* error) {
   Q_D(qSlicerEMTrustModuleWidget);
   emtrust::MrmlModuleCore* core = d->core(this);
-  if (!core) return;
-  if (core->running()) {
-    d->state->setSceneModel(nullptr);
-    d->plot->setSceneModel(nullptr);
-    d->connection->setSession(nullptr);
-    d->settings->setSession(nullptr);
-    d->calibration->setSession(nullptr);
-    core->Stop();
-    d->StartButton->setText("Start");
-    return;
+  if (!core) {
+    *error = "EMTrust's logic has no scene";
+    return false;
   }
-  emtrust::ModuleParameters parameters = emtrust::ReadParameters(core->parameterNode());
-  parameters.input = d->NodesInputRadio->isChecked() ? emtrust::ModuleParameters::Input::kNodes
-                                                     : emtrust::ModuleParameters::Input::kUpstream;
-  parameters.upstream = d->UpstreamEdit->text().toStdString();
-  emtrust::WriteParameters(parameters, core->parameterNode());
   try {
+    emtrust::ModuleParameters parameters = emtrust::ReadParameters(core->parameterNode());
+    parameters.input = d->NodesInputRadio->isChecked()
+                           ? emtrust::ModuleParameters::Input::kNodes
+                           : emtrust::ModuleParameters::Input::kUpstream;
+    parameters.upstream = d->UpstreamEdit->text().toStdString();
+    emtrust::WriteParameters(parameters, core->parameterNode());
     core->Start();
-  } catch (const std::exception& error) {
-    QMessageBox::warning(this, "EMTrust", error.what());
+  } catch (const std::exception& failure) {
+    *error = QString::fromStdString(failure.what());
+    return false;
+  }
+  d->attach(core);
+  return true;
+}
+
+void qSlicerEMTrustModuleWidget::stop() {
+  Q_D(qSlicerEMTrustModuleWidget);
+  d->attach(nullptr);
+  if (emtrust::MrmlModuleCore* core = d->core(this)) core->Stop();
+}
+
+bool qSlicerEMTrustModuleWidget::isRunning() const {
+  Q_D(const qSlicerEMTrustModuleWidget);
+  emtrust::MrmlModuleCore* core = d->core(this);
+  return core && core->running();
+}
+
+void qSlicerEMTrustModuleWidget::startOrStop() {
+  if (this->isRunning()) {
+    this->stop();
     return;
   }
-  d->state->setSceneModel(core->model());
-  d->plot->setSceneModel(core->model());
-  d->connection->setSession(core->session());
-  d->settings->setSession(core->session());
-  d->calibration->setSession(core->session());
-  const double threshold = core->session()->tuning().threshold;
-  d->state->setThreshold(threshold);
-  d->plot->setThreshold(threshold);
-  d->StartButton->setText("Stop");
+  QString error;
+  if (!this->start(&error)) QMessageBox::warning(this, "EMTrust", error);
+}
+
+void qSlicerEMTrustModuleWidget::detachSession() {
+  Q_D(qSlicerEMTrustModuleWidget);
+  d->attach(nullptr);
 }
 
 void qSlicerEMTrustModuleWidget::createModels() {

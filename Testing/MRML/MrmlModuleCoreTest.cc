@@ -1,16 +1,19 @@
 // The Slicer module's work without Slicer's application (MrmlModuleCore): the parameter node's
 // calibration and input, a session on OpenIGTLinkIF's nodes (or on its own OpenIGTLink client),
 // its results in the scene at each Update(), the models under the output transforms in the
-// state's colour; refusals that name the parameter.
+// state's colour and the B-scan's textured rectangle; refusals that name the parameter.
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <vtkCollection.h>
+#include <vtkImageData.h>
 #include <vtkMRMLLinearTransformNode.h>
 #include <vtkMRMLModelDisplayNode.h>
 #include <vtkMRMLModelNode.h>
+#include <vtkMRMLScalarVolumeNode.h>
 #include <vtkMRMLScene.h>
 #include <vtkMRMLScriptedModuleNode.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <atomic>
@@ -22,6 +25,7 @@
 #include "Host/HostClock.h"
 #include "Host/OnlineSession.h"
 #include "IGTL/IgtlServer.h"
+#include "MRML/MrmlModels.h"
 #include "MRML/MrmlModuleCore.h"
 #include "MRML/MrmlParameters.h"
 #include "OpenIgtLinkIfNodes.h"
@@ -137,6 +141,37 @@ TEST_F(ModuleCore, OnItsOwnClientToADeviceServer) {
   EXPECT_TRUE(ok) << (StateShown() ? StateShown() : "no TipToTracker");
   EXPECT_FALSE(scene_->GetFirstNode("ShaftBodyToTracker", "vtkMRMLLinearTransformNode") == nullptr)
       << "the received transforms are in the scene too";
+}
+
+// The B-scan shown in place in 3D: a rectangle of the picture's size under ImageToTracker,
+// textured with the Ultrasound volume's own voxels once that volume is there.
+TEST(ModuleModels, TheBScanRectangleIsTexturedWithTheUltrasoundVolume) {
+  vtkNew<vtkMRMLScene> scene;
+  CreateTransducerAndFrameModels(scene, nullptr);
+  auto* plane =
+      vtkMRMLModelNode::SafeDownCast(scene->GetFirstNode("EMTrustBScan", "vtkMRMLModelNode"));
+  ASSERT_TRUE(plane && plane->GetPolyData());
+  EXPECT_STREQ(plane->GetParentTransformNode()->GetName(), "ImageToTracker");
+  vtkPolyData* rectangle = plane->GetPolyData();
+  ASSERT_EQ(rectangle->GetNumberOfPoints(), 4);
+  ASSERT_TRUE(rectangle->GetPointData()->GetTCoords());
+  double corner[3];
+  rectangle->GetPoint(2, corner);  // the far corner, texture (1, 1): half a pixel beyond the last
+  EXPECT_NEAR(corner[0], 819.5 * 0.08, 1e-9);
+  EXPECT_NEAR(corner[1], 615.5 * 0.08, 1e-9);
+  UpdateBScanTexture(scene);
+  EXPECT_EQ(plane->GetModelDisplayNode()->GetTextureImageDataConnection(), nullptr)
+      << "no volume yet";
+  vtkNew<vtkMRMLScalarVolumeNode> bscan;
+  bscan->SetName("Ultrasound");
+  vtkNew<vtkImageData> voxels;
+  voxels->SetDimensions(820, 616, 1);
+  voxels->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  bscan->SetAndObserveImageData(voxels);
+  scene->AddNode(bscan);
+  UpdateBScanTexture(scene);
+  EXPECT_EQ(plane->GetModelDisplayNode()->GetTextureImageDataConnection(),
+            bscan->GetImageDataConnection());
 }
 
 TEST_F(ModuleCore, StartRefusesWhatIsMissingNamingIt) {

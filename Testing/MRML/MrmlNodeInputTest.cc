@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <map>
 #include <thread>
 
 #include "Host/HostClock.h"
@@ -110,6 +111,37 @@ TEST(MrmlNodeInput, VolumeNodesGiveTheImageTheyCameAs) {
       1e-9);
   EXPECT_EQ(received[1].format, PixelFormat::kRgb8);
   EXPECT_EQ(received[1].pixels, video.pixels);
+}
+
+// Where the nodes' producer keeps each message's own time stamp (OpenIGTLinkIF, on the
+// connector's device of the node), the message carries it; where it has none, the arrival stamp.
+TEST(MrmlNodeInput, MessagesCarryTheSendersTimeStampWhereTheProducerKeepsIt) {
+  OnlineRig rig;
+  vtkNew<vtkMRMLScene> scene;
+  testing::OpenIgtLinkIfNodes igtlif(scene);
+  std::map<std::string, double> sent_s;  // by node name, as a connector keeps it by device
+  std::vector<TransformMessage> received;
+  MrmlNodeInput input(
+      scene, RigNames(), [&](Message m) { received.push_back(std::get<TransformMessage>(m)); },
+      [] { return 1000.0; },
+      [&](vtkMRMLNode* node) -> std::optional<double> {
+        const auto found = sent_s.find(node->GetName());
+        if (found == sent_s.end()) return std::nullopt;
+        return found->second;
+      });
+  const std::vector<Message> sample = rig.TrackingSample(0.25);
+  for (const Message& m : sample) {
+    const auto& transform = std::get<TransformMessage>(m);
+    if (transform.deviceName != "ShaftBodyToTracker") sent_s[transform.deviceName] = 17.125;
+    igtlif.Receive(m);
+  }
+  ASSERT_EQ(received.size(), sample.size());
+  for (const TransformMessage& m : received) {
+    EXPECT_EQ(m.timestamp_s, m.deviceName == "ShaftBodyToTracker" ? 1000.0 : 17.125)
+        << m.deviceName;
+  }
+  EXPECT_EQ(input.messageStamped(), sample.size() - 1);
+  EXPECT_EQ(input.forwarded(), sample.size());
 }
 
 TEST(MrmlNodeInput, ANonRigidMatrixIsSkippedNamingTheNode) {
