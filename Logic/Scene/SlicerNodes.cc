@@ -16,6 +16,15 @@ std::string Number(double value) {
   return text;
 }
 
+// A time stamp on PLUS's epoch scale (about 1.8e9 s) to the microsecond, as the status JSON has
+// it: nine significant digits would keep ten seconds.
+std::string Time(double time_s) {
+  if (!std::isfinite(time_s)) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6f", time_s);
+  return text;
+}
+
 std::string ScalarOf(const SceneModel& model, const char* name) {
   const std::optional<SceneNode> scalar = model.Node(name);
   return scalar ? Number(scalar->value) : "";
@@ -104,7 +113,7 @@ SlicerNodePlan PlanSlicerNode(const SceneModel& model, const SceneNode& node) {
   plan.text = node.text;
   const std::string prefix = kSlicerAttributePrefix;
   plan.attributes.emplace_back(prefix + "Origin", ToString(node.origin));
-  plan.attributes.emplace_back(prefix + "Time_s", Number(node.time_s));
+  plan.attributes.emplace_back(prefix + "Time_s", Time(node.time_s));
   plan.attributes.emplace_back(prefix + "Updates", std::to_string(node.updates));
   if (node.origin == NodeOrigin::kOutput) AddState(model, &plan);
   return plan;

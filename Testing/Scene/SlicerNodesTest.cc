@@ -126,5 +126,18 @@ TEST(SlicerNodes, OutputsCarryTheLatestStateAsAttributesAndEveryNodeItsOrigin) {
   EXPECT_NE(text.text.find("\"State\""), std::string::npos) << text.text;
 }
 
+// A node's time on PLUS's epoch scale keeps its microseconds (the real Slicer's B-scan volume is
+// matched to the frame the pipeline sent by it: Testing/SlicerApp).
+TEST(SlicerNodes, TheTimeAttributeKeepsMicrosecondsOnTheEpochScale) {
+  SceneModel model;
+  const std::unique_ptr<SceneSink> writer = model.NewWriter();
+  const double time_s = 1798182343.324797;
+  writer->SetTransform("TipToTracker", Rigid3::Identity(), time_s);
+  writer->SetState(TrustState::kOk, "", time_s);
+  model.DispatchChanges();
+  const auto tip = Attributes(PlanSlicerNode(model, *model.Node("TipToTracker")));
+  EXPECT_EQ(tip.at("EMTrust.Time_s"), "1798182343.324797");
+}
+
 }  // namespace
 }  // namespace emtrust
