@@ -335,6 +335,9 @@ TEST(CaptureCommands, StartStopAndTheirRefusalsAsPlusServerGivesThem) {
             std::string::npos)
       << stopped.message;
   EXPECT_EQ(*FindMetadata(stopped.parameters, "NumberOfFrames1"), "10");
+  // Plus Remote takes the file after the message's last '/': the recording's own.
+  EXPECT_EQ(stopped.message.substr(stopped.message.size() - capture.path.size()), capture.path)
+      << stopped.message;
 }
 
 TEST(CaptureCommands, StampedNamesKeepTheirExtension) {

@@ -84,9 +84,16 @@ CommandReply Stop(const CaptureControl& capture, const RemoteCommand& command) {
     parameters.emplace_back("OutputFilename" + index, files[i].path);
     parameters.emplace_back("NumberOfFrames" + index, std::to_string(files[i].frames));
   }
+  bool renamed = false;
   if (const std::string* rename = command.Attribute("OutputFilename");
       rename && !rename->empty() && (files.empty() || *rename != files.front().path)) {
     message += " (OutputFilename at StopRecording is not applied: name it at StartRecording)";
+    renamed = true;
+  }
+  // Slicer's Plus Remote shows (and offers for reconstruction) the file its message ends with, as
+  // PlusServer's ends with its one file: the recording's own name last.
+  if (!files.empty() && (files.size() > 1 || renamed)) {
+    message += "; recording " + files.front().path;
   }
   return CommandReply::Success(message, std::move(parameters));
 }
