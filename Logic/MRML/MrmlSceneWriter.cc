@@ -69,7 +69,8 @@ class MrmlSceneWriter::Impl {
   struct Written {
     vtkSmartPointer<vtkMRMLNode> node;
     std::shared_ptr<const NodeImage> pixels;  // held while the volume's array points into it
-    bool foreign = false;  // another's node of that name (OpenIGTLinkIF's): only a parent
+    bool foreign = false;         // another's node of that name (OpenIGTLinkIF's): only a parent
+    std::string parentTransform;  // a volume's, whose moves re-place its voxels
   };
 
   void Write(const SceneNode& node) {
@@ -83,12 +84,23 @@ class MrmlSceneWriter::Impl {
     SetParent(plan, mrml);
     if (auto* transform = vtkMRMLLinearTransformNode::SafeDownCast(mrml)) {
       transform->SetMatrixTransformToParent(ToVtk(plan.toParent));
+      KeepVolumesInPlaceUnder(plan.name);
     } else if (auto* text = vtkMRMLTextNode::SafeDownCast(mrml)) {
       text->SetText(plan.text);
     } else if (auto* volume = vtkMRMLScalarVolumeNode::SafeDownCast(mrml)) {
       if (node.image) WriteVolume(plan, node.image, volume, &written);
     }
     mrml->EndModify(wasModifying);
+  }
+
+  // A B-scan's parent (ImageToTracker) moves with each EM sample, its pixels with each frame: the
+  // voxels stay where their frame was taken until the next one comes.
+  void KeepVolumesInPlaceUnder(const std::string& parent) {
+    for (auto& [name, written] : nodes_) {
+      if (!written.pixels || written.parentTransform != parent) continue;
+      auto* volume = vtkMRMLScalarVolumeNode::SafeDownCast(written.node);
+      if (volume) volume->SetIJKToRASMatrix(ToVtk(IjkToParent(*model_, *written.pixels, parent)));
+    }
   }
 
   // The parent's node is made as a transform node when its value has not come yet.
@@ -127,6 +139,7 @@ class MrmlSceneWriter::Impl {
                      vtkIdType(image->width) * image->height * plan.components, 1);
     target->GetPointData()->SetScalars(voxels);
     written->pixels = image;
+    written->parentTransform = plan.parentTransform;
     volume->SetIJKToRASMatrix(ToVtk(plan.ijkToParent));
     if (sameShape) {
       target->Modified();
@@ -144,7 +157,7 @@ class MrmlSceneWriter::Impl {
     vtkMRMLNode* existing = scene_->GetFirstNode(name.c_str(), ToString(type));
     if (existing) {
       const bool ours = existing->GetAttribute(kOriginAttribute.c_str()) != nullptr;
-      return nodes_.emplace(name, Written{existing, nullptr, !ours}).first->second;
+      return nodes_.emplace(name, Written{existing, nullptr, !ours, {}}).first->second;
     }
     vtkSmartPointer<vtkMRMLNode> node = NewNode(type);
     node->SetName(name.c_str());
@@ -152,7 +165,7 @@ class MrmlSceneWriter::Impl {
     if (auto* displayable = vtkMRMLDisplayableNode::SafeDownCast(node)) {
       displayable->CreateDefaultDisplayNodes();
     }
-    return nodes_.emplace(name, Written{node, nullptr, false}).first->second;
+    return nodes_.emplace(name, Written{node, nullptr, false, {}}).first->second;
   }
 
   SceneModel* model_;

@@ -55,19 +55,6 @@ SlicerNodeClass ClassOf(const SceneNode& node) {
   return SlicerNodeClass::kNone;
 }
 
-// Voxel (i, j, 0) to the parent transform's frame: the pixel's point in the image frame, and for
-// a placed image the image's own pose relative to the parent's latest (the same pose when both
-// came with one B-scan).
-Eigen::Matrix4d IjkToParent(const SceneModel& model, const NodeImage& image,
-                            const std::string& parentTransform) {
-  Eigen::Matrix4d ijkToImage = Eigen::Matrix4d::Identity();
-  ijkToImage.diagonal().head<3>() = image.spacing_mm;
-  if (!image.placed || parentTransform.empty()) return ijkToImage;
-  const std::optional<Rigid3> parentToTracker = model.NodeToTracker(parentTransform);
-  if (!parentToTracker) return ijkToImage;
-  return (parentToTracker->inverse() * image.imageToTracker).matrix() * ijkToImage;
-}
-
 void AddState(const SceneModel& model, SlicerNodePlan* plan) {
   const std::optional<SceneNode> status = model.Node(scene::kStatus);
   auto& attributes = plan->attributes;
@@ -82,6 +69,16 @@ void AddState(const SceneModel& model, SlicerNodePlan* plan) {
 }
 
 }  // namespace
+
+Eigen::Matrix4d IjkToParent(const SceneModel& model, const NodeImage& image,
+                            const std::string& parentTransform) {
+  Eigen::Matrix4d ijkToImage = Eigen::Matrix4d::Identity();
+  ijkToImage.diagonal().head<3>() = image.spacing_mm;
+  if (!image.placed || parentTransform.empty()) return ijkToImage;
+  const std::optional<Rigid3> parentToTracker = model.NodeToTracker(parentTransform);
+  if (!parentToTracker) return ijkToImage;
+  return (parentToTracker->inverse() * image.imageToTracker).matrix() * ijkToImage;
+}
 
 const char* ToString(SlicerNodeClass type) {
   switch (type) {

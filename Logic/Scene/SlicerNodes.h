@@ -48,4 +48,11 @@ struct SlicerNodePlan {
 // up there). The host's thread, like the rest of SceneModel's reading side.
 SlicerNodePlan PlanSlicerNode(const SceneModel& model, const SceneNode& node);
 
+// A volume's voxel (i, j, 0) to its parent transform's frame (SlicerNodePlan::ijkToParent): the
+// pixel's point in the image frame, and for a placed image its own pose relative to the parent's
+// latest in `model`. The parent moves with every EM sample, the image only with its frame: each
+// time the parent moves, this keeps the voxels where the frame was taken.
+Eigen::Matrix4d IjkToParent(const SceneModel& model, const NodeImage& image,
+                            const std::string& parentTransform);
+
 }  // namespace emtrust

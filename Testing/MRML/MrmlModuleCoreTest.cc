@@ -157,8 +157,8 @@ TEST(ModuleModels, TheBScanRectangleIsTexturedWithTheUltrasoundVolume) {
   ASSERT_TRUE(rectangle->GetPointData()->GetTCoords());
   double corner[3];
   rectangle->GetPoint(2, corner);  // the far corner, texture (1, 1): half a pixel beyond the last
-  EXPECT_NEAR(corner[0], 819.5 * 0.08, 1e-9);
-  EXPECT_NEAR(corner[1], 615.5 * 0.08, 1e-9);
+  EXPECT_NEAR(corner[0], 819.5 * 0.08, 1e-5);  // VTK's points are floats
+  EXPECT_NEAR(corner[1], 615.5 * 0.08, 1e-5);
   UpdateBScanTexture(scene);
   EXPECT_EQ(plane->GetModelDisplayNode()->GetTextureImageDataConnection(), nullptr)
       << "no volume yet";

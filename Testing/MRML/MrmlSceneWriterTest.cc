@@ -174,6 +174,32 @@ TEST_F(MrmlScene, PosesParentsAndTheBScansGeometryAreTheModels) {
   EXPECT_EQ(overlay->GetParentTransformNode(), nullptr);
 }
 
+// The B-scan's parent moves with every EM sample after its frame; its voxels stay where the
+// frame was taken (they moved with the probe before, by millimetres between two frames).
+TEST_F(MrmlScene, TheBScanStaysWhereItsFrameWasTakenWhileItsParentMoves) {
+  Session session;
+  vtkNew<vtkMRMLScene> scene;
+  MrmlSceneWriter writer(&session.model, scene);
+  session.Run(120);  // the last sample's frame
+  const Eigen::Matrix4d imageToTracker = session.model.NodeToTracker("ImageToTracker")->matrix();
+  session.Run(8);  // EM samples only, dispatched
+  auto* bscan = vtkMRMLScalarVolumeNode::SafeDownCast(writer.NodeFor("Ultrasound"));
+  ASSERT_TRUE(bscan && bscan->GetParentTransformNode());
+  EXPECT_GT((session.model.NodeToTracker("ImageToTracker")->matrix() - imageToTracker)
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-6)
+      << "the probe did not move";
+  const std::shared_ptr<const NodeImage> image = session.model.Node("Ultrasound")->image;
+  const Eigen::Matrix4d voxelToTracker = ToWorld(bscan) * IjkToRas(bscan);
+  for (const auto& [i, j] : {std::pair{0, 0}, std::pair{99, 79}}) {
+    const Eigen::Vector3d expected =
+        image->imageToTracker *
+        Eigen::Vector3d(i * image->spacing_mm.x(), j * image->spacing_mm.y(), 0);
+    EXPECT_LT(((voxelToTracker * Eigen::Vector4d(i, j, 0, 1)).head<3>() - expected).norm(), 1e-9);
+  }
+}
+
 TEST_F(MrmlScene, TheStateIsATextNodeAndAttributesOfTheOutputs) {
   Session session;
   vtkNew<vtkMRMLScene> scene;
