@@ -46,6 +46,8 @@ vtkSmartPointer<vtkMRMLNode> NewNode(SlicerNodeClass type) {
 }
 
 const std::string kOriginAttribute = std::string(kSlicerAttributePrefix) + "Origin";
+const std::string kTimeAttribute = std::string(kSlicerAttributePrefix) + "Time_s";
+const std::string kUpdatesAttribute = std::string(kSlicerAttributePrefix) + "Updates";
 
 }  // namespace
 
@@ -71,6 +73,7 @@ class MrmlSceneWriter::Impl {
     std::shared_ptr<const NodeImage> pixels;  // held while the volume's array points into it
     bool foreign = false;         // another's node of that name (OpenIGTLinkIF's): only a parent
     std::string parentTransform;  // a volume's, whose moves re-place its voxels
+    bool output = false;          // one of EMTrust's outputs: it carries the latest state
   };
 
   void Write(const SceneNode& node) {
@@ -80,7 +83,10 @@ class MrmlSceneWriter::Impl {
     if (written.foreign) return;
     vtkMRMLNode* mrml = written.node;
     const int wasModifying = mrml->StartModify();
-    for (const auto& [key, value] : plan.attributes) mrml->SetAttribute(key.c_str(), value.c_str());
+    for (const auto& [key, value] : plan.attributes) {
+      mrml->SetAttribute(key.c_str(), value.c_str());
+      if (key == kOriginAttribute) written.output = value == ToString(NodeOrigin::kOutput);
+    }
     SetParent(plan, mrml);
     if (auto* transform = vtkMRMLLinearTransformNode::SafeDownCast(mrml)) {
       transform->SetMatrixTransformToParent(ToVtk(plan.toParent));
@@ -91,6 +97,23 @@ class MrmlSceneWriter::Impl {
       if (node.image) WriteVolume(plan, node.image, volume, &written);
     }
     mrml->EndModify(wasModifying);
+    if (plan.name == scene::kStatus) ShareStateWithOutputs(plan);
+  }
+
+  // Every output carries the latest update's state, also when its own value did not change with
+  // it (TipToTracker keeps the last trusted pose while the state is UNKNOWN: its EMTrust.State
+  // says so, instead of the state it was last written with).
+  void ShareStateWithOutputs(const SlicerNodePlan& status) {
+    for (auto& [name, written] : nodes_) {
+      if (written.foreign || !written.output || name == status.name) continue;
+      const int wasModifying = written.node->StartModify();
+      for (const auto& [key, value] : status.attributes) {
+        if (key == kOriginAttribute || key == kTimeAttribute || key == kUpdatesAttribute) continue;
+        const char* current = written.node->GetAttribute(key.c_str());
+        if (!current || value != current) written.node->SetAttribute(key.c_str(), value.c_str());
+      }
+      written.node->EndModify(wasModifying);
+    }
   }
 
   // A B-scan's parent (ImageToTracker) moves with each EM sample, its pixels with each frame: the
@@ -157,7 +180,7 @@ class MrmlSceneWriter::Impl {
     vtkMRMLNode* existing = scene_->GetFirstNode(name.c_str(), ToString(type));
     if (existing) {
       const bool ours = existing->GetAttribute(kOriginAttribute.c_str()) != nullptr;
-      return nodes_.emplace(name, Written{existing, nullptr, !ours, {}}).first->second;
+      return nodes_.emplace(name, Written{existing, nullptr, !ours, {}, false}).first->second;
     }
     vtkSmartPointer<vtkMRMLNode> node = NewNode(type);
     node->SetName(name.c_str());
@@ -165,7 +188,7 @@ class MrmlSceneWriter::Impl {
     if (auto* displayable = vtkMRMLDisplayableNode::SafeDownCast(node)) {
       displayable->CreateDefaultDisplayNodes();
     }
-    return nodes_.emplace(name, Written{node, nullptr, false, {}}).first->second;
+    return nodes_.emplace(name, Written{node, nullptr, false, {}, false}).first->second;
   }
 
   SceneModel* model_;

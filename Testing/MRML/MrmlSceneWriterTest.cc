@@ -216,6 +216,30 @@ TEST_F(MrmlScene, TheStateIsATextNodeAndAttributesOfTheOutputs) {
   EXPECT_STREQ(writer.NodeFor("ShaftBodyToTracker")->GetAttribute("EMTrust.Origin"), "upstream");
 }
 
+// The tracking stops: the state turns UNKNOWN while the outputs keep their last poses; each of
+// them says UNKNOWN too (they said the state they were last written with, OK).
+TEST_F(MrmlScene, EveryOutputCarriesTheLatestStateWhenItsPoseStaysTheSame) {
+  Session session;
+  vtkNew<vtkMRMLScene> scene;
+  MrmlSceneWriter writer(&session.model, scene);
+  session.Run(60);
+  ASSERT_STRNE(writer.NodeFor("TipToTracker")->GetAttribute("EMTrust.State"), "UNKNOWN");
+  session.pipeline->Tick(session.done * kSample_s + 1.0);  // a second of silence: stale
+  session.model.DispatchChanges();
+  ASSERT_EQ(session.model.Node("EMTrustStatus")->state, TrustState::kUnknown);
+  const std::string reason = writer.NodeFor("EMTrustStatus")->GetAttribute("EMTrust.Reason");
+  EXPECT_NE(reason.find("silent"), std::string::npos) << reason;
+  for (const char* name :
+       {"ShaftToTracker", "TipToTracker", "TipRedundToTracker", "ImageToTracker", "Ultrasound"}) {
+    vtkMRMLNode* node = writer.NodeFor(name);
+    ASSERT_TRUE(node) << name;
+    EXPECT_STREQ(node->GetAttribute("EMTrust.State"), "UNKNOWN") << name;
+    EXPECT_EQ(node->GetAttribute("EMTrust.Reason"), reason) << name;
+  }
+  EXPECT_STREQ(writer.NodeFor("ShaftBodyToTracker")->GetAttribute("EMTrust.State"), nullptr)
+      << "received transforms carry no state";
+}
+
 // Saved as Slicer saves a scene (.mrml, each volume and text by its storage node) and read into
 // a new scene: names, parents, matrices, geometry, voxels, text and attributes are all there.
 TEST_F(MrmlScene, ASavedSceneReadsBackWithAllOfIt) {
