@@ -44,6 +44,17 @@ if(EMTRUST_BUILD_TESTING)
     add_subdirectory(Views)
     add_subdirectory(HostApp)
   endif()
+  if(Slicer_FOUND)
+    add_subdirectory(SlicerApp)
+  else()
+    add_test(NAME emtrust_slicer_app_test_skipped
+             COMMAND "${CMAKE_COMMAND}" -E echo
+                     "Tests inside 3D Slicer skipped: no Slicer build. scripts/build.sh builds one "
+                     "(scripts/build-slicer.sh) when ../shared/slicer/src/CTK is there; or "
+                     "configure with -DSlicer_DIR=... -DSlicerOpenIGTLink_DIR=...")
+    set_tests_properties(emtrust_slicer_app_test_skipped PROPERTIES
+      SKIP_REGULAR_EXPRESSION "skipped" LABELS SlicerApp)
+  endif()
 endif()
 if(EMTRUST_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)

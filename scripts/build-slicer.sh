@@ -9,7 +9,10 @@
 #   needs beside EMTrust), OpenIGTLink 3.1, OpenIGTLinkIO, SlicerOpenIGTLink (OpenIGTLinkIF,
 #   OpenIGTLinkRemote, PlusRemote) and its extension archive. The recipe is
 #   ../shared/slicer/APPLICATION.md.
-# Cold, with 2 cores: about 40 minutes; times.txt in the cache folder has each stage's.
+# Cold, with 2 cores: about 62 minutes (measured: CTK 583 s, Slicer 2748 s, the rest 327 s);
+# times.txt in the cache folder has each stage's. scripts/build.sh uses a finished build but
+# starts none (CI's time limit); scripts/slicer.sh, slicer-demo.sh and test-slicer.sh do.
+# Usage: scripts/build-slicer.sh [--built]
 # ccache is used with its own cache ($EMTRUST_SLICER_CCACHE_DIR, default
 # /var/cache/emtrust/ccache-slicer). Needs the packages of scripts/install-deps.sh.
 set -euo pipefail
@@ -23,6 +26,11 @@ export CCACHE_DIR=${EMTRUST_SLICER_CCACHE_DIR:-/var/cache/emtrust/ccache-slicer}
 if [ ! -d "$src/CTK" ] || [ ! -d "$src/Slicer" ]; then
   echo "build-slicer: no Slicer sources in $src" >&2
   exit 1
+fi
+# --built: only whether a finished build is there (exit status), building nothing.
+if [ "${1:-}" = --built ]; then
+  [ -f "$out/done" ]
+  exit
 fi
 if [ -f "$out/done" ]; then
   echo "$out"
@@ -102,13 +110,17 @@ stage Slicer "$src/Slicer" \
   -DSlicer_EP_LABEL_FIND_PACKAGE="CTK_DIR;CTKAppLauncherLib_DIR;ITK_DIR;Teem_DIR;VTK_DIR" \
   -DSlicer_QTLOADABLEMODULES_ENABLED="$modules"
 
-# OpenIGTLink and OpenIGTLinkIO with the options SlicerOpenIGTLink's own superbuild gives them.
+# OpenIGTLink and OpenIGTLinkIO with the options SlicerOpenIGTLink's own superbuild gives them,
+# installed (in SlicerOpenIGTLink's archive) where Slicer keeps an extension's third-party
+# libraries, lib/Slicer-5.2: the Extensions Manager puts that folder on the library path.
+thirdparty=lib/Slicer-5.2
 stage OpenIGTLink "$src/OpenIGTLink" -DBUILD_SHARED_LIBS=ON -DBUILD_EXAMPLES=OFF \
   -DOpenIGTLink_SUPERBUILD=OFF -DOpenIGTLink_PROTOCOL_VERSION_2=OFF \
   -DOpenIGTLink_PROTOCOL_VERSION_3=ON -DOpenIGTLink_ENABLE_VIDEOSTREAMING=ON \
-  -DOpenIGTLink_USE_VP9=OFF -DITK_DIR=$itk
+  -DOpenIGTLink_USE_VP9=OFF -DITK_DIR=$itk -DOpenIGTLink_INSTALL_LIB_DIR=$thirdparty
 stage OpenIGTLinkIO "$src/OpenIGTLinkIO" -DBUILD_SHARED_LIBS=ON -DIGTLIO_USE_GUI=OFF \
-  -DIGTLIO_USE_EXAMPLES=OFF -DOpenIGTLink_DIR="$out/OpenIGTLink-build" -DVTK_DIR=$vtk
+  -DIGTLIO_USE_EXAMPLES=OFF -DOpenIGTLink_DIR="$out/OpenIGTLink-build" -DVTK_DIR=$vtk \
+  -DOpenIGTLinkIO_LIBRARY_INSTALL=$thirdparty -DOpenIGTLinkIO_ARCHIVE_INSTALL=$thirdparty
 # An extension needs CTKAppLauncher_DIR too: Slicer's extension packaging uses the launcher.
 stage SlicerOpenIGTLink "$src/SlicerOpenIGTLink" -DSlicer_DIR="$out/Slicer-build" \
   -DCTKAppLauncher_DIR="$out/CTKAppLauncher-build" \

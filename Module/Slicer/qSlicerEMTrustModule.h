@@ -34,6 +34,6 @@ class Q_SLICER_QTMODULES_EMTRUST_EXPORT qSlicerEMTrustModule : public qSlicerLoa
   QScopedPointer<qSlicerEMTrustModulePrivate> d_ptr;
 
  private:
-  Q_DECLARE_PRIVATE(qSlicerEMTrustModule);
-  Q_DISABLE_COPY(qSlicerEMTrustModule);
+  Q_DECLARE_PRIVATE(qSlicerEMTrustModule)
+  Q_DISABLE_COPY(qSlicerEMTrustModule)
 };

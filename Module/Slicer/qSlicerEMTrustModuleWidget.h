@@ -44,6 +44,6 @@ class Q_SLICER_QTMODULES_EMTRUST_EXPORT qSlicerEMTrustModuleWidget
   QScopedPointer<qSlicerEMTrustModuleWidgetPrivate> d_ptr;
 
  private:
-  Q_DECLARE_PRIVATE(qSlicerEMTrustModuleWidget);
-  Q_DISABLE_COPY(qSlicerEMTrustModuleWidget);
+  Q_DECLARE_PRIVATE(qSlicerEMTrustModuleWidget)
+  Q_DISABLE_COPY(qSlicerEMTrustModuleWidget)
 };

@@ -1,11 +1,14 @@
 #include "qSlicerEMTrustStartup.h"
 
+#include <qMRMLSliceView.h>
 #include <qMRMLSliceWidget.h>
 #include <qMRMLThreeDView.h>
 #include <qMRMLThreeDWidget.h>
 #include <qSlicerAbstractCoreModule.h>
 #include <qSlicerApplication.h>
 #include <qSlicerLayoutManager.h>
+#include <vtkMRMLDisplayableNode.h>
+#include <vtkMRMLLayoutNode.h>
 #include <vtkMRMLScalarVolumeNode.h>
 #include <vtkMRMLScene.h>
 #include <vtkMRMLScriptedModuleNode.h>
@@ -18,6 +21,7 @@
 #include <QDebug>
 #include <QMainWindow>
 #include <QScreen>
+#include <algorithm>
 
 #include "qSlicerEMTrustModuleWidget.h"
 #include "qSlicerEMTrustSceneReport.h"
@@ -67,6 +71,10 @@ void qSlicerEMTrustStartup::onStartupCompleted() {
   if (QMainWindow* window = qSlicerApplication::application()->mainWindow()) {
     window->setGeometry(window->screen()->availableGeometry());
   }
+  // The 3D view large, the slice views below it: the transducer and the B-scan in place.
+  if (qSlicerLayoutManager* layout = qSlicerApplication::application()->layoutManager()) {
+    layout->setLayout(vtkMRMLLayoutNode::SlicerLayoutConventionalView);
+  }
   sinceStart_.start();
   poll_.start(100);
 }
@@ -109,8 +117,18 @@ void qSlicerEMTrustStartup::poll() {
   knownState_ = known;
   if (elapsed_s < after_s_) return;
   const bool held = known && sinceKnownState_.elapsed() / 1000.0 >= kStateHeld_s;
-  if (!start_ || held) {
+  if (!start_) {
     snapshotAndQuit(0);
+  } else if (held) {
+    // Framing the picture lets Slicer apply what came meanwhile: the state may have changed.
+    framePictureOnce();
+    QCoreApplication::processEvents();
+    state = StateShown(qSlicerApplication::application()->mrmlScene());
+    if (state && std::string(state) != "UNKNOWN") {
+      snapshotAndQuit(0);
+    } else {
+      knownState_ = false;
+    }
   } else if (elapsed_s >= after_s_ + kGiveUpAfter_s) {
     qCritical().noquote() << "EMTrust: no state held within" << elapsed_s << "s; last state"
                           << (state ? state : "none");
@@ -137,16 +155,40 @@ void qSlicerEMTrustStartup::framePictureOnce() {
       red->sliceLogic()->FitSliceToAll();
     }
   }
+  // The 3D view on EMTrust's models (the transducer, the B-scan), not on all of the scene.
+  double shown[6] = {1, -1, 1, -1, 1, -1};
+  for (const char* name : {"EMTrustShaft", "EMTrustTip", "EMTrustBScan"}) {
+    auto* model = vtkMRMLDisplayableNode::SafeDownCast(scene->GetFirstNodeByName(name));
+    double bounds[6];
+    if (!model) continue;
+    model->GetRASBounds(bounds);
+    if (bounds[0] > bounds[1]) continue;
+    const bool first = shown[0] > shown[1];
+    for (int i = 0; i < 6; i += 2) {
+      shown[i] = first ? bounds[i] : std::min(shown[i], bounds[i]);
+      shown[i + 1] = first ? bounds[i + 1] : std::max(shown[i + 1], bounds[i + 1]);
+    }
+  }
   if (qMRMLThreeDWidget* threeD = layout->threeDWidget(0)) {
-    threeD->threeDView()->renderer()->ResetCamera();
+    vtkRenderer* renderer = threeD->threeDView()->renderer();
+    if (shown[0] <= shown[1]) {
+      renderer->ResetCamera(shown);
+    } else {
+      renderer->ResetCamera();
+    }
     threeD->threeDView()->forceRender();
+  }
+  for (const QString& name : layout->sliceViewNames()) {
+    if (qMRMLSliceWidget* slice = layout->sliceWidget(name)) slice->sliceView()->forceRender();
   }
 }
 
 void qSlicerEMTrustStartup::snapshotAndQuit(int status) {
   poll_.stop();
-  framePictureOnce();
-  QCoreApplication::processEvents();
+  if (!framed_) {
+    framePictureOnce();
+    QCoreApplication::processEvents();
+  }
   qSlicerApplication* app = qSlicerApplication::application();
   QString error;
   if (!qSlicerEMTrustSceneReport::WriteSnapshot(snapshot_, app->mainWindow(), module_, &error)) {
