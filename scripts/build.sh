@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs what is missing, then configures and builds EMTrust in ./build (or $EMTRUST_BUILD_DIR).
 # Where Slicer's sources are beside the clone ($EMTRUST_SLICER, default ../shared/slicer):
-#  - with its application's sources (src/CTK): Slicer 5.2.2 and SlicerOpenIGTLink are built once
-#    into their cache folder (scripts/build-slicer.sh, about 40 minutes with 2 cores; reused
-#    afterwards), and EMTrust is configured as a Slicer extension against them: the loadable
-#    module, Logic/MRML on Slicer's own MRML core, the tests inside Slicer;
-#  - else with its MRML core only: that core is built once (its build.sh, about 10 minutes) and
+#  - once Slicer 5.2.2's application has been built into its cache folder (scripts/build-slicer.sh,
+#    about 62 minutes cold with 2 cores: too long for CI's limit beside the rest, so it is never
+#    started from here unless EMTRUST_BUILD_SLICER=1; scripts/slicer.sh, slicer-demo.sh and
+#    test-slicer.sh start it), EMTrust is configured as a Slicer extension against it: the
+#    loadable module, Logic/MRML on Slicer's own MRML core, the tests inside Slicer;
+#  - else with its MRML core: that core is built once (its build.sh, about 10 minutes) and
 #    Logic/MRML with its tests is built against it.
 # Without either, they are left out, saying so.
 set -euo pipefail
@@ -15,20 +16,23 @@ slicer=${EMTRUST_SLICER:-$root/../shared/slicer}
 
 "$root/scripts/install-deps.sh"
 extra=()
-if [ -d "$slicer/src/CTK" ]; then
+if [ -d "$slicer/src/CTK" ] && { [ "${EMTRUST_BUILD_SLICER:-0}" = 1 ] ||
+  EMTRUST_SLICER=$slicer "$root/scripts/build-slicer.sh" --built; }; then
   echo "build: Slicer's application from $slicer/src (built once, then reused)" >&2
   app=$(EMTRUST_SLICER=$slicer "$root/scripts/build-slicer.sh")
   extra=(-DSlicer_DIR="$app/Slicer-build" -DCTKAppLauncher_DIR="$app/CTKAppLauncher-build"
          -DSlicerOpenIGTLink_DIR="$app/SlicerOpenIGTLink-build/inner-build")
 elif [ -x "$slicer/build.sh" ]; then
+  [ ! -d "$slicer/src/CTK" ] || echo "build: Slicer's application is not built yet:" \
+    "scripts/build-slicer.sh builds it (then build.sh uses it); Logic/MRML on the MRML core" >&2
   echo "build: Slicer's MRML core from $slicer (built once, then reused)" >&2
   extra=(-DSlicerMRMLCore_DIR="$(EMTRUST_JOBS=${EMTRUST_JOBS:-2} "$slicer/build.sh")")
 fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${extra[@]}" "$@"
 elif [ ${#extra[@]} -gt 0 ]; then
-  first=${extra[0]#-D}  # NAME=VALUE, cached as NAME:PATH=VALUE
-  grep -qxF "${first%%=*}:PATH=${first#*=}" "$build/CMakeCache.txt" \
+  first=${extra[0]#-D}  # NAME=VALUE, cached as NAME:TYPE=VALUE
+  grep -qx "${first%%=*}:[A-Z]*=${first#*=}" "$build/CMakeCache.txt" \
     || cmake "$build" "${extra[@]}" >/dev/null
 fi
 cmake --build "$build" --parallel "${EMTRUST_JOBS:-2}"
