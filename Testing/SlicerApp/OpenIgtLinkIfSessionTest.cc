@@ -197,10 +197,12 @@ class SlicerAppSession : public ::testing::Test {
   }
 
   // EMTrust started from its panel with `input`, its session serving downstream too; what that
-  // server and the reference sent over `duration`.
+  // server and the reference sent over `duration` and then until `enough` holds (a loaded
+  // machine gives fewer samples in a time; a minute more at most).
   void RunModule(
       ModuleParameters::Input input, std::chrono::milliseconds duration, Received* module,
-      Received* direct, const std::function<void()>& started = [] {}) {
+      Received* direct, const std::function<void()>& started = [] {},
+      const std::function<bool()>& enough = [] { return true; }) {
     MrmlModuleCore* core = EMTrustCore();
     ModuleParameters parameters;
     parameters.input = input;
@@ -213,18 +215,19 @@ class SlicerAppSession : public ::testing::Test {
     EXPECT_EQ(panel_->findChild<QPushButton*>("StartButton")->text(), "Stop");
     started();
     core->session()->Listen(0);
-    auto client = ClientOf(core->session()->status().listenPort);
-    ASSERT_TRUE(client->WaitConnected(seconds(10)));
+    moduleClient_ = ClientOf(core->session()->status().listenPort);
+    ASSERT_TRUE(moduleClient_->WaitConnected(seconds(10)));
     Drain(*direct_, direct);  // the reference's earlier samples are matched too
+    const auto until = std::chrono::steady_clock::now() + duration;
     ProcessEventsUntil(
         [&] {
-          Drain(*client, module);
+          Drain(*moduleClient_, module);
           Drain(*direct_, direct);
-          return false;
+          return std::chrono::steady_clock::now() >= until && enough();
         },
-        duration);
+        duration + seconds(60));
     ProcessEventsFor(milliseconds(500));  // the reference's last samples may come a little later
-    Drain(*client, module);
+    Drain(*moduleClient_, module);
     Drain(*direct_, direct);
   }
 
@@ -245,6 +248,7 @@ class SlicerAppSession : public ::testing::Test {
   std::unique_ptr<ChildProcess> run_;
   std::uint16_t devicesPort_ = 0;
   std::unique_ptr<IgtlClient> direct_;
+  std::unique_ptr<IgtlClient> moduleClient_;  // of the module's downstream server
   qSlicerEMTrustModuleWidget* panel_ = nullptr;
 };
 
@@ -259,13 +263,17 @@ TEST_F(SlicerAppSession, OnOpenIgtLinkIfsNodesAndItsOwnClientTheDistrustIsThePip
   Received viaNodes, direct;
   Tapped tapped;
   const HostClock clock;
-  RunModule(ModuleParameters::Input::kNodes, seconds(8), &viaNodes, &direct, [&] {
-    EMTrustCore()->session()->SetTransformTap(
-        std::make_shared<const OnlineSession::TransformTap>([&](const TransformMessage& message) {
-          std::lock_guard<std::mutex> lock(tapped.mutex);
-          tapped.messages.emplace_back(message, clock.Now());
-        }));
-  });
+  RunModule(
+      ModuleParameters::Input::kNodes, seconds(8), &viaNodes, &direct,
+      [&] {
+        EMTrustCore()->session()->SetTransformTap(
+            std::make_shared<const OnlineSession::TransformTap>(
+                [&](const TransformMessage& message) {
+                  std::lock_guard<std::mutex> lock(tapped.mutex);
+                  tapped.messages.emplace_back(message, clock.Now());
+                }));
+      },
+      [&] { return viaNodes.distrust.size() >= 120; });
   const MrmlNodeInput* input = EMTrustCore()->nodeInput();
   ASSERT_TRUE(input);
   EXPECT_GT(input->forwarded(), 100u);
@@ -288,7 +296,9 @@ TEST_F(SlicerAppSession, OnOpenIgtLinkIfsNodesAndItsOwnClientTheDistrustIsThePip
   EXPECT_EQ(live.common, viaNodes.distrust.size()) << "every sample is one `run` evaluated too";
 
   Received viaClient, direct2;
-  RunModule(ModuleParameters::Input::kUpstream, seconds(6), &viaClient, &direct2);
+  RunModule(
+      ModuleParameters::Input::kUpstream, seconds(6), &viaClient, &direct2, [] {},
+      [&] { return viaClient.distrust.size() >= 160; });
   EXPECT_EQ(EMTrustCore()->nodeInput(), nullptr);
   panel_->stop();
   const Comparison own = Compare(viaClient, direct2, 1e-8);
@@ -356,6 +366,13 @@ TEST_F(SlicerAppSession, OutputNodesTheirParentsAndTheBScanVolumeInSlicersScene)
   EXPECT_EQ(dims[2], 1);
   const char* time = bscan->GetAttribute("EMTrust.Time_s");
   ASSERT_TRUE(time);
+  // Sent before the scene showed it; what the client still had in its socket comes after stop.
+  ProcessEventsUntil(
+      [&] {
+        Drain(*moduleClient_, &module);
+        return module.bscans.count(Key(std::stod(time))) > 0;
+      },
+      seconds(10));
   const auto sent = module.bscans.find(Key(std::stod(time)));
   ASSERT_NE(sent, module.bscans.end()) << "the module sent no B-scan stamped " << time;
   vtkNew<vtkMatrix4x4> ijkToWorld;
