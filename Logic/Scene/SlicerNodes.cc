@@ -16,6 +16,15 @@ std::string Number(double value) {
   return text;
 }
 
+// A time stamp on PLUS's epoch scale (about 1.8e9 s) to the microsecond, as the status JSON has
+// it: nine significant digits would keep ten seconds.
+std::string Time(double time_s) {
+  if (!std::isfinite(time_s)) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6f", time_s);
+  return text;
+}
+
 std::string ScalarOf(const SceneModel& model, const char* name) {
   const std::optional<SceneNode> scalar = model.Node(name);
   return scalar ? Number(scalar->value) : "";
@@ -46,19 +55,6 @@ SlicerNodeClass ClassOf(const SceneNode& node) {
   return SlicerNodeClass::kNone;
 }
 
-// Voxel (i, j, 0) to the parent transform's frame: the pixel's point in the image frame, and for
-// a placed image the image's own pose relative to the parent's latest (the same pose when both
-// came with one B-scan).
-Eigen::Matrix4d IjkToParent(const SceneModel& model, const NodeImage& image,
-                            const std::string& parentTransform) {
-  Eigen::Matrix4d ijkToImage = Eigen::Matrix4d::Identity();
-  ijkToImage.diagonal().head<3>() = image.spacing_mm;
-  if (!image.placed || parentTransform.empty()) return ijkToImage;
-  const std::optional<Rigid3> parentToTracker = model.NodeToTracker(parentTransform);
-  if (!parentToTracker) return ijkToImage;
-  return (parentToTracker->inverse() * image.imageToTracker).matrix() * ijkToImage;
-}
-
 void AddState(const SceneModel& model, SlicerNodePlan* plan) {
   const std::optional<SceneNode> status = model.Node(scene::kStatus);
   auto& attributes = plan->attributes;
@@ -75,6 +71,16 @@ void AddState(const SceneModel& model, SlicerNodePlan* plan) {
 }
 
 }  // namespace
+
+Eigen::Matrix4d IjkToParent(const SceneModel& model, const NodeImage& image,
+                            const std::string& parentTransform) {
+  Eigen::Matrix4d ijkToImage = Eigen::Matrix4d::Identity();
+  ijkToImage.diagonal().head<3>() = image.spacing_mm;
+  if (!image.placed || parentTransform.empty()) return ijkToImage;
+  const std::optional<Rigid3> parentToTracker = model.NodeToTracker(parentTransform);
+  if (!parentToTracker) return ijkToImage;
+  return (parentToTracker->inverse() * image.imageToTracker).matrix() * ijkToImage;
+}
 
 const char* ToString(SlicerNodeClass type) {
   switch (type) {
@@ -106,7 +112,7 @@ SlicerNodePlan PlanSlicerNode(const SceneModel& model, const SceneNode& node) {
   plan.text = node.text;
   const std::string prefix = kSlicerAttributePrefix;
   plan.attributes.emplace_back(prefix + "Origin", ToString(node.origin));
-  plan.attributes.emplace_back(prefix + "Time_s", Number(node.time_s));
+  plan.attributes.emplace_back(prefix + "Time_s", Time(node.time_s));
   plan.attributes.emplace_back(prefix + "Updates", std::to_string(node.updates));
   if (node.origin == NodeOrigin::kOutput) AddState(model, &plan);
   return plan;

@@ -174,6 +174,32 @@ TEST_F(MrmlScene, PosesParentsAndTheBScansGeometryAreTheModels) {
   EXPECT_EQ(overlay->GetParentTransformNode(), nullptr);
 }
 
+// The B-scan's parent moves with every EM sample after its frame; its voxels stay where the
+// frame was taken (they moved with the probe before, by millimetres between two frames).
+TEST_F(MrmlScene, TheBScanStaysWhereItsFrameWasTakenWhileItsParentMoves) {
+  Session session;
+  vtkNew<vtkMRMLScene> scene;
+  MrmlSceneWriter writer(&session.model, scene);
+  session.Run(120);  // the last sample's frame
+  const Eigen::Matrix4d imageToTracker = session.model.NodeToTracker("ImageToTracker")->matrix();
+  session.Run(8);  // EM samples only, dispatched
+  auto* bscan = vtkMRMLScalarVolumeNode::SafeDownCast(writer.NodeFor("Ultrasound"));
+  ASSERT_TRUE(bscan && bscan->GetParentTransformNode());
+  EXPECT_GT((session.model.NodeToTracker("ImageToTracker")->matrix() - imageToTracker)
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-6)
+      << "the probe did not move";
+  const std::shared_ptr<const NodeImage> image = session.model.Node("Ultrasound")->image;
+  const Eigen::Matrix4d voxelToTracker = ToWorld(bscan) * IjkToRas(bscan);
+  for (const auto& [i, j] : {std::pair{0, 0}, std::pair{99, 79}}) {
+    const Eigen::Vector3d expected =
+        image->imageToTracker *
+        Eigen::Vector3d(i * image->spacing_mm.x(), j * image->spacing_mm.y(), 0);
+    EXPECT_LT(((voxelToTracker * Eigen::Vector4d(i, j, 0, 1)).head<3>() - expected).norm(), 1e-9);
+  }
+}
+
 TEST_F(MrmlScene, TheStateIsATextNodeAndAttributesOfTheOutputs) {
   Session session;
   vtkNew<vtkMRMLScene> scene;
@@ -188,6 +214,30 @@ TEST_F(MrmlScene, TheStateIsATextNodeAndAttributesOfTheOutputs) {
   EXPECT_NEAR(std::stod(tip->GetAttribute("EMTrust.Distrust")),
               session.model.Node("Distrust")->value, 1e-6);
   EXPECT_STREQ(writer.NodeFor("ShaftBodyToTracker")->GetAttribute("EMTrust.Origin"), "upstream");
+}
+
+// The tracking stops: the state turns UNKNOWN while the outputs keep their last poses; each of
+// them says UNKNOWN too (they said the state they were last written with, OK).
+TEST_F(MrmlScene, EveryOutputCarriesTheLatestStateWhenItsPoseStaysTheSame) {
+  Session session;
+  vtkNew<vtkMRMLScene> scene;
+  MrmlSceneWriter writer(&session.model, scene);
+  session.Run(60);
+  ASSERT_STRNE(writer.NodeFor("TipToTracker")->GetAttribute("EMTrust.State"), "UNKNOWN");
+  session.pipeline->Tick(session.done * kSample_s + 1.0);  // a second of silence: stale
+  session.model.DispatchChanges();
+  ASSERT_EQ(session.model.Node("EMTrustStatus")->state, TrustState::kUnknown);
+  const std::string reason = writer.NodeFor("EMTrustStatus")->GetAttribute("EMTrust.Reason");
+  EXPECT_NE(reason.find("silent"), std::string::npos) << reason;
+  for (const char* name :
+       {"ShaftToTracker", "TipToTracker", "TipRedundToTracker", "ImageToTracker", "Ultrasound"}) {
+    vtkMRMLNode* node = writer.NodeFor(name);
+    ASSERT_TRUE(node) << name;
+    EXPECT_STREQ(node->GetAttribute("EMTrust.State"), "UNKNOWN") << name;
+    EXPECT_EQ(node->GetAttribute("EMTrust.Reason"), reason) << name;
+  }
+  EXPECT_STREQ(writer.NodeFor("ShaftBodyToTracker")->GetAttribute("EMTrust.State"), nullptr)
+      << "received transforms carry no state";
 }
 
 // Saved as Slicer saves a scene (.mrml, each volume and text by its storage node) and read into
