@@ -2,6 +2,7 @@
 # process), the pipeline's tracking and image threads, the downstream server and the recording.
 emtrust_add_library(emtrust_host
   SOURCES
+    HeapPolicy.cc
     MessageQueue.cc
     OnlineSession.cc
     OnlineSessionCapture.cc

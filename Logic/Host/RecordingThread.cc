@@ -1,6 +1,9 @@
 #include "Host/RecordingThread.h"
 
+#include <algorithm>
 #include <chrono>
+
+#include "Host/HeapPolicy.h"
 
 namespace emtrust {
 
@@ -25,6 +28,18 @@ std::vector<std::string> RecordingThread::notes() const {
   return notes_;
 }
 
+// The heap keeps what a backlog of frames took (HeapPolicy.h); once written, it goes back.
+void RecordingThread::ReturnBacklogPages(std::vector<Message>* batch) {
+  const auto images = std::count_if(batch->begin(), batch->end(), [](const Message& m) {
+    return std::holds_alternative<ImageMessage>(m);
+  });
+  if (std::size_t(images) < kBacklogImages) return;
+  batch->clear();
+  batch->shrink_to_fit();  // its slots were the backlog's too
+  ReturnFreeHeapPages();
+  ++backlogsReturned_;
+}
+
 void RecordingThread::Run() {
   using Clock = std::chrono::steady_clock;
   std::vector<Message> batch;
@@ -46,7 +61,9 @@ void RecordingThread::Run() {
       recorder_.FlushIfDue();
       nextFlush = Clock::now() + std::chrono::milliseconds(500);
     }
-    if (stopping && batch.empty()) return;
+    const bool drained = batch.empty();
+    ReturnBacklogPages(&batch);
+    if (stopping && drained) return;
   }
 }
 

@@ -37,9 +37,13 @@ class RecordingThread {
   // change of an image stream's geometry (MessageRecorder::notes).
   std::uint64_t skipped() const { return skipped_.load(); }
   std::vector<std::string> notes() const;
+  // Backlogs of frames (kBacklogImages or more handed over at once) whose memory went back to
+  // the system once they were written.
+  std::uint64_t backlogsReturned() const { return backlogsReturned_.load(); }
 
  private:
   void Run();
+  void ReturnBacklogPages(std::vector<Message>* batch);
 
   std::string path_;
   MessageRecorder recorder_;
@@ -47,6 +51,7 @@ class RecordingThread {
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> recorded_{0};
   std::atomic<std::uint64_t> skipped_{0};
+  std::atomic<std::uint64_t> backlogsReturned_{0};
   mutable std::mutex notesMutex_;
   std::vector<std::string> notes_;  // a copy of the recorder's, for other threads
   std::mutex finishMutex_;

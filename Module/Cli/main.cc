@@ -1,29 +1,15 @@
 // emtrust: the EMTrust command-line tool (ARCHITECTURE §4). Every verb exits non-zero with one
 // line naming the file and the problem on bad input.
-#include <malloc.h>
-
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <string>
 
 #include "Commands.h"
-
-namespace {
-
-// The streaming verbs receive, decode and send video and B-scan frames of megabytes, dozens a
-// second. glibc serves such blocks with a fresh mmap each (and returns the heap's top to the
-// system soon after), so every frame paid for its pages again: a quarter of `run`'s time went to
-// page faults (perf, 720x576 video). Kept in the heap, the same pages serve the next frame.
-void KeepLargeBlocksInTheHeap() {
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
-}
-
-}  // namespace
+#include "Host/HeapPolicy.h"
 
 int main(int argc, char** argv) {
-  KeepLargeBlocksInTheHeap();
+  emtrust::KeepLargeBlocksInTheHeap();
   CLI::App app{
       "EMTrust: online detection and correction of electromagnetic tracking errors of a "
       "laparoscopic ultrasound transducer (Feuerstein et al. 2008)",

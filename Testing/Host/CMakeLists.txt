@@ -21,3 +21,9 @@ emtrust_add_test(emtrust_host_commands_test
   DEPENDS emtrust_host emtrust_sequence emtrust_igtl_wire)
 target_compile_definitions(emtrust_host_commands_test PRIVATE
   EMTRUST_SIMULATOR_CONFIG="${PROJECT_SOURCE_DIR}/PlusConfig/PlusDeviceSet_Server_EMTrust_Simulator.xml")
+
+# `run --record`'s recording thread against the heap policy of emtrust's main (HeapPolicy.h).
+emtrust_add_test(emtrust_recording_thread_test
+  SOURCES
+    RecordingThreadTest.cc
+  DEPENDS emtrust_host emtrust_sequence)
