@@ -56,6 +56,7 @@ class FrameBuilder {
     std::vector<TransformProgress> transforms;  // parallel to SequenceFrame::transforms
   };
 
+  void ReserveTransforms();
   void MarkOnce(const FrameFieldText& field, Seen bit);
   double ParseTimestamp(const FrameFieldText& field) const;
   void AddImageStatus(const FrameFieldText& field);
@@ -86,6 +87,23 @@ FrameBuilder::FrameBuilder(const SequenceHeader& header, std::string_view source
   }
   frames_.resize(header.frameCount);
   progress_.resize(header.frameCount);
+  ReserveTransforms();
+}
+
+// Each frame's transforms in lists of their size: grown one by one, 10 transforms a frame took
+// room for 16 (13 MB more for 10 minutes of tracking, held as long as the recording).
+void FrameBuilder::ReserveTransforms() {
+  std::vector<std::uint32_t> matrices(frames_.size(), 0);
+  for (const FrameFieldText& field : header_.frameFields) {
+    bool isStatus = false;
+    if (field.frame < matrices.size() && !TransformOf(field.name, &isStatus).empty() && !isStatus) {
+      ++matrices[field.frame];
+    }
+  }
+  for (std::size_t k = 0; k < frames_.size(); ++k) {
+    frames_[k].transforms.reserve(matrices[k]);
+    progress_[k].transforms.reserve(matrices[k]);
+  }
 }
 
 void FrameBuilder::Add(const FrameFieldText& field) {

@@ -102,6 +102,28 @@ TEST(SequenceStream, TrackerOnlyRecordingsHaveFramesAndNoPixels) {
   EXPECT_TRUE(testing::SameSequence(sequence, frames));
 }
 
+// A tracking recording's frames are kept for the whole command (hours of them, evaluate and
+// detect): each frame's transforms take the room they need, not the room a list grown one by one
+// leaves (10 transforms a frame held 16).
+TEST(SequenceStream, KeepsEachFramesTransformsInListsOfTheirSize) {
+  const testing::TemporaryFolder folder;
+  Sequence sequence = MakeTestSequence(ImageGeometry{}, 4, 2);
+  for (std::size_t k = 0; k < sequence.frameCount(); ++k) {
+    SequenceFrame& frame = sequence.frame(k);
+    for (int t = 0; t < 9; ++t) {
+      frame.transforms.push_back({"Extra" + std::to_string(t) + "ToTracker",
+                                  Eigen::Matrix4d::Identity(), TransformStatus::kOk});
+    }
+  }
+  WriteSequence(folder.Path("t.igs.mha"), sequence);
+  const Sequence frames = SequenceStream(folder.Path("t.igs.mha")).TakeWithoutPixels();
+  ASSERT_EQ(frames.frameCount(), sequence.frameCount());
+  for (std::size_t k = 0; k < frames.frameCount(); ++k) {
+    ASSERT_EQ(frames.frame(k).transforms.size(), sequence.frame(k).transforms.size()) << k;
+    EXPECT_EQ(frames.frame(k).transforms.capacity(), frames.frame(k).transforms.size()) << k;
+  }
+}
+
 // The message names the file and the frame; the frames before the cut read as they were.
 void ExpectCutAt(SequenceStream& stream, const Sequence& whole, const std::string& path,
                  const std::string& label) {
