@@ -1,7 +1,5 @@
 #pragma once
 
-#include <cstddef>
-
 namespace emtrust {
 
 // The streaming verbs receive, decode and send video and B-scan frames of megabytes, dozens a
@@ -13,12 +11,8 @@ void KeepLargeBlocksInTheHeap();
 
 // The other side of it: the heap then keeps its high-water mark, so frames that once piled up
 // (a recording thread held up by the disk or by the machine's other load) would stay resident
-// for the rest of the process. Returns the free pages of every arena to the system; for a thread
-// that has just let go of such a backlog, not for every frame.
+// for the rest of the process. Returns the free pages of every arena to the system: now and then
+// (a recording thread twice a second), not for every frame.
 void ReturnFreeHeapPages();
-
-// A batch of at least this many images handed over at once is a backlog, not the steady state
-// (a few frames in flight), whose pages are worth returning once it is written.
-constexpr std::size_t kBacklogImages = 8;
 
 }  // namespace emtrust

@@ -1,6 +1,5 @@
 #include "Host/RecordingThread.h"
 
-#include <algorithm>
 #include <chrono>
 
 #include "Host/HeapPolicy.h"
@@ -28,18 +27,6 @@ std::vector<std::string> RecordingThread::notes() const {
   return notes_;
 }
 
-// The heap keeps what a backlog of frames took (HeapPolicy.h); once written, it goes back.
-void RecordingThread::ReturnBacklogPages(std::vector<Message>* batch) {
-  const auto images = std::count_if(batch->begin(), batch->end(), [](const Message& m) {
-    return std::holds_alternative<ImageMessage>(m);
-  });
-  if (std::size_t(images) < kBacklogImages) return;
-  batch->clear();
-  batch->shrink_to_fit();  // its slots were the backlog's too
-  ReturnFreeHeapPages();
-  ++backlogsReturned_;
-}
-
 void RecordingThread::Run() {
   using Clock = std::chrono::steady_clock;
   std::vector<Message> batch;
@@ -59,11 +46,15 @@ void RecordingThread::Run() {
     }
     if (Clock::now() >= nextFlush) {
       recorder_.FlushIfDue();
+      // The heap keeps what frames once took (HeapPolicy.h): frames that piled up while this
+      // thread was held up (the disk, the machine's load) would stay resident for good. With
+      // the batch written, what is free goes back, at most a look-in later.
+      batch.clear();
+      ReturnFreeHeapPages();
+      ++heapReturns_;
       nextFlush = Clock::now() + std::chrono::milliseconds(500);
     }
-    const bool drained = batch.empty();
-    ReturnBacklogPages(&batch);
-    if (stopping && drained) return;
+    if (stopping && batch.empty()) return;
   }
 }
 

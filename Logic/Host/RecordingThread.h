@@ -16,7 +16,8 @@ namespace emtrust {
 
 // `emtrust run --record` on a thread of its own, so that writing a frame to disk never delays
 // the pipeline: the pipeline's threads hand their messages over once done with them, and the
-// files are flushed twice a second (a killed process loses at most the last second).
+// files are flushed twice a second (a killed process loses at most the last second), when the
+// free heap also goes back to the system.
 class RecordingThread {
  public:
   // Throws std::invalid_argument unless `path` ends in .igs.mha or .mha.
@@ -37,13 +38,11 @@ class RecordingThread {
   // change of an image stream's geometry (MessageRecorder::notes).
   std::uint64_t skipped() const { return skipped_.load(); }
   std::vector<std::string> notes() const;
-  // Backlogs of frames (kBacklogImages or more handed over at once) whose memory went back to
-  // the system once they were written.
-  std::uint64_t backlogsReturned() const { return backlogsReturned_.load(); }
+  // How often the free heap went back to the system (twice a second, after a batch).
+  std::uint64_t heapReturns() const { return heapReturns_.load(); }
 
  private:
   void Run();
-  void ReturnBacklogPages(std::vector<Message>* batch);
 
   std::string path_;
   MessageRecorder recorder_;
@@ -51,7 +50,7 @@ class RecordingThread {
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> recorded_{0};
   std::atomic<std::uint64_t> skipped_{0};
-  std::atomic<std::uint64_t> backlogsReturned_{0};
+  std::atomic<std::uint64_t> heapReturns_{0};
   mutable std::mutex notesMutex_;
   std::vector<std::string> notes_;  // a copy of the recorder's, for other threads
   std::mutex finishMutex_;

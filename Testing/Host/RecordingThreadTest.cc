@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "Host/HeapPolicy.h"
@@ -36,7 +38,8 @@ ImageMessage Frame(int index) {
 
 // A backlog of frames (here 64 MB handed over at once, as when the recording thread was held up
 // by the disk or the machine's load) is resident only while it waits: once written, its pages go
-// back, although the heap keeps large blocks (M_TRIM_THRESHOLD of 256 MB). Before, each backlog
+// back while it runs, although the heap keeps large blocks (M_TRIM_THRESHOLD of 256 MB). Before,
+// each backlog
 // raised `run --record`'s memory for good: 1.37x its own allocations over a 20-minute soak.
 TEST(RecordingThreadTest, ABacklogOfFramesIsNotResidentOnceWritten) {
   KeepLargeBlocksInTheHeap();
@@ -53,10 +56,18 @@ TEST(RecordingThreadTest, ABacklogOfFramesIsNotResidentOnceWritten) {
     ASSERT_GT(AnonymousResident_kB() - before_kB, 60 * 1024);  // the backlog is there
     for (Message& frame : backlog) ASSERT_TRUE(recording.Record(std::move(frame)));
     backlog = {};
-    const std::vector<RecordedFile> files = recording.Finish();
-    EXPECT_EQ(recording.recorded(), std::uint64_t(kFrames));
-    EXPECT_GE(recording.backlogsReturned(), 1u);
+    // Recorded, then a look-in of the running thread after it (bounded waits).
+    for (int wait = 0; wait < 3000 && recording.recorded() < kFrames; ++wait) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_EQ(recording.recorded(), std::uint64_t(kFrames));
+    const std::uint64_t returns = recording.heapReturns();
+    for (int wait = 0; wait < 300 && recording.heapReturns() <= returns; ++wait) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_GT(recording.heapReturns(), returns);
     EXPECT_LT(AnonymousResident_kB() - before_kB, 16 * 1024);
+    const std::vector<RecordedFile> files = recording.Finish();
     ASSERT_EQ(files.size(), 2u);
     EXPECT_EQ(files[1].frames, std::size_t(kFrames));
   }
