@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "Host/HeapPolicy.h"
+
 namespace emtrust {
 
 RecordingThread::RecordingThread(const std::string& path)
@@ -44,6 +46,12 @@ void RecordingThread::Run() {
     }
     if (Clock::now() >= nextFlush) {
       recorder_.FlushIfDue();
+      // The heap keeps what frames once took (HeapPolicy.h): frames that piled up while this
+      // thread was held up (the disk, the machine's load) would stay resident for good. With
+      // the batch written, what is free goes back, at most a look-in later.
+      batch.clear();
+      ReturnFreeHeapPages();
+      ++heapReturns_;
       nextFlush = Clock::now() + std::chrono::milliseconds(500);
     }
     if (stopping && batch.empty()) return;

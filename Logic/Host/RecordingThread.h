@@ -16,7 +16,8 @@ namespace emtrust {
 
 // `emtrust run --record` on a thread of its own, so that writing a frame to disk never delays
 // the pipeline: the pipeline's threads hand their messages over once done with them, and the
-// files are flushed twice a second (a killed process loses at most the last second).
+// files are flushed twice a second (a killed process loses at most the last second), when the
+// free heap also goes back to the system.
 class RecordingThread {
  public:
   // Throws std::invalid_argument unless `path` ends in .igs.mha or .mha.
@@ -37,6 +38,8 @@ class RecordingThread {
   // change of an image stream's geometry (MessageRecorder::notes).
   std::uint64_t skipped() const { return skipped_.load(); }
   std::vector<std::string> notes() const;
+  // How often the free heap went back to the system (twice a second, after a batch).
+  std::uint64_t heapReturns() const { return heapReturns_.load(); }
 
  private:
   void Run();
@@ -47,6 +50,7 @@ class RecordingThread {
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> recorded_{0};
   std::atomic<std::uint64_t> skipped_{0};
+  std::atomic<std::uint64_t> heapReturns_{0};
   mutable std::mutex notesMutex_;
   std::vector<std::string> notes_;  // a copy of the recorder's, for other threads
   std::mutex finishMutex_;
