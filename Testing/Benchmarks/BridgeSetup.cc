@@ -5,43 +5,15 @@
 #include <chrono>
 #include <sstream>
 
-#include "IO/Config/CalibrationFile.h"
-
 namespace emtrust::benchmarks {
-
-namespace {
-
-// The rig's calibration as `run` reads it, with no device time offsets: its results carry the
-// upstream stamps. With the camera, so that video frames get the B-scan drawn into them.
-void SaveRigCalibration(const testing::OnlineRig& rig, const std::string& path) {
-  EMTrustCalibration calibration;
-  calibration.shaftToShaftBody = rig.settings.distrust.shaftToShaftBody;
-  calibration.emTrackerToEmBody = rig.settings.distrust.emTrackerToEmBody;
-  calibration.distrustThreshold = rig.settings.distrust.threshold;
-  calibration.redundancyMethod = rig.settings.distrust.redundancyMethod;
-  calibration.imageToTip = rig.settings.imageToTip->Matrix();
-  calibration.cameraToLapBody = rig.settings.cameraToLapBody;
-  const CameraModel& camera = *rig.settings.camera;
-  CameraIntrinsics intrinsics;
-  intrinsics.width_px = camera.width_px();
-  intrinsics.height_px = camera.height_px();
-  intrinsics.focalLength_px = {camera.fx_px(), camera.fy_px()};
-  intrinsics.principalPoint_px = {camera.cx_px(), camera.cy_px()};
-  const LensDistortion& d = camera.distortion();
-  intrinsics.distortion = {d.k1, d.k2, d.p1, d.p2, d.k3};
-  calibration.camera = intrinsics;
-  PlusConfiguration configuration;
-  WriteCalibration(calibration, &configuration);
-  configuration.Save(path);
-}
-
-}  // namespace
 
 BridgeSetup::BridgeSetup()
     : folder_(std::filesystem::temp_directory_path() /
               ("emtrust_bridge_benchmark_" + std::to_string(getpid()))) {
   std::filesystem::create_directories(folder_);
-  SaveRigCalibration(rig_, (folder_ / "calibration.xml").string());
+  // The rig's calibration as `run` reads it, with no device time offsets: its results carry the
+  // upstream stamps. With the camera, so that video frames get the B-scan drawn into them.
+  testing::RigCalibrationFile(rig_, true).Save((folder_ / "calibration.xml").string());
 }
 
 BridgeSetup::~BridgeSetup() { std::filesystem::remove_all(folder_); }

@@ -92,6 +92,8 @@ class Inflater {
  private:
   void Refill(std::string_view field);
   [[noreturn]] void Corrupt(int code, std::string_view field) const;
+  // After an inflate() call: notes the member's end, or fails on a truncated or corrupt stream.
+  void Judge(int code, std::string_view field);
 
   const PayloadLayout& layout_;
   ByteSource& source_;
@@ -137,6 +139,16 @@ void Inflater::Corrupt(int code, std::string_view field) const {
        std::string("corrupt data (zlib: ") + message + ")");
 }
 
+void Inflater::Judge(int code, std::string_view field) {
+  if (code == Z_STREAM_END) {
+    memberEnded_ = true;
+  } else if (code == Z_BUF_ERROR && stream_.avail_in == 0 && inputLeft_ == 0) {
+    Fail(layout_, field, "a complete compressed stream", "its end missing (truncated file)");
+  } else if (code != Z_OK) {
+    Corrupt(code, field);
+  }
+}
+
 void Inflater::Produce(std::uint8_t* out, std::uint64_t size, std::string_view field,
                        std::string_view whole) {
   std::uint64_t produced = 0;
@@ -156,13 +168,7 @@ void Inflater::Produce(std::uint8_t* out, std::uint64_t size, std::string_view f
     const uInt before = stream_.avail_out;
     const int code = inflate(&stream_, Z_NO_FLUSH);
     produced += before - stream_.avail_out;
-    if (code == Z_STREAM_END) {
-      memberEnded_ = true;
-    } else if (code == Z_BUF_ERROR && stream_.avail_in == 0 && inputLeft_ == 0) {
-      Fail(layout_, field, "a complete compressed stream", "its end missing (truncated file)");
-    } else if (code != Z_OK) {
-      Corrupt(code, field);
-    }
+    Judge(code, field);
   }
 }
 
@@ -177,13 +183,7 @@ void Inflater::RequireEnd(std::uint64_t total, std::string_view field) {
       Fail(layout_, field, Bytes(total) + " (" + layout_.expectedSize + ")",
            "more data after decompressing (wrong sizes)");
     }
-    if (code == Z_STREAM_END) {
-      memberEnded_ = true;
-    } else if (code == Z_BUF_ERROR && stream_.avail_in == 0 && inputLeft_ == 0) {
-      Fail(layout_, field, "a complete compressed stream", "its end missing (truncated file)");
-    } else if (code != Z_OK) {
-      Corrupt(code, field);
-    }
+    Judge(code, field);
   }
   if (unusedInput() > 0 && !layout_.allowTrailingBytes) {
     Fail(layout_, field, "the compressed stream to end with the file",
