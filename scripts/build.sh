@@ -32,7 +32,12 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${extra[@]}" "$@"
 elif [ ${#extra[@]} -gt 0 ]; then
   first=${extra[0]#-D}  # NAME=VALUE, cached as NAME:TYPE=VALUE
-  grep -qx "${first%%=*}:[A-Z]*=${first#*=}" "$build/CMakeCache.txt" \
-    || cmake "$build" "${extra[@]}" >/dev/null
+  if ! grep -qx "${first%%=*}:[A-Z]*=${first#*=}" "$build/CMakeCache.txt"; then
+    # Another setup than the one it was configured for (the MRML core, then Slicer's
+    # application, or back): their cached packages (Teem_DIR, ...) clash, so start afresh.
+    echo "build: $build was configured for another Slicer setup; configuring it afresh" >&2
+    cmake --fresh -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      "${extra[@]}" "$@" >/dev/null
+  fi
 fi
 cmake --build "$build" --parallel "${EMTRUST_JOBS:-2}"

@@ -7,9 +7,10 @@
 #    README's scripts/slicer-demo.sh, and EMTrust's extension archive installed as the Extensions
 #    Manager installs one.
 find_package(nlohmann_json 3 REQUIRED)
-set(slicer_app_env
-  "SLICER_HOME=${Slicer_DIR}" "LIBGL_ALWAYS_SOFTWARE=1"
-  "EMTRUST_BUILD_DIR=${PROJECT_BINARY_DIR}")
+# One variable only: gtest_discover_tests passes a list property's items as separate words, so
+# that only the first arrived (the scripts then built into ./build, not this folder). The rest
+# of the environment the test programs set themselves (SlicerAppMain.cc, SlicerRunTest.cc).
+set(slicer_app_env "SLICER_HOME=${Slicer_DIR}")
 set(emtrust_slicer_modules "${PROJECT_BINARY_DIR}/${Slicer_QTLOADABLEMODULES_LIB_DIR}")
 get_filename_component(slicer_source_dir "${Slicer_CMAKE_DIR}" DIRECTORY)
 # SlicerOpenIGTLink's modules sit beside its libraries; its build tree holds its archive.

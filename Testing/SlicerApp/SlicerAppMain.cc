@@ -31,6 +31,7 @@ void UseOwnProfile() {
   setenv("XDG_CONFIG_HOME", (profile / "config").c_str(), 1);
   setenv("XDG_CACHE_HOME", (profile / "cache").c_str(), 1);
   setenv("XDG_DATA_HOME", (profile / "data").c_str(), 1);
+  setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);  // Mesa's software GL under Xvfb
 }
 
 bool ListingOnly() { return ::testing::GTEST_FLAG(list_tests); }

@@ -48,6 +48,10 @@ nlohmann::json ReadJson(const fs::path& path) {
 
 // A script of the project's, run as a user runs it; its exit status (−1 after `bound`).
 int RunScript(const std::vector<std::string>& words, const fs::path& log, milliseconds bound) {
+  // The scripts build into and run from this test's own build folder (not ./build), with
+  // Mesa's software GL as the tests inside Slicer have it.
+  setenv("EMTRUST_BUILD_DIR", EMTRUST_BINARY_DIR, 1);
+  setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
   std::vector<std::string> arguments = {std::string(EMTRUST_SOURCE_DIR) + "/scripts/" + words[0]};
   arguments.insert(arguments.end(), words.begin() + 1, words.end());
   ChildProcess script("/bin/bash", arguments, log, bound);
