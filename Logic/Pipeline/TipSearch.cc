@@ -13,8 +13,11 @@ TipSearch TipSearchOf(const SampleResult& sample, double rawMargin_mm) {
   search.tipFromRaw = sample.tipSearchToTracker * sample.tipToTracker.inverse();
   const double wanted_mm = 4.0 * sample.tipSearchSigma_mm;
   search.search = wanted_mm <= kMaxTipSearchMargin_mm;
-  search.margin_mm =
-      std::clamp(wanted_mm, kMinTipSearchMargin_mm, std::min(rawMargin_mm, kMaxTipSearchMargin_mm));
+  // Never wider than the raw tip's margin, never narrower than the least margin (clamp's bounds
+  // kept in order when the raw margin is the smaller).
+  const double widest_mm =
+      std::max(kMinTipSearchMargin_mm, std::min(rawMargin_mm, kMaxTipSearchMargin_mm));
+  search.margin_mm = std::clamp(wanted_mm, kMinTipSearchMargin_mm, widest_mm);
   return search;
 }
 

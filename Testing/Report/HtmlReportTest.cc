@@ -184,18 +184,24 @@ TEST(HtmlReport, LeadsWithTheTipDistrustWhereItSetsTheState) {
   EXPECT_LT(tipRoc, deltaRoc);
   const std::size_t deltaTable = html.find("This evaluation, calibrated threshold δ");
   ASSERT_NE(deltaTable, std::string::npos);
-  EXPECT_LT(html.find("which sets the state"), deltaTable) << "Table 1 of the tip distrust first";
+  const std::size_t tipTable = html.find("which sets the state");
+  ASSERT_NE(tipTable, std::string::npos);
+  EXPECT_LT(tipTable, deltaTable) << "Table 1 of the tip distrust first";
   EXPECT_TRUE(Has(html, "<td>4.25</td>")) << "the tip shown";
   EXPECT_TRUE(Has(html, "<td>7.50</td>")) << "raw where fused";
 }
 
-// Without it (δ sets the state) the page is as before: δ's sentences first, no "State set by".
+// Without it (δ sets the state) the page is as before: δ's sentences only, no "State set by",
+// the tip distrust's Table 1 with the estimators.
 TEST(HtmlReport, LeadsWithDeltaWhereTheTipDistrustDoesNotSetTheState) {
   json summary = TipLeadingSummary();
   summary["TipDetection"]["SetsTheState"] = false;
   const std::string html = HtmlReport(Input(summary));
   EXPECT_FALSE(Has(html, "State set by"));
-  EXPECT_LT(html.find("At δ = 20.00 the distrust"), html.find("At a tip distrust of"));
+  EXPECT_TRUE(Has(html, "At δ = 20.00 the distrust"));
+  EXPECT_FALSE(Has(html, "At a tip distrust of"))
+      << "the threshold to choose is δ's: the tip distrust's stays in its own table";
+  EXPECT_TRUE(Has(html, "the tip's own distrust at its")) << "that table, beside the estimators";
 }
 
 TEST(HtmlReport, LeavesOutWhatTheSummaryHasNotAndSaysWhy) {

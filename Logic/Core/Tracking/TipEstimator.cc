@@ -72,18 +72,8 @@ FitNoise TipEstimator::RedundancyNoise(const SampleResult& sample) const {
 bool TipEstimator::Fuse(Input* inputs, int count, Eigen::Vector2d* bending,
                         Eigen::Matrix2d* covariance) const {
   for (;;) {
-    Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d weighted = Eigen::Vector2d::Zero();
-    int used = 0;
-    for (int k = 0; k < count; ++k) {
-      if (!inputs[k].used) continue;
-      information += Weight(inputs[k].fit);
-      weighted += Weight(inputs[k].fit) * AsVector(inputs[k].fit.bending);
-      ++used;
-    }
+    const int used = Mean(inputs, count, true, bending, covariance);
     if (used == 0) return false;
-    *bending = information.ldlt().solve(weighted);
-    *covariance = information.inverse();
     // The estimates' spread about their fusion, against what their noise allows: χ² of
     // 2 (used − 1) degrees of freedom. Beyond it the estimate that disagrees most is dropped.
     double spread = 0.0, worst = -1.0;
@@ -100,16 +90,21 @@ bool TipEstimator::Fuse(Input* inputs, int count, Eigen::Vector2d* bending,
   }
 }
 
-void TipEstimator::Guess(const Input* inputs, int count, Eigen::Vector2d* bending,
-                         Eigen::Matrix2d* covariance) const {
+int TipEstimator::Mean(const Input* inputs, int count, bool usedOnly, Eigen::Vector2d* bending,
+                       Eigen::Matrix2d* covariance) {
   Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
   Eigen::Vector2d weighted = Eigen::Vector2d::Zero();
+  int used = 0;
   for (int k = 0; k < count; ++k) {
+    if (usedOnly && !inputs[k].used) continue;
     information += Weight(inputs[k].fit);
     weighted += Weight(inputs[k].fit) * AsVector(inputs[k].fit.bending);
+    ++used;
   }
+  if (used == 0) return 0;
   *bending = information.ldlt().solve(weighted);
   *covariance = information.inverse();
+  return used;
 }
 
 double TipEstimator::SigmaOf(const Rigid3& shaft, const Bending& bending,
@@ -143,7 +138,7 @@ TipEstimator::Search TipEstimator::SetSearch(Input* inputs, const Rigid3& shaft,
   Eigen::Matrix2d aroundCovariance = covariance;
   if (!search.fused || search.sigma_mm > settings_.maxFusedSigma_mm) {
     Eigen::Vector2d guess;
-    Guess(inputs, kVision, &guess, &aroundCovariance);
+    Mean(inputs, kVision, false, &guess, &aroundCovariance);
     around = {guess[0], guess[1]};
     sigma_mm = SigmaOf(shaft, around, aroundCovariance);
   }

@@ -83,9 +83,10 @@ class TipEstimator {
   void FitInput(const Rigid3& shaft, const Rigid3& tip, const Bending* warm, const FitNoise& noise,
                 Input* input) const;
   FitNoise RedundancyNoise(const SampleResult& sample) const;
-  // Every input's bending weighted by its (discounted) information: the search's guess.
-  void Guess(const Input* inputs, int count, Eigen::Vector2d* bending,
-             Eigen::Matrix2d* covariance) const;
+  // The bendings of the first `count` inputs (those used, or all) weighted by their discounted
+  // information, and the mean's covariance; how many took part.
+  static int Mean(const Input* inputs, int count, bool usedOnly, Eigen::Vector2d* bending,
+                  Eigen::Matrix2d* covariance);
   // The 1-σ position uncertainty of the tip at `bending` with `covariance` (rad²).
   double SigmaOf(const Rigid3& shaft, const Bending& bending,
                  const Eigen::Matrix2d& covariance) const;
